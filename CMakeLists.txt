@@ -1,0 +1,113 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_portfolio VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OMPL_PORTFOLIO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OMPL_PORTFOLIO_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(OMPL_PORTFOLIO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+if(OMPL_PORTFOLIO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED) # headers only; OMPL's headers use Boost
+find_package(fcl 0.7 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+include(FindOMPLTarget) # wraps OMPL's variable-only config into an imported target
+
+set(OMPL_PORTFOLIO_WARNINGS -Wall -Wextra -Wpedantic)
+
+# ---- core library ---------------------------------------------------------
+add_library(ompl_portfolio SHARED
+  src/ompl_portfolio/core/Error.cpp
+  src/ompl_portfolio/core/Hash.cpp
+  src/ompl_portfolio/scene/Scene.cpp
+  src/ompl_portfolio/scene/SceneProvider.cpp
+  src/ompl_portfolio/geometry/OrientedBox2D.cpp
+  src/ompl_portfolio/problems/Nav2dProblem.cpp
+  src/ompl_portfolio/problems/Nav2dGenerator.cpp
+  src/ompl_portfolio/problems/ProblemFamily.cpp
+  src/ompl_portfolio/problems/ProblemFile.cpp
+  src/ompl_portfolio/planning/PlannerRegistry.cpp
+  src/ompl_portfolio/planning/Nav2dSetup.cpp
+  src/ompl_portfolio/label/LabelDatabase.cpp
+  src/ompl_portfolio/label/DatasetSummary.cpp
+  src/ompl_portfolio/label/RuntimeLabeller.cpp
+  src/ompl_portfolio/label/WorkerPool.cpp
+  src/ompl_portfolio/graph/WorkspaceGraph.cpp
+  src/ompl_portfolio/nn/GnnNetwork.cpp
+  src/ompl_portfolio/nn/GnnModel.cpp
+  src/ompl_portfolio/nn/RuntimeDataset.cpp
+  src/ompl_portfolio/nn/train/GnnTrainer.cpp
+  src/ompl_portfolio/eval/SelectionMetrics.cpp
+)
+add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
+target_include_directories(ompl_portfolio PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+target_link_libraries(ompl_portfolio
+  PUBLIC ompl::ompl Eigen3::Eigen fcl
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
+set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# ---- command-line program -------------------------------------------------
+add_executable(ompl_portfolio_cli
+  src/cli/main.cpp
+  src/cli/GenerateCommand.cpp
+  src/cli/LabelCommand.cpp
+  src/cli/MergeCommand.cpp
+  src/cli/InfoCommand.cpp
+  src/cli/TrainCommand.cpp
+  src/cli/PredictCommand.cpp
+)
+set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
+target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+target_link_libraries(ompl_portfolio_cli PRIVATE ompl_portfolio CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# ---- install + CMake package ----------------------------------------------
+install(TARGETS ompl_portfolio EXPORT ompl_portfolioTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ompl_portfolio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ompl_portfolio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES cmake/FindOMPLTarget.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)
+install(EXPORT ompl_portfolioTargets NAMESPACE ompl_portfolio::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)
+configure_package_config_file(cmake/ompl_portfolioConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ompl_portfolioConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ompl_portfolioConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_portfolioConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/ompl_portfolioConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)
+
+if(OMPL_PORTFOLIO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OMPL_PORTFOLIO_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

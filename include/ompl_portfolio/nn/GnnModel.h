@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/graph/WorkspaceGraph.h"
+#include "ompl_portfolio/nn/GnnNetwork.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// What the network's outputs mean.
+    enum class PredictionTask
+    {
+        Classify,  ///< softmax over planners: which is fastest
+        Regress    ///< per planner, log of the mean time in seconds
+    };
+    const char *toString(PredictionTask task);
+    PredictionTask predictionTaskFromString(const std::string &name);
+
+    /// A trained EdgeConv runtime predictor: network, graph construction, feature and output
+    /// normalisation, planner names, and how it was trained. Saved as one self-describing,
+    /// versioned file (docs/formats.md).
+    class GnnModel : public RuntimePredictor
+    {
+    public:
+        GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task, std::vector<std::string> planners);
+
+        static constexpr const char *kFormat = "ompl_portfolio.model/1";
+
+        /// Load a model file; throws Error naming the file and what is wrong (truncated,
+        /// corrupted, wrong format version, inconsistent sizes, non-finite weights).
+        static GnnModel load(const std::string &path);
+        static GnnModel fromText(const std::string &text, const std::string &origin);
+        /// Write atomically (temporary file + rename).
+        void save(const std::string &path) const;
+        std::string toText() const;
+
+        const std::vector<std::string> &planners() const override { return planners_; }
+        bool predictsTime() const override { return task_ == PredictionTask::Regress; }
+        std::vector<double> predict(const Scene &scene) const override;
+        /// Raw outputs for an already-built graph (normalises features itself).
+        void predictGraph(const WorkspaceGraph &graph, double *scores) const;
+
+        GnnNetwork &network() { return network_; }
+        const GnnNetwork &network() const { return network_; }
+        const GraphOptions &graphOptions() const { return graph_; }
+        PredictionTask task() const { return task_; }
+
+        /// Per-feature standardisation, fitted on the training split.
+        Eigen::VectorXf featureMean, featureScale;
+        /// Regression outputs are standardised log-times: log t = output * outputScale + outputOffset.
+        Eigen::VectorXf outputOffset, outputScale;
+        /// Free-form JSON objects stored with the model: training setup and held-out metrics.
+        std::string trainingJson{"{}"};
+        std::string metricsJson{"{}"};
+
+    private:
+        GnnNetwork network_;
+        GraphOptions graph_;
+        PredictionTask task_;
+        std::vector<std::string> planners_;
+    };
+}  // namespace ompl_portfolio

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/problems/Nav2dProblem.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// One problem with its labels: per planner (in RuntimeDataset::planners order) the mean
+    /// time (unsolved runs counted as the timeout) and the number of solved runs.
+    struct LabelledProblem
+    {
+        Nav2dProblem problem;
+        std::vector<double> meanSeconds;
+        std::vector<int> solvedRuns;
+        std::vector<int> runs;
+
+        bool anySolved() const;
+        /// Index of the planner with the lowest mean time (first on ties).
+        std::size_t fastest() const;
+    };
+
+    /// The labelled problems of a database that have runs of every requested planner.
+    struct RuntimeDataset
+    {
+        std::vector<std::string> planners;
+        double timeoutSeconds{0.0};
+        std::vector<LabelledProblem> problems;
+        /// FNV-1a over problem lines and labels: identifies the training data in a model file.
+        std::string fingerprint;
+    };
+
+    /// Load from a label database. `planners` empty: every planner in the database (sorted).
+    /// Throws Error if a requested planner has no runs.
+    RuntimeDataset loadDataset(const LabelDatabase &db, const std::vector<std::string> &planners = {});
+
+    /// Problem indices of a seeded split by problem. A problem's side depends only on its id
+    /// and the seed, so adding problems never moves existing ones between sides.
+    struct DatasetSplit
+    {
+        std::vector<std::size_t> train, validation, test;
+    };
+    DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed, double testFraction = 0.2,
+                                double validationFraction = 0.1);
+}  // namespace ompl_portfolio

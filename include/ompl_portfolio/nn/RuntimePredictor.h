@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/scene/Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// Predicts, for a scene, how the planners of a portfolio will do. Scores are "lower is
+    /// faster": predicted log mean seconds for a regressor, -log P(fastest) for a classifier.
+    /// Implementations are thread-safe for concurrent predict() calls.
+    class RuntimePredictor
+    {
+    public:
+        virtual ~RuntimePredictor() = default;
+
+        /// Planner names in score order.
+        virtual const std::vector<std::string> &planners() const = 0;
+        /// True if scores are log seconds (comparable across problems), false for classifiers.
+        virtual bool predictsTime() const = 0;
+        /// One score per planner; throws Error if the scene does not fit the predictor.
+        virtual std::vector<double> predict(const Scene &scene) const = 0;
+
+        /// Planner indices, best first.
+        std::vector<std::size_t> ranking(const Scene &scene) const;
+    };
+}  // namespace ompl_portfolio

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/nn/GnnModel.h"
+#include "ompl_portfolio/nn/RuntimeDataset.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// One line of training progress.
+    struct EpochReport
+    {
+        int epoch{0};
+        double trainLoss{0.0};
+        double validationLoss{0.0};
+        /// Sum over validation problems of the true mean time of the planner the model picks.
+        double validationSelectedSeconds{0.0};
+        double validationAccuracy{0.0};
+        double seconds{0.0};  ///< wall time of the epoch
+        bool improved{false};
+    };
+
+    /// How to train (defaults: the compact regression model; the paper's sizes are
+    /// {{512, 512}, {256, 256}} with a head of {512}).
+    struct TrainOptions
+    {
+        PredictionTask task{PredictionTask::Regress};
+        GraphOptions graph{};
+        std::vector<std::vector<int>> edgeConv{{64, 64}, {32, 32}};
+        std::vector<int> head{64};
+        int epochs{300};
+        int batchSize{32};
+        double learningRate{1e-3};
+        int patience{40};  ///< stop after this many epochs without a better validation loss
+        std::uint64_t seed{1};
+        std::uint64_t splitSeed{1};
+        double testFraction{0.2};
+        double validationFraction{0.1};
+        std::function<void(const EpochReport &)> onEpoch;
+    };
+
+    struct TrainResult
+    {
+        GnnModel model;
+        std::vector<EpochReport> history;
+        DatasetSplit split;
+        double seconds{0.0};
+        double graphsPerSecond{0.0};
+    };
+
+    /// Train an EdgeConv model on the training split with Adam, keep the parameters of the
+    /// best validation loss, and store the held-out (test split) metrics in the model.
+    /// Deterministic given the options (single-threaded Eigen, seeded shuffling and init).
+    TrainResult trainGnn(const RuntimeDataset &dataset, const TrainOptions &options);
+
+    /// Regression targets: log of the mean time, floored so that 0-time labels stay finite.
+    double logTimeTarget(double meanSeconds);
+}  // namespace ompl_portfolio

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/problems/Nav2dProblem.h"
+
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// A problem as read from a file, with the exact bytes of its line (its identity in the
+    /// label database).
+    struct ProblemRecord
+    {
+        Nav2dProblem problem;
+        std::string line;
+    };
+
+    /// Read a JSON Lines problem file (docs/formats.md). Blank lines are skipped. Throws Error
+    /// "FILE:LINE: what" for an unreadable file, a malformed or truncated line, or a duplicate id.
+    std::vector<ProblemRecord> readProblemFile(const std::string &path);
+
+    /// Write problems, one line each, atomically: a temporary file beside `path` is renamed
+    /// over it, so a failed or killed write never leaves a half-written file.
+    void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems);
+}  // namespace ompl_portfolio

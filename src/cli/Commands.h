@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace ompl_portfolio::cli
+{
+    // One function per subcommand: declares its options and the action that runs it.
+    void addGenerateCommand(CLI::App &app);
+    void addLabelCommand(CLI::App &app);
+    void addMergeCommand(CLI::App &app);
+    void addInfoCommand(CLI::App &app);
+    void addTrainCommand(CLI::App &app);
+    void addPredictCommand(CLI::App &app);
+}  // namespace ompl_portfolio::cli

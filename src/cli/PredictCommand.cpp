@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands.h"
+
+#include "ompl_portfolio/nn/GnnModel.h"
+#include "ompl_portfolio/problems/ProblemFile.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+namespace ompl_portfolio::cli
+{
+    void addPredictCommand(CLI::App &app)
+    {
+        struct Options
+        {
+            std::string model, problems;
+            bool json{false};
+        };
+        auto o = std::make_shared<Options>();
+        CLI::App *cmd = app.add_subcommand("predict", "Predict planner rankings (and times) for problems");
+        cmd->add_option("--model", o->model, "Model file")->required();
+        cmd->add_option("--problems", o->problems, "Problem file (.jsonl)")->required();
+        cmd->add_flag("--json", o->json, "One JSON object per problem");
+        cmd->callback([o] {
+            const GnnModel model = GnnModel::load(o->model);
+            const auto problems = readProblemFile(o->problems);
+            const auto &names = model.planners();
+            for (const ProblemRecord &record : problems)
+            {
+                const Scene scene = record.problem.scene();
+                const auto start = std::chrono::steady_clock::now();
+                const std::vector<double> scores = model.predict(scene);
+                const double micros =
+                    std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+                std::vector<std::size_t> order(scores.size());
+                std::iota(order.begin(), order.end(), 0);
+                std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return scores[a] < scores[b]; });
+                if (o->json)
+                {
+                    nlohmann::ordered_json j;
+                    j["id"] = record.problem.id;
+                    j["ranking"] = nlohmann::ordered_json::array();
+                    for (std::size_t i : order)
+                        j["ranking"].push_back(names[i]);
+                    nlohmann::ordered_json values;
+                    for (std::size_t i = 0; i < names.size(); ++i)
+                        values[names[i]] = model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]);
+                    j[model.predictsTime() ? "predicted_s" : "probability"] = values;
+                    j["inference_us"] = micros;
+                    std::printf("%s\n", j.dump().c_str());
+                    continue;
+                }
+                std::printf("%s:", record.problem.id.c_str());
+                for (std::size_t i : order)
+                    std::printf(model.predictsTime() ? " %s %.4fs" : " %s p=%.3f", names[i].c_str(),
+                                model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]));
+                std::printf("  (%.1f us)\n", micros);
+            }
+        });
+    }
+}  // namespace ompl_portfolio::cli

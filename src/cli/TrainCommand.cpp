@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/nn/train/GnnTrainer.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace ompl_portfolio::cli
+{
+    namespace
+    {
+        /// "64,64/32,32" -> {{64, 64}, {32, 32}}
+        std::vector<std::vector<int>> parseLayers(const std::string &text, const char *option)
+        {
+            std::vector<std::vector<int>> layers;
+            std::stringstream layerStream(text);
+            std::string layer;
+            while (std::getline(layerStream, layer, '/'))
+            {
+                std::vector<int> widths;
+                std::stringstream widthStream(layer);
+                std::string width;
+                while (std::getline(widthStream, width, ','))
+                {
+                    std::size_t used = 0;
+                    int w = 0;
+                    try
+                    {
+                        w = std::stoi(width, &used);
+                    }
+                    catch (const std::logic_error &)
+                    {
+                        used = 0;
+                    }
+                    if (used != width.size() || w < 1)
+                        throw Error(std::string(option) + " must be widths like 64,64/32,32, got '" + text + "'");
+                    widths.push_back(w);
+                }
+                layers.push_back(widths);
+            }
+            return layers;
+        }
+    }  // namespace
+
+    void addTrainCommand(CLI::App &app)
+    {
+        struct Options
+        {
+            std::string db, out, model{"gnn"}, task{"regress"}, edgeConv{"64,64/32,32"}, head{"64"};
+            std::vector<std::string> planners;
+            TrainOptions train;
+        };
+        auto o = std::make_shared<Options>();
+        CLI::App *cmd = app.add_subcommand("train", "Train a runtime predictor on a label database");
+        cmd->add_option("--db", o->db, "Label database")->required();
+        cmd->add_option("--out", o->out, "Model file to write")->required();
+        cmd->add_option("--model", o->model, "Model kind: gnn")->check(CLI::IsMember({"gnn"}))->capture_default_str();
+        cmd->add_option("--task", o->task, "classify (which planner is fastest) or regress (log time per planner)")
+            ->check(CLI::IsMember({"classify", "regress"}))
+            ->capture_default_str();
+        cmd->add_option("--planners", o->planners, "Planners (default: all in the database)")->delimiter(',');
+        cmd->add_option("--edge-conv", o->edgeConv, "EdgeConv MLP widths, layers separated by '/' (paper: 512,512/256,256)")
+            ->capture_default_str();
+        cmd->add_option("--head", o->head, "Hidden widths of the head (paper: 512)")->capture_default_str();
+        cmd->add_option("--k", o->train.graph.k, "Neighbours per node")->capture_default_str();
+        cmd->add_option("--epochs", o->train.epochs, "Maximum epochs")->capture_default_str();
+        cmd->add_option("--batch", o->train.batchSize, "Graphs per mini-batch")->capture_default_str();
+        cmd->add_option("--lr", o->train.learningRate, "Adam learning rate")->capture_default_str();
+        cmd->add_option("--patience", o->train.patience, "Early stopping patience (epochs)")->capture_default_str();
+        cmd->add_option("--seed", o->train.seed, "Initialisation and shuffling seed")->capture_default_str();
+        cmd->add_option("--split-seed", o->train.splitSeed, "Train/validation/test split seed")->capture_default_str();
+        cmd->callback([o] {
+            TrainOptions options = o->train;
+            options.task = predictionTaskFromString(o->task);
+            options.edgeConv = parseLayers(o->edgeConv, "--edge-conv");
+            const auto head = parseLayers(o->head, "--head");
+            if (head.size() != 1)
+                throw Error("--head must be one list of widths, e.g. 64 or 128,64");
+            options.head = head[0];
+            options.onEpoch = [](const EpochReport &r) {
+                std::printf("epoch %3d  train loss %.4f  val loss %.4f  val selected %.3f s  val accuracy %.3f  %.2f s%s\n",
+                            r.epoch, r.trainLoss, r.validationLoss, r.validationSelectedSeconds, r.validationAccuracy,
+                            r.seconds, r.improved ? "  *" : "");
+                std::fflush(stdout);
+            };
+            const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
+            const RuntimeDataset dataset = loadDataset(db, o->planners);
+            const TrainResult result = trainGnn(dataset, options);
+            result.model.save(o->out);
+            std::printf("trained on %zu problems (%zu validation, %zu test) in %.1f s, %.0f graphs/s; wrote %s\n",
+                        result.split.train.size(), result.split.validation.size(), result.split.test.size(),
+                        result.seconds, result.graphsPerSecond, o->out.c_str());
+            std::printf("held-out metrics: %s\n", result.model.metricsJson.c_str());
+        });
+    }
+}  // namespace ompl_portfolio::cli

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands.h"
+
+#include "ompl_portfolio/core/Error.h"
+
+#include <cstdio>
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"ompl_portfolio: learned per-problem planner selection for OMPL"};
+    app.require_subcommand(1);
+    ompl_portfolio::cli::addGenerateCommand(app);
+    ompl_portfolio::cli::addLabelCommand(app);
+    ompl_portfolio::cli::addMergeCommand(app);
+    ompl_portfolio::cli::addInfoCommand(app);
+    ompl_portfolio::cli::addTrainCommand(app);
+    ompl_portfolio::cli::addPredictCommand(app);
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e);
+    }
+    catch (const ompl_portfolio::Error &e)
+    {
+        std::fprintf(stderr, "ompl_portfolio: error: %s\n", e.what());
+        return 1;
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "ompl_portfolio: internal error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/label/DatasetSummary.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+namespace ompl_portfolio
+{
+    DatasetSummary summarize(const LabelDatabase &db)
+    {
+        DatasetSummary s;
+        s.problems = db.problemCount();
+        s.runs = db.runCount();
+        if (const auto timeout = db.meta("timeout_s"))
+            s.timeoutSeconds = std::stod(*timeout);
+
+        const auto statistics = db.statistics();
+        std::set<std::string> plannerSet;
+        std::map<std::string, std::map<std::string, PlannerStatistics>> byProblem;
+        std::map<std::string, std::pair<long, long>> solvedRuns;  // planner -> (solved, runs)
+        for (const auto &[key, stats] : statistics)
+        {
+            plannerSet.insert(key.second);
+            byProblem[key.first][key.second] = stats;
+            solvedRuns[key.second].first += stats.solved;
+            solvedRuns[key.second].second += stats.runs;
+        }
+        s.planners.assign(plannerSet.begin(), plannerSet.end());
+        s.labelledProblems = byProblem.size();
+        for (const auto &name : s.planners)
+        {
+            s.winners[name] = 0;
+            s.totalSeconds[name] = 0.0;
+            const auto &[solved, runs] = solvedRuns[name];
+            s.solvedRunFraction[name] = runs ? static_cast<double>(solved) / static_cast<double>(runs) : 0.0;
+        }
+
+        int minRuns = std::numeric_limits<int>::max();
+        for (const auto &[problem, perPlanner] : byProblem)
+        {
+            for (const auto &name : s.planners)
+            {
+                auto it = perPlanner.find(name);
+                minRuns = std::min(minRuns, it == perPlanner.end() ? 0 : it->second.runs);
+            }
+            if (perPlanner.size() != s.planners.size())
+                continue;
+            bool anySolved = false;
+            for (const auto &[name, stats] : perPlanner)
+                anySolved = anySolved || stats.solved > 0;
+            if (!anySolved)
+            {
+                ++s.unsolvedProblems;
+                continue;
+            }
+            // Ties go to the planner listed first (alphabetical), deterministically.
+            const auto best = std::min_element(perPlanner.begin(), perPlanner.end(), [](const auto &a, const auto &b) {
+                return a.second.meanSeconds < b.second.meanSeconds;
+            });
+            ++s.winners[best->first];
+            s.vbsTotalSeconds += best->second.meanSeconds;
+            for (const auto &[name, stats] : perPlanner)
+                s.totalSeconds[name] += stats.meanSeconds;
+        }
+        s.minRunsPerProblemPlanner = byProblem.empty() ? 0 : minRuns;
+        if (!s.planners.empty())
+        {
+            const auto sbs = std::min_element(s.totalSeconds.begin(), s.totalSeconds.end(),
+                                              [](const auto &a, const auto &b) { return a.second < b.second; });
+            s.sbs = sbs->first;
+            s.sbsTotalSeconds = sbs->second;
+        }
+        return s;
+    }
+
+    std::string toJson(const DatasetSummary &s)
+    {
+        nlohmann::ordered_json j;
+        j["problems"] = s.problems;
+        j["labelled_problems"] = s.labelledProblems;
+        j["runs"] = s.runs;
+        j["planners"] = s.planners;
+        j["min_runs_per_problem_planner"] = s.minRunsPerProblemPlanner;
+        j["winners"] = s.winners;
+        j["unsolved_problems"] = s.unsolvedProblems;
+        j["sbs"] = s.sbs;
+        j["sbs_total_s"] = s.sbsTotalSeconds;
+        j["vbs_total_s"] = s.vbsTotalSeconds;
+        j["sbs_vbs_ratio"] = s.vbsTotalSeconds > 0 ? s.sbsTotalSeconds / s.vbsTotalSeconds : 0.0;
+        j["total_s"] = s.totalSeconds;
+        j["solved_run_fraction"] = s.solvedRunFraction;
+        j["timeout_s"] = s.timeoutSeconds;
+        return j.dump();
+    }
+}  // namespace ompl_portfolio

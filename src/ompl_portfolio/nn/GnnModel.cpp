@@ -1,0 +1,362 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/nn/GnnModel.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Hash.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numeric>
+#include <optional>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace ompl_portfolio
+{
+    using nlohmann::ordered_json;
+
+    const char *toString(PredictionTask task)
+    {
+        return task == PredictionTask::Classify ? "classify" : "regress";
+    }
+
+    PredictionTask predictionTaskFromString(const std::string &name)
+    {
+        if (name == "classify")
+            return PredictionTask::Classify;
+        if (name == "regress")
+            return PredictionTask::Regress;
+        throw Error("unknown task '" + name + "' (known: classify, regress)");
+    }
+
+    std::vector<std::size_t> RuntimePredictor::ranking(const Scene &scene) const
+    {
+        const std::vector<double> scores = predict(scene);
+        std::vector<std::size_t> order(scores.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
+        return order;
+    }
+
+    GnnModel::GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
+                       std::vector<std::string> planners)
+      : network_(std::move(architecture)), graph_(graph), task_(task), planners_(std::move(planners))
+    {
+        const GnnArchitecture &a = network_.architecture();
+        if (a.nodeFeatures != featureCount(graph_.schema))
+            throw Error("the network takes " + std::to_string(a.nodeFeatures) + " node features but schema " +
+                        toString(graph_.schema) + " has " + std::to_string(featureCount(graph_.schema)));
+        if (static_cast<int>(planners_.size()) != a.outputs)
+            throw Error("the network has " + std::to_string(a.outputs) + " outputs for " +
+                        std::to_string(planners_.size()) + " planners");
+        featureMean = Eigen::VectorXf::Zero(a.nodeFeatures);
+        featureScale = Eigen::VectorXf::Ones(a.nodeFeatures);
+        outputOffset = Eigen::VectorXf::Zero(a.outputs);
+        outputScale = Eigen::VectorXf::Ones(a.outputs);
+    }
+
+    void GnnModel::predictGraph(const WorkspaceGraph &graph, double *scores) const
+    {
+        const GnnArchitecture &a = network_.architecture();
+        if (graph.features.cols() != a.nodeFeatures)
+            throw Error("graph has " + std::to_string(graph.features.cols()) + " features per node, the model expects " +
+                        std::to_string(a.nodeFeatures));
+        thread_local std::vector<float> normalised, outputs;
+        const std::size_t size = static_cast<std::size_t>(graph.features.size());
+        if (normalised.size() < size)
+            normalised.resize(size);
+        if (outputs.size() < static_cast<std::size_t>(a.outputs))
+            outputs.resize(static_cast<std::size_t>(a.outputs));
+        Eigen::Map<Eigen::MatrixXf> x(normalised.data(), graph.features.rows(), graph.features.cols());
+        for (int c = 0; c < x.cols(); ++c)
+            for (int r = 0; r < x.rows(); ++r)
+                x(r, c) = (graph.features(r, c) - featureMean[c]) / featureScale[c];
+        network_.forward(normalised.data(), graph.nodes(), graph.source.data(), graph.target.data(), graph.edges(),
+                         nullptr, outputs.data());
+        if (task_ == PredictionTask::Regress)
+        {
+            for (int p = 0; p < a.outputs; ++p)
+                scores[p] = static_cast<double>(outputs[static_cast<std::size_t>(p)]) * outputScale[p] + outputOffset[p];
+            return;
+        }
+        // -log softmax, computed stably.
+        const float top = *std::max_element(outputs.begin(), outputs.begin() + a.outputs);
+        double sum = 0.0;
+        for (int p = 0; p < a.outputs; ++p)
+            sum += std::exp(static_cast<double>(outputs[static_cast<std::size_t>(p)] - top));
+        for (int p = 0; p < a.outputs; ++p)
+            scores[p] = -(static_cast<double>(outputs[static_cast<std::size_t>(p)] - top) - std::log(sum));
+    }
+
+    std::vector<double> GnnModel::predict(const Scene &scene) const
+    {
+        std::vector<double> scores(planners_.size());
+        predictGraph(buildGraph(scene, graph_), scores.data());
+        return scores;
+    }
+
+    namespace
+    {
+        ordered_json vectorToJson(const Eigen::VectorXf &v)
+        {
+            ordered_json a = ordered_json::array();
+            for (int i = 0; i < v.size(); ++i)
+                a.push_back(v[i]);
+            return a;
+        }
+
+        /// Checksum of the whole document without its "fnv1a64" field: any change to a value
+        /// (not just to the weights) is detected, so a damaged file never loads as a wrong model.
+        std::string documentChecksum(ordered_json document)
+        {
+            document.erase("fnv1a64");
+            return toHex(fnv1a64(document.dump()));
+        }
+
+        /// Checked access into the model document; errors name the field.
+        class Reader
+        {
+        public:
+            explicit Reader(std::string origin) : origin_(std::move(origin))
+            {
+            }
+
+            [[noreturn]] void fail(const std::string &what) const
+            {
+                throw Error("model '" + origin_ + "': " + what);
+            }
+
+            const ordered_json &at(const ordered_json &j, const char *key, const std::string &path = "") const
+            {
+                if (!j.is_object() || !j.contains(key))
+                    fail("missing field '" + path + key + "'");
+                return j.at(key);
+            }
+
+            std::string string(const ordered_json &j, const char *key, const std::string &path = "") const
+            {
+                const ordered_json &v = at(j, key, path);
+                if (!v.is_string())
+                    fail("field '" + path + key + "' must be a string");
+                return v.get<std::string>();
+            }
+
+            int integer(const ordered_json &j, const char *key, int lo, int hi, const std::string &path = "") const
+            {
+                const ordered_json &v = at(j, key, path);
+                if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+                    fail("field '" + path + key + "' must be an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "]");
+                return v.get<int>();
+            }
+
+            std::vector<int> widths(const ordered_json &v, const std::string &path) const
+            {
+                if (!v.is_array())
+                    fail("field '" + path + "' must be an array of layer widths");
+                std::vector<int> result;
+                for (const auto &w : v)
+                {
+                    if (!w.is_number_integer() || w.get<long long>() < 1 || w.get<long long>() > 65536)
+                        fail("field '" + path + "' must hold widths in [1, 65536]");
+                    result.push_back(w.get<int>());
+                }
+                return result;
+            }
+
+            Eigen::VectorXf vector(const ordered_json &j, const char *key, int size, bool positive,
+                                   const std::string &path) const
+            {
+                const ordered_json &v = at(j, key, path);
+                if (!v.is_array() || static_cast<int>(v.size()) != size)
+                    fail("field '" + path + key + "' must be an array of " + std::to_string(size) + " numbers");
+                Eigen::VectorXf result(size);
+                for (int i = 0; i < size; ++i)
+                {
+                    const ordered_json &x = v[static_cast<std::size_t>(i)];
+                    if (!x.is_number() || !std::isfinite(x.get<double>()) || (positive && !(x.get<double>() > 0)))
+                        fail("field '" + path + key + "' must hold finite" + (positive ? " positive" : "") + " numbers");
+                    result[i] = x.get<float>();
+                }
+                return result;
+            }
+
+        private:
+            std::string origin_;
+        };
+    }  // namespace
+
+    std::string GnnModel::toText() const
+    {
+        const GnnArchitecture &a = network_.architecture();
+        ordered_json j;
+        j["format"] = kFormat;
+        j["kind"] = "gnn";
+        j["task"] = toString(task_);
+        j["planners"] = planners_;
+        j["graph"] = {{"schema", toString(graph_.schema)}, {"k", graph_.k}};
+        j["architecture"] = {{"node_features", a.nodeFeatures}, {"edge_conv", a.edgeConv},
+                             {"global_inputs", a.globalInputs}, {"global_branch", a.globalBranch},
+                             {"head", a.head},                  {"outputs", a.outputs}};
+        j["normalisation"] = {{"feature_mean", vectorToJson(featureMean)},
+                              {"feature_scale", vectorToJson(featureScale)},
+                              {"output_offset", vectorToJson(outputOffset)},
+                              {"output_scale", vectorToJson(outputScale)}};
+        j["training"] = ordered_json::parse(trainingJson);
+        j["metrics"] = ordered_json::parse(metricsJson);
+        const std::vector<float> &values = network_.parameters();
+        j["parameters"] = {{"count", values.size()}, {"values", values}};
+        j["fnv1a64"] = documentChecksum(j);
+        return j.dump() + "\n";
+    }
+
+    GnnModel GnnModel::fromText(const std::string &text, const std::string &origin)
+    {
+        const Reader r(origin);
+        ordered_json j;
+        try
+        {
+            j = ordered_json::parse(text);
+        }
+        catch (const nlohmann::json::exception &e)
+        {
+            r.fail(std::string("not valid JSON, the file may be truncated or corrupted (") + e.what() + ")");
+        }
+        if (!j.is_object())
+            r.fail("not a model file (expected a JSON object)");
+        const std::string format = r.string(j, "format");
+        if (format != kFormat)
+            r.fail("format '" + format + "', this program reads '" + kFormat + "'");
+        if (r.string(j, "fnv1a64") != documentChecksum(j))
+            r.fail("checksum mismatch: the file is corrupted or was edited");
+        if (r.string(j, "kind") != "gnn")
+            r.fail("field 'kind' must be \"gnn\"");
+        PredictionTask task;
+        try
+        {
+            task = predictionTaskFromString(r.string(j, "task"));
+        }
+        catch (const Error &e)
+        {
+            r.fail(e.what());
+        }
+        const ordered_json &plannerList = r.at(j, "planners");
+        if (!plannerList.is_array() || plannerList.empty())
+            r.fail("field 'planners' must be a non-empty array of names");
+        std::vector<std::string> planners;
+        for (const auto &p : plannerList)
+        {
+            if (!p.is_string() || p.get<std::string>().empty())
+                r.fail("field 'planners' must hold non-empty names");
+            planners.push_back(p.get<std::string>());
+        }
+
+        const ordered_json &g = r.at(j, "graph");
+        GraphOptions graph;
+        try
+        {
+            graph.schema = featureSchemaFromString(r.string(g, "schema", "graph."));
+        }
+        catch (const Error &e)
+        {
+            r.fail(e.what());
+        }
+        graph.k = r.integer(g, "k", 1, 64, "graph.");
+
+        const ordered_json &aj = r.at(j, "architecture");
+        GnnArchitecture a;
+        a.nodeFeatures = r.integer(aj, "node_features", 1, 1024, "architecture.");
+        const ordered_json &ec = r.at(aj, "edge_conv", "architecture.");
+        if (!ec.is_array() || ec.empty() || ec.size() > 16)
+            r.fail("field 'architecture.edge_conv' must list 1 to 16 layers");
+        a.edgeConv.clear();
+        for (const auto &layer : ec)
+        {
+            a.edgeConv.push_back(r.widths(layer, "architecture.edge_conv"));
+            if (a.edgeConv.back().empty())
+                r.fail("field 'architecture.edge_conv' has an empty layer");
+        }
+        a.globalInputs = r.integer(aj, "global_inputs", 0, 65536, "architecture.");
+        a.globalBranch = r.widths(r.at(aj, "global_branch", "architecture."), "architecture.global_branch");
+        a.head = r.widths(r.at(aj, "head", "architecture."), "architecture.head");
+        a.outputs = r.integer(aj, "outputs", 1, 1024, "architecture.");
+
+        std::optional<GnnModel> model;
+        try
+        {
+            model.emplace(a, graph, task, planners);
+        }
+        catch (const Error &e)
+        {
+            r.fail(e.what());
+        }
+
+        const ordered_json &n = r.at(j, "normalisation");
+        model->featureMean = r.vector(n, "feature_mean", a.nodeFeatures, false, "normalisation.");
+        model->featureScale = r.vector(n, "feature_scale", a.nodeFeatures, true, "normalisation.");
+        model->outputOffset = r.vector(n, "output_offset", a.outputs, false, "normalisation.");
+        model->outputScale = r.vector(n, "output_scale", a.outputs, true, "normalisation.");
+        const ordered_json &training = r.at(j, "training"), &metrics = r.at(j, "metrics");
+        if (!training.is_object() || !metrics.is_object())
+            r.fail("fields 'training' and 'metrics' must be objects");
+        model->trainingJson = training.dump();
+        model->metricsJson = metrics.dump();
+
+        const ordered_json &p = r.at(j, "parameters");
+        std::vector<float> &values = model->network_.parameters();
+        const ordered_json &count = r.at(p, "count", "parameters.");
+        if (!count.is_number_unsigned() || count.get<std::size_t>() != values.size())
+            r.fail("field 'parameters.count' does not match the architecture (" + std::to_string(values.size()) +
+                   " parameters)");
+        const ordered_json &list = r.at(p, "values", "parameters.");
+        if (!list.is_array() || list.size() != values.size())
+            r.fail("field 'parameters.values' must hold " + std::to_string(values.size()) + " numbers");
+        for (std::size_t i = 0; i < values.size(); ++i)
+        {
+            const ordered_json &v = list[i];
+            if (!v.is_number() || !std::isfinite(v.get<double>()))
+                r.fail("parameter " + std::to_string(i) + " is not a finite number");
+            values[i] = v.get<float>();
+        }
+        return std::move(*model);
+    }
+
+    GnnModel GnnModel::load(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw Error("cannot read model '" + path + "': " + std::strerror(errno));
+        std::ostringstream text;
+        text << in.rdbuf();
+        return fromText(text.str(), path);
+    }
+
+    void GnnModel::save(const std::string &path) const
+    {
+        const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+        {
+            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+            if (!out)
+                throw Error("cannot write model '" + path + "': " + std::strerror(errno));
+            out << toText();
+            out.flush();
+            if (!out)
+            {
+                std::remove(temporary.c_str());
+                throw Error("cannot write model '" + path + "': write failed");
+            }
+        }
+        if (std::rename(temporary.c_str(), path.c_str()) != 0)
+        {
+            const std::string reason = std::strerror(errno);
+            std::remove(temporary.c_str());
+            throw Error("cannot write model '" + path + "': " + reason);
+        }
+    }
+}  // namespace ompl_portfolio

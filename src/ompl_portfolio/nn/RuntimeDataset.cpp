@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/nn/RuntimeDataset.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Hash.h"
+
+#include <algorithm>
+#include <cstring>
+#include <set>
+
+namespace ompl_portfolio
+{
+    bool LabelledProblem::anySolved() const
+    {
+        return std::any_of(solvedRuns.begin(), solvedRuns.end(), [](int s) { return s > 0; });
+    }
+
+    std::size_t LabelledProblem::fastest() const
+    {
+        return static_cast<std::size_t>(std::min_element(meanSeconds.begin(), meanSeconds.end()) - meanSeconds.begin());
+    }
+
+    RuntimeDataset loadDataset(const LabelDatabase &db, const std::vector<std::string> &planners)
+    {
+        RuntimeDataset dataset;
+        const auto statistics = db.statistics();
+        std::set<std::string> present;
+        for (const auto &entry : statistics)
+            present.insert(entry.first.second);
+        dataset.planners = planners.empty() ? std::vector<std::string>(present.begin(), present.end()) : planners;
+        for (const std::string &name : dataset.planners)
+            if (!present.count(name))
+                throw Error("label database '" + db.path() + "' has no runs of planner '" + name + "'");
+        if (const auto timeout = db.meta("timeout_s"))
+            dataset.timeoutSeconds = std::stod(*timeout);
+
+        std::uint64_t fingerprint = fnv1a64("ompl_portfolio.dataset");
+        for (ProblemRecord &record : db.problems())
+        {
+            LabelledProblem labelled;
+            bool complete = true;
+            for (const std::string &name : dataset.planners)
+            {
+                auto it = statistics.find({record.problem.id, name});
+                if (it == statistics.end())
+                {
+                    complete = false;
+                    break;
+                }
+                labelled.meanSeconds.push_back(it->second.meanSeconds);
+                labelled.solvedRuns.push_back(it->second.solved);
+                labelled.runs.push_back(it->second.runs);
+            }
+            if (!complete)
+                continue;
+            fingerprint = fnv1a64(record.line, fingerprint);
+            for (double t : labelled.meanSeconds)
+            {
+                char bytes[sizeof t];
+                std::memcpy(bytes, &t, sizeof t);
+                fingerprint = fnv1a64(std::string_view(bytes, sizeof t), fingerprint);
+            }
+            labelled.problem = std::move(record.problem);
+            dataset.problems.push_back(std::move(labelled));
+        }
+        dataset.fingerprint = toHex(fingerprint);
+        return dataset;
+    }
+
+    DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed, double testFraction,
+                                double validationFraction)
+    {
+        if (!(testFraction > 0 && testFraction < 1 && validationFraction >= 0 && validationFraction < 1))
+            throw Error("split fractions must lie in (0, 1)");
+        DatasetSplit split;
+        const std::string salt = std::to_string(seed);
+        for (std::size_t i = 0; i < dataset.problems.size(); ++i)
+        {
+            // A uniform number in [0, 1) from (seed, id): the problem's place in the split.
+            const std::uint64_t h = mix64(fnv1a64(dataset.problems[i].problem.id, fnv1a64(salt)));
+            const double u = static_cast<double>(h >> 11) * 0x1.0p-53;
+            if (u < testFraction)
+                split.test.push_back(i);
+            else if (u < testFraction + (1.0 - testFraction) * validationFraction)
+                split.validation.push_back(i);
+            else
+                split.train.push_back(i);
+        }
+        return split;
+    }
+}  // namespace ompl_portfolio

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/planning/Nav2dSetup.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+namespace ompl_portfolio
+{
+    BlockValidityChecker::BlockValidityChecker(const ompl::base::SpaceInformationPtr &si, const Nav2dProblem &problem)
+      : ompl::base::StateValidityChecker(si), halfExtents_(0.5 * problem.robotWidth, 0.5 * problem.robotHeight)
+    {
+        for (const PlanarBox &box : problem.obstacles)
+            obstacles_.push_back(box.toOrientedBox());
+    }
+
+    bool BlockValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        checks_.fetch_add(1, std::memory_order_relaxed);
+        if (!si_->satisfiesBounds(state))
+            return false;
+        const auto *se2 = state->as<ompl::base::SE2StateSpace::StateType>();
+        const OrientedBox2D block({se2->getX(), se2->getY()}, se2->getYaw(), halfExtents_);
+        for (const OrientedBox2D &obstacle : obstacles_)
+            if (block.intersects(obstacle))
+                return false;
+        return true;
+    }
+
+    Nav2dPlanningContext makePlanningContext(const Nav2dProblem &problem)
+    {
+        auto space = std::make_shared<ompl::base::SE2StateSpace>();
+        ompl::base::RealVectorBounds bounds(2);
+        bounds.setLow(0, problem.xMin);
+        bounds.setHigh(0, problem.xMax);
+        bounds.setLow(1, problem.yMin);
+        bounds.setHigh(1, problem.yMax);
+        space->setBounds(bounds);
+
+        Nav2dPlanningContext context;
+        context.si = std::make_shared<ompl::base::SpaceInformation>(space);
+        context.checker = std::make_shared<BlockValidityChecker>(context.si, problem);
+        context.si->setStateValidityChecker(context.checker);
+        context.si->setStateValidityCheckingResolution(kNav2dMotionResolution / space->getMaximumExtent());
+        context.si->setup();
+
+        ompl::base::ScopedState<ompl::base::SE2StateSpace> start(space), goal(space);
+        start->setXY(problem.start.x, problem.start.y);
+        start->setYaw(problem.start.theta);
+        goal->setXY(problem.goal.x, problem.goal.y);
+        goal->setYaw(problem.goal.theta);
+        context.pdef = std::make_shared<ompl::base::ProblemDefinition>(context.si);
+        context.pdef->setStartAndGoalStates(start, goal);
+        return context;
+    }
+}  // namespace ompl_portfolio

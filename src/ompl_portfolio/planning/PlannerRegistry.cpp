@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/planning/PlannerRegistry.h"
+
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+
+#include <mutex>
+
+namespace ompl_portfolio
+{
+    namespace
+    {
+        template <typename P>
+        void registerPlanner(Registry<PlannerFactory> &registry, const std::string &name)
+        {
+            registry.add(name, [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
+                return std::make_shared<P>(si);
+            });
+        }
+    }  // namespace
+
+    Registry<PlannerFactory> &planners()
+    {
+        namespace og = ompl::geometric;
+        static Registry<PlannerFactory> registry("planner");
+        static std::once_flag builtIns;
+        std::call_once(builtIns, [] {
+            Registry<PlannerFactory> &r = registry;
+            registerPlanner<og::RRT>(r, "RRT");
+            registerPlanner<og::RRTConnect>(r, "RRTConnect");
+            registerPlanner<og::TRRT>(r, "TRRT");
+            registerPlanner<og::LazyRRT>(r, "LazyRRT");
+            registerPlanner<og::BiTRRT>(r, "BiTRRT");
+            registerPlanner<og::RRTstar>(r, "RRTstar");
+            registerPlanner<og::EST>(r, "EST");
+            registerPlanner<og::BiEST>(r, "BiEST");
+            registerPlanner<og::SBL>(r, "SBL");
+            registerPlanner<og::KPIECE1>(r, "KPIECE1");
+            registerPlanner<og::BKPIECE1>(r, "BKPIECE1");
+            registerPlanner<og::LBKPIECE1>(r, "LBKPIECE1");
+            registerPlanner<og::STRIDE>(r, "STRIDE");
+            registerPlanner<og::PRM>(r, "PRM");
+            registerPlanner<og::LazyPRM>(r, "LazyPRM");
+        });
+        return registry;
+    }
+
+    const std::vector<std::string> &defaultPortfolio()
+    {
+        static const std::vector<std::string> names{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
+        return names;
+    }
+}  // namespace ompl_portfolio

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/problems/ProblemFile.h"
+
+#include "ompl_portfolio/core/Error.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <set>
+
+#include <unistd.h>
+
+namespace ompl_portfolio
+{
+    std::vector<ProblemRecord> readProblemFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw Error("cannot read problem file '" + path + "': " + std::strerror(errno));
+        std::vector<ProblemRecord> records;
+        std::set<std::string> ids;
+        std::string line;
+        std::size_t number = 0;
+        while (std::getline(in, line))
+        {
+            ++number;
+            if (!line.empty() && line.back() == '\r')
+                line.pop_back();
+            if (line.find_first_not_of(" \t") == std::string::npos)
+                continue;
+            ProblemRecord record;
+            try
+            {
+                record.problem = problemFromJsonLine(line);
+            }
+            catch (const Error &e)
+            {
+                throw fileError(path, number, e.what());
+            }
+            if (!ids.insert(record.problem.id).second)
+                throw fileError(path, number, "duplicate problem id '" + record.problem.id + "'");
+            record.line = line;
+            records.push_back(std::move(record));
+        }
+        if (in.bad())
+            throw Error("error reading problem file '" + path + "': " + std::strerror(errno));
+        return records;
+    }
+
+    void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems)
+    {
+        const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+        {
+            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+            if (!out)
+                throw Error("cannot write problem file '" + path + "': " + std::strerror(errno));
+            for (const Nav2dProblem &problem : problems)
+                out << toJsonLine(problem) << '\n';
+            out.flush();
+            if (!out)
+            {
+                std::remove(temporary.c_str());
+                throw Error("cannot write problem file '" + path + "': write failed");
+            }
+        }
+        if (std::rename(temporary.c_str(), path.c_str()) != 0)
+        {
+            const std::string reason = std::strerror(errno);
+            std::remove(temporary.c_str());
+            throw Error("cannot write problem file '" + path + "': " + reason);
+        }
+    }
+}  // namespace ompl_portfolio

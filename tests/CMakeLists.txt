@@ -1,0 +1,39 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Helpers shared by the test executables: temporary directories, raw SQLite access, problems.
+add_library(ompl_portfolio_test_support STATIC
+  support/TempDirectory.cpp
+  support/Sqlite.cpp
+)
+target_include_directories(ompl_portfolio_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(ompl_portfolio_test_support PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(ompl_portfolio_test_support PUBLIC ompl_portfolio SQLite::SQLite3)
+
+# ompl_portfolio_add_test(NAME SOURCES ... [LIBRARIES ...]): one executable, one ctest entry per test.
+function(ompl_portfolio_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(${name} PRIVATE ompl_portfolio ompl_portfolio_test_support GTest::gtest_main ${ARG_LIBRARIES})
+  # Generous limits: they only matter if something hangs, never for a pass.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endfunction()
+
+ompl_portfolio_add_test(test_geometry
+  SOURCES geometry/OrientedBox2DTest.cpp
+  LIBRARIES fcl)
+
+ompl_portfolio_add_test(test_problems
+  SOURCES problems/Nav2dGeneratorTest.cpp problems/Nav2dProblemTest.cpp problems/ProblemFileTest.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)
+
+ompl_portfolio_add_test(test_label
+  SOURCES label/LabelDatabaseTest.cpp label/DatasetSummaryTest.cpp label/RuntimeLabellerTest.cpp
+  LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
+
+ompl_portfolio_add_test(test_cli
+  SOURCES cli/Subprocess.cpp cli/CliTest.cpp cli/KillResumeTest.cpp
+  LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>")
+add_dependencies(test_cli ompl_portfolio_cli)

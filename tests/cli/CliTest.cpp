@@ -1,0 +1,376 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The ompl_portfolio program as a user runs it: real processes, exit codes and messages.
+#include "cli/Subprocess.h"
+#include "ompl_portfolio/label/DatasetSummary.h"
+#include "ompl_portfolio/label/RuntimeLabeller.h"
+#include "ompl_portfolio/problems/Nav2dGenerator.h"
+#include "support/Problems.h"
+#include "support/Sqlite.h"
+#include "support/TempDirectory.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+namespace
+{
+    using namespace ompl_portfolio;
+    using test::ProcessResult;
+    using test::runCli;
+    using test::TempDirectory;
+
+    constexpr const char *kSeed = "5";
+
+    bool contains(const std::string &text, const std::string &part)
+    {
+        return text.find(part) != std::string::npos;
+    }
+
+    std::string describe(const ProcessResult &r)
+    {
+        return "exit " + std::to_string(r.exitCode) + " signal " + std::to_string(r.signal) +
+               "\nstdout: " + r.out + "\nstderr: " + r.err;
+    }
+
+    void expectSuccess(const ProcessResult &r)
+    {
+        EXPECT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    }
+
+    /// A failure as the user must see it: a non-zero exit and one line on stderr naming every
+    /// one of `names`.
+    void expectOneLineError(const ProcessResult &r, const std::vector<std::string> &names)
+    {
+        EXPECT_TRUE(r.exited) << describe(r);
+        EXPECT_NE(r.exitCode, 0) << describe(r);
+        EXPECT_EQ(test::lineCount(r.err), 1U) << describe(r);
+        for (const std::string &name : names)
+            EXPECT_TRUE(contains(r.err, name)) << "stderr does not name '" << name << "': " << r.err;
+    }
+
+    void generate(const std::string &path, int count, const std::string &seed = kSeed)
+    {
+        const ProcessResult r =
+            runCli({"generate", "--count", std::to_string(count), "--seed", seed, "--out", path});
+        ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    }
+
+    /// The arguments of a tiny labelling job; `changes` replace or add options (CLI11 rejects
+    /// an option given twice).
+    std::vector<std::string> labelArguments(const std::string &problems, const std::string &db,
+                                            const std::map<std::string, std::string> &changes = {})
+    {
+        std::map<std::string, std::string> options{
+            {"--problems", problems}, {"--db", db},         {"--planners", "RRTConnect,RRT"},
+            {"--runs", "2"},          {"--timeout", "0.2"}, {"--jobs", "2"},
+            {"--progress", "none"}};
+        for (const auto &[name, value] : changes)
+            options[name] = value;
+        std::vector<std::string> arguments{"label"};
+        for (const auto &[name, value] : options)
+        {
+            arguments.push_back(name);
+            arguments.push_back(value);
+        }
+        return arguments;
+    }
+
+    /// A label database made by the library with the problems of a file and one run each,
+    /// closed cleanly, so a failing command has something to damage.
+    void makeDatabase(const std::string &path, const std::string &problemFile)
+    {
+        LabelDatabase db(path, LabelDatabase::Mode::Create);
+        db.setMeta("timeout_s", std::to_string(0.2));
+        db.setMeta("censor_after", "3");
+        const auto problems = readProblemFile(problemFile);
+        db.addProblems(problems);
+        db.begin();
+        for (const ProblemRecord &record : problems)
+            db.insertRun(test::runOf(record.problem.id, "RRT", 0, RunStatus::Exact, 0.125, 0.2));
+        db.commit();
+    }
+
+    /// A directory with a 3-problem file and a label database for it.
+    struct Workspace
+    {
+        TempDirectory dir;
+        std::string problems = dir.file("problems.jsonl");
+        std::string db = dir.file("labels.db");
+
+        Workspace()
+        {
+            generate(problems, 3);
+            makeDatabase(db, problems);
+        }
+    };
+
+    std::set<test::RunKey> keysOf(const std::map<test::RunKey, test::RunValues> &runs)
+    {
+        std::set<test::RunKey> keys;
+        for (const auto &entry : runs)
+            keys.insert(entry.first);
+        return keys;
+    }
+
+    // ---- the happy path ---------------------------------------------------------------------
+
+    TEST(Cli, GenerateWritesTheLibrarysProblems)
+    {
+        const TempDirectory dir;
+        generate(dir.file("a.jsonl"), 4);
+        generate(dir.file("b.jsonl"), 4);
+        const std::string bytes = test::readBytes(dir.file("a.jsonl"));
+        EXPECT_EQ(test::readBytes(dir.file("b.jsonl")), bytes);
+        std::string expected;
+        for (std::uint64_t i = 0; i < 4; ++i)
+            expected += toJsonLine(Nav2dGenerator().generate(5, i)) + "\n";
+        EXPECT_EQ(bytes, expected);
+
+        // --first extends a set: problems 2 and 3 alone are the tail of the four.
+        const ProcessResult r = runCli(
+            {"generate", "--count", "2", "--seed", kSeed, "--first", "2", "--out", dir.file("tail.jsonl")});
+        expectSuccess(r);
+        EXPECT_EQ(test::readBytes(dir.file("tail.jsonl")),
+                  toJsonLine(Nav2dGenerator().generate(5, 2)) + "\n" +
+                      toJsonLine(Nav2dGenerator().generate(5, 3)) + "\n");
+    }
+
+    TEST(Cli, GenerateLabelInfoJson)
+    {
+        const TempDirectory dir;
+        const std::string problems = dir.file("problems.jsonl"), db = dir.file("labels.db");
+        generate(problems, 3);
+        const ProcessResult labelled = runCli(labelArguments(problems, db));
+        expectSuccess(labelled);
+        EXPECT_EQ(labelled.err, "");
+
+        const ProcessResult info = runCli({"info", db, "--json"});
+        expectSuccess(info);
+        ASSERT_EQ(test::lineCount(info.out), 1U) << info.out;
+        const auto j = nlohmann::json::parse(info.out);
+        EXPECT_EQ(j.at("problems"), 3);
+        EXPECT_EQ(j.at("labelled_problems"), 3);
+        EXPECT_EQ(j.at("runs"), 3 * 2 * 2);
+        EXPECT_EQ(j.at("planners"), nlohmann::json::array({"RRT", "RRTConnect"}));
+        EXPECT_EQ(j.at("min_runs_per_problem_planner"), 2);
+        ASSERT_TRUE(j.at("winners").is_object());
+        std::size_t wins = 0;
+        for (const auto &[planner, count] : j.at("winners").items())
+        {
+            EXPECT_TRUE(planner == "RRT" || planner == "RRTConnect") << planner;
+            wins += count.get<std::size_t>();
+        }
+        EXPECT_EQ(wins + j.at("unsolved_problems").get<std::size_t>(), 3U);
+        EXPECT_GE(j.at("sbs_total_s").get<double>(), j.at("vbs_total_s").get<double>());
+
+        // The same numbers as the library computes from the database.
+        const LabelDatabase database(db, LabelDatabase::Mode::ReadOnly);
+        const DatasetSummary s = summarize(database);
+        using Winners = std::map<std::string, std::size_t>;
+        EXPECT_EQ(j.at("winners").get<Winners>(), s.winners);
+        EXPECT_EQ(j.at("unsolved_problems"), s.unsolvedProblems);
+        EXPECT_EQ(j.at("sbs"), s.sbs);
+        EXPECT_EQ(j.at("sbs_total_s").get<double>(), s.sbsTotalSeconds);
+        EXPECT_EQ(j.at("vbs_total_s").get<double>(), s.vbsTotalSeconds);
+        if (s.unsolvedProblems < 3)
+        {
+            EXPECT_NE(j.at("sbs"), "");
+        }
+
+        const ProcessResult text = runCli({"info", db});
+        expectSuccess(text);
+        EXPECT_TRUE(contains(text.out, "3 problems (3 labelled), 12 runs")) << text.out;
+    }
+
+    TEST(Cli, MergedShardsEqualAnUnshardedLabelling)
+    {
+        const TempDirectory dir;
+        const std::string problems = dir.file("problems.jsonl");
+        generate(problems, 6);
+        std::size_t inFirstShard = 0;
+        for (const ProblemRecord &record : readProblemFile(problems))
+            inFirstShard += inShard(record.problem.id, 1, 2) ? 1 : 0;
+        ASSERT_GT(inFirstShard, 0U) << "pick another seed: shard 1/2 is empty";
+        ASSERT_LT(inFirstShard, 6U) << "pick another seed: shard 2/2 is empty";
+
+        expectSuccess(runCli(labelArguments(problems, dir.file("shard1.db"), {{"--shard", "1/2"}})));
+        expectSuccess(runCli(labelArguments(problems, dir.file("shard2.db"), {{"--shard", "2/2"}})));
+        expectSuccess(runCli(labelArguments(problems, dir.file("all.db"))));
+        const ProcessResult merged =
+            runCli({"merge", "--out", dir.file("merged.db"), dir.file("shard1.db"), dir.file("shard2.db")});
+        expectSuccess(merged);
+
+        const auto mergedRuns = test::readRuns(dir.file("merged.db"));
+        const auto allRuns = test::readRuns(dir.file("all.db"));
+        EXPECT_EQ(mergedRuns.size(), 6U * 2U * 2U);
+        EXPECT_EQ(mergedRuns.size(), allRuns.size());
+        EXPECT_EQ(keysOf(mergedRuns), keysOf(allRuns));
+        // Each shard's runs are in the merge unchanged.
+        for (const char *shard : {"shard1.db", "shard2.db"})
+            for (const auto &[key, values] : test::readRuns(dir.file(shard)))
+                EXPECT_EQ(mergedRuns.at(key), values);
+        {
+            const LabelDatabase db(dir.file("merged.db"), LabelDatabase::Mode::ReadOnly);
+            EXPECT_EQ(db.problemCount(), 6U);
+            EXPECT_EQ(db.meta("timeout_s"), std::to_string(0.2));
+        }
+
+        // Merging a shard again adds nothing.
+        const ProcessResult again = runCli({"merge", "--out", dir.file("merged.db"), dir.file("shard1.db")});
+        expectSuccess(again);
+        EXPECT_TRUE(contains(again.out, "0 runs added")) << again.out;
+        EXPECT_EQ(test::readRuns(dir.file("merged.db")), mergedRuns);
+    }
+
+    // ---- bad input: one line on stderr, nothing damaged ---------------------------------------
+
+    TEST(Cli, MalformedProblemLine)
+    {
+        const Workspace w;
+        const std::string bad = w.dir.file("bad.jsonl");
+        const auto lines = readProblemFile(w.problems);
+        test::writeBytes(bad, lines[0].line + "\n{\"format\": \"ompl_portfolio.problem/1\", \n" +
+                                  lines[2].line + "\n");
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(bad, w.db)), {bad + ":2:"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, MissingProblemFile)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.dir.file("absent.jsonl"), w.db)),
+                           {w.dir.file("absent.jsonl")});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, UnknownFamily)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.problems);
+        expectOneLineError(runCli({"generate", "--family", "nope", "--count", "2", "--out", w.problems}),
+                           {"nope", "nav2d"});
+        EXPECT_EQ(test::readBytes(w.problems), before);
+    }
+
+    TEST(Cli, UnknownPlanner)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--planners", "RRT,Bogus"}})),
+                           {"unknown planner", "Bogus"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, DatabaseOfAnotherSchemaVersion)
+    {
+        const Workspace w;
+        {
+            test::SqliteConnection raw(w.db, false);
+            raw.exec("UPDATE meta SET value = '99' WHERE key = 'schema_version'");
+        }
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.problems, w.db)), {w.db, "version", "99"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+        expectOneLineError(runCli({"info", w.db}), {w.db, "version"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, FileThatIsNotADatabase)
+    {
+        const Workspace w;
+        const std::string notes = w.dir.file("notes.txt");
+        test::writeBytes(notes, std::string(2048, 'x'));
+        expectOneLineError(runCli(labelArguments(w.problems, notes)), {notes});
+        EXPECT_EQ(test::readBytes(notes), std::string(2048, 'x'));
+    }
+
+    TEST(Cli, UnwritableDatabasePath)
+    {
+        const Workspace w;
+        const std::string path = "/nonexistent-dir/labels.db";
+        expectOneLineError(runCli(labelArguments(w.problems, path)), {path});
+        EXPECT_FALSE(test::fileExists("/nonexistent-dir"));
+    }
+
+    TEST(Cli, ShardOutOfRange)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--shard", "3/2"}})),
+                           {"--shard", "3/2"});
+        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--shard", "two"}})),
+                           {"--shard", "two"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, NegativeTimeout)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--timeout", "-1"}})), {"--timeout"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, ZeroRuns)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--runs", "0"}})), {"--runs"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, UnparsableOptionValue)
+    {
+        // Caught by the argument parser rather than the library, but the user sees the same
+        // contract: one line naming the option.
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--runs", "abc"}})), {"--runs", "abc"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, TimeoutDifferentFromTheDatabases)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--timeout", "0.5"}})),
+                           {w.db, "--timeout"});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, MergeWithConflictingInput)
+    {
+        const Workspace w;
+        const std::string conflicting = w.dir.file("conflicting.db");
+        std::filesystem::copy_file(w.db, conflicting);
+        {
+            test::SqliteConnection raw(conflicting, false);
+            raw.exec("UPDATE runs SET wall_s = wall_s + 0.5");
+        }
+        const std::string before = test::readBytes(w.db), inputBefore = test::readBytes(conflicting);
+        expectOneLineError(runCli({"merge", "--out", w.db, conflicting}), {conflicting});
+        EXPECT_EQ(test::readBytes(w.db), before);
+        EXPECT_EQ(test::readBytes(conflicting), inputBefore);
+    }
+
+    TEST(Cli, MergeWithMissingInput)
+    {
+        const Workspace w;
+        const std::string before = test::readBytes(w.db);
+        expectOneLineError(runCli({"merge", "--out", w.db, w.dir.file("absent.db")}),
+                           {w.dir.file("absent.db")});
+        EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, InfoOnMissingDatabase)
+    {
+        const TempDirectory dir;
+        expectOneLineError(runCli({"info", dir.file("absent.db")}), {dir.file("absent.db")});
+        EXPECT_FALSE(test::fileExists(dir.file("absent.db")));
+    }
+} // namespace

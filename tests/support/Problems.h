@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/problems/ProblemFile.h"
+
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio::test
+{
+    /// A problem as the labeller sees it: the problem and its serialised line.
+    inline ProblemRecord recordOf(const Nav2dProblem &problem)
+    {
+        return ProblemRecord{problem, toJsonLine(problem)};
+    }
+
+    inline std::vector<ProblemRecord> recordsOf(const std::vector<Nav2dProblem> &problems)
+    {
+        std::vector<ProblemRecord> records;
+        for (const Nav2dProblem &problem : problems)
+            records.push_back(recordOf(problem));
+        return records;
+    }
+
+    /// The default workspace with the block going from the bottom row to the top row and no
+    /// obstacles unless the caller adds some.
+    inline Nav2dProblem openProblem(const std::string &id)
+    {
+        Nav2dProblem problem;
+        problem.id = id;
+        problem.start = PlanarPose{0.2, 0.0, 0.0};
+        problem.goal = PlanarPose{0.7, 0.9, 0.0};
+        return problem;
+    }
+
+    /// One barrier at x = 0.45 with a wide gap in the middle: any planner solves it quickly.
+    inline Nav2dProblem easyProblem(const std::string &id)
+    {
+        Nav2dProblem problem = openProblem(id);
+        problem.obstacles.push_back(PlanarBox{PlanarPose{0.45, 0.075, 0.0}, 0.04, 0.55});
+        problem.obstacles.push_back(PlanarBox{PlanarPose{0.45, 0.925, 0.0}, 0.04, 0.35});
+        return problem;
+    }
+
+    /// A barrier from y = -0.2 to y = 1.1 at x = 0.45 without a gap: the block's centre stays in
+    /// [0, 0.9]^2, so no planner can ever reach the goal.
+    inline Nav2dProblem infeasibleProblem(const std::string &id)
+    {
+        Nav2dProblem problem = openProblem(id);
+        problem.obstacles.push_back(PlanarBox{PlanarPose{0.45, 0.45, 0.0}, 0.04, 1.3});
+        return problem;
+    }
+
+    inline RunRecord runOf(const std::string &problemId, const std::string &planner, int runIndex,
+                           RunStatus status, double wallSeconds, double timeoutSeconds = 1.0)
+    {
+        RunRecord run;
+        run.problemId = problemId;
+        run.planner = planner;
+        run.runIndex = runIndex;
+        run.seed = 1000U + static_cast<std::uint32_t>(runIndex);
+        run.status = status;
+        run.wallSeconds = wallSeconds;
+        run.cpuSeconds = wallSeconds;
+        run.validityChecks = 100U + static_cast<std::uint64_t>(runIndex);
+        run.timeoutSeconds = timeoutSeconds;
+        return run;
+    }
+} // namespace ompl_portfolio::test
