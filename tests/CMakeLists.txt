@@ -37,3 +37,9 @@ ompl_portfolio_add_test(test_cli
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>")
 add_dependencies(test_cli ompl_portfolio_cli)
+
+ompl_portfolio_add_test(test_graph
+  SOURCES graph/WorkspaceGraphTest.cpp)
+
+ompl_portfolio_add_test(test_nn
+  SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/GnnTrainerTest.cpp)

@@ -30,7 +30,7 @@ namespace ompl_portfolio::cli
                         "planner\n",
                         o->db.c_str(), s.problems, s.labelledProblems, s.runs, s.timeoutSeconds,
                         s.minRunsPerProblemPlanner);
-            const std::size_t solved = s.labelledProblems - s.unsolvedProblems;
+            const std::size_t solved = s.comparedProblems - s.unsolvedProblems;
             std::printf("%-12s %8s %10s %12s\n", "planner", "wins", "solved%", "total_s");
             for (const auto &name : s.planners)
                 std::printf("%-12s %8zu %9.1f%% %12.3f\n", name.c_str(), s.winners.at(name),

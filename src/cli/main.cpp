@@ -21,7 +21,11 @@ int main(int argc, char **argv)
     }
     catch (const CLI::ParseError &e)
     {
-        return app.exit(e);
+        // --help and friends are "errors" with exit code 0; real usage errors get the one-line rule.
+        if (e.get_exit_code() == 0)
+            return app.exit(e);
+        std::fprintf(stderr, "ompl_portfolio: error: %s (see --help)\n", e.what());
+        return 1;
     }
     catch (const ompl_portfolio::Error &e)
     {

@@ -4,6 +4,7 @@
 #include "ompl_portfolio/label/DatasetSummary.h"
 #include "ompl_portfolio/label/RuntimeLabeller.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
+#include "ompl_portfolio/problems/ProblemFile.h"
 #include "support/Problems.h"
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
@@ -93,7 +94,8 @@ namespace
         db.commit();
     }
 
-    /// A directory with a 3-problem file and a label database for it.
+    /// A directory with a 3-problem file and a label database for it, both made by the library
+    /// (one process less per test; GenerateWritesTheLibrarysProblems shows the CLI writes the same).
     struct Workspace
     {
         TempDirectory dir;
@@ -102,7 +104,9 @@ namespace
 
         Workspace()
         {
-            generate(problems, 3);
+            const Nav2dGenerator generator;
+            writeProblemFile(problems,
+                             {generator.generate(5, 0), generator.generate(5, 1), generator.generate(5, 2)});
             makeDatabase(db, problems);
         }
     };

@@ -66,8 +66,12 @@ TEST(WorkspaceGraph, EachNodeReceivesEdgesFromItsKNearestOthers)
             for (int u : sources[static_cast<std::size_t>(v)])
                 farthest = std::max(farthest, (scene.objects[static_cast<std::size_t>(u)].pose.position - pv).norm());
             for (int u = 0; u < n; ++u)
+            {
                 if (u != v && !sources[static_cast<std::size_t>(v)].count(u))
+                {
                     EXPECT_GE((scene.objects[static_cast<std::size_t>(u)].pose.position - pv).norm(), farthest - 1e-12);
+                }
+            }
         }
     }
 }

@@ -78,7 +78,9 @@ TEST_P(GnnGradient, MatchesFiniteDifferencesForEveryParameter)
     std::vector<float> gradient(network.parameters().size(), 0.0f);
     network.backward(batch, [&](const Eigen::MatrixXf &) { return weights; }, gradient);
 
-    const float eps = 2e-3f;
+    // Small enough that a perturbation rarely crosses SELU's kink at 0 (its slope jumps from
+    // lambda * alpha to lambda there), large enough for float rounding.
+    const float eps = 5e-4f;
     int checked = 0;
     for (std::size_t i = 0; i < network.parameters().size(); ++i)
     {
@@ -90,7 +92,7 @@ TEST_P(GnnGradient, MatchesFiniteDifferencesForEveryParameter)
         const double minus = weightedSum(network.forward(batch), weights);
         p = saved;
         const double numeric = (plus - minus) / (2.0 * eps);
-        EXPECT_NEAR(gradient[i], numeric, 2e-3 + 2e-2 * std::abs(numeric)) << "parameter " << i;
+        EXPECT_NEAR(gradient[i], numeric, 3e-3 + 2e-2 * std::abs(numeric)) << "parameter " << i;
         ++checked;
     }
     EXPECT_EQ(checked, static_cast<int>(network.parameters().size()));

@@ -21,7 +21,8 @@ namespace ompl_portfolio
         std::vector<std::string> planners;
         int minRunsPerProblemPlanner{0};
         std::map<std::string, std::size_t> winners;       ///< planner -> problems where it is fastest
-        std::size_t unsolvedProblems{0};
+        std::size_t comparedProblems{0};                   ///< problems with runs of every planner
+        std::size_t unsolvedProblems{0};                   ///< of those, the ones no run solved
         std::string sbs;                                   ///< lowest total mean time
         double sbsTotalSeconds{0.0};
         double vbsTotalSeconds{0.0};

@@ -112,9 +112,10 @@ namespace ompl_portfolio
         }
 
         // k nearest neighbours by normalised position; ties broken by index (deterministic).
-        std::vector<int> order(static_cast<std::size_t>(n));
+        std::vector<int> order;
         for (int v = 0; v < n; ++v)
         {
+            order.resize(static_cast<std::size_t>(n));
             std::iota(order.begin(), order.end(), 0);
             order.erase(order.begin() + v);
             const auto &pv = positions[static_cast<std::size_t>(v)];

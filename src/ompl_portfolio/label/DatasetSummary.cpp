@@ -48,6 +48,7 @@ namespace ompl_portfolio
             }
             if (perPlanner.size() != s.planners.size())
                 continue;
+            ++s.comparedProblems;
             bool anySolved = false;
             for (const auto &[name, stats] : perPlanner)
                 anySolved = anySolved || stats.solved > 0;
@@ -85,6 +86,7 @@ namespace ompl_portfolio
         j["planners"] = s.planners;
         j["min_runs_per_problem_planner"] = s.minRunsPerProblemPlanner;
         j["winners"] = s.winners;
+        j["compared_problems"] = s.comparedProblems;
         j["unsolved_problems"] = s.unsolvedProblems;
         j["sbs"] = s.sbs;
         j["sbs_total_s"] = s.sbsTotalSeconds;

@@ -412,6 +412,10 @@ namespace ompl_portfolio
             if (ours && theirs && std::abs(std::stod(*ours) - std::stod(*theirs)) > 1e-9)
                 throw Error("cannot merge '" + otherPath + "' (timeout " + *theirs + " s) into '" + path_ +
                             "' (timeout " + *ours + " s)");
+            const auto ourRule = meta("censor_after"), theirRule = other.meta("censor_after");
+            if (ourRule && theirRule && *ourRule != *theirRule)
+                throw Error("cannot merge '" + otherPath + "' (censor_after " + *theirRule + ") into '" + path_ +
+                            "' (censor_after " + *ourRule + ")");
         }
         Statement attach(db_, "ATTACH DATABASE ? AS other", path_);
         attach.bind(1, otherPath);
@@ -433,7 +437,8 @@ namespace ompl_portfolio
                     db_,
                     "SELECT o.problem_id, o.planner, o.run_index FROM other.runs o JOIN main.runs m "
                     "USING(problem_id, planner, run_index) WHERE o.seed != m.seed OR o.status != m.status OR "
-                    "o.wall_s != m.wall_s OR o.cpu_s != m.cpu_s OR o.validity_checks != m.validity_checks LIMIT 1",
+                    "o.wall_s != m.wall_s OR o.cpu_s != m.cpu_s OR o.validity_checks != m.validity_checks OR "
+                    "o.solved != m.solved OR o.timeout_s != m.timeout_s LIMIT 1",
                     path_);
                 if (conflictingRuns.step())
                     throw Error("cannot merge '" + otherPath + "': run " + std::to_string(conflictingRuns.integer(2)) +

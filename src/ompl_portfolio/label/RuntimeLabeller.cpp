@@ -456,7 +456,7 @@ namespace ompl_portfolio
                         ++report.executed;
                         report.solveSeconds += reply.wallSeconds;
                     }
-                    else
+                    else if (!stopRequested)
                     {
                         // The planner took its worker down (e.g. a segfault): that run crashed.
                         finishRun(slot, RunStatus::Crash, secondsSince(slot.runStart), 0.0, 0);

@@ -81,8 +81,10 @@ namespace ompl_portfolio
             ::prctl(PR_SET_PDEATHSIG, SIGKILL);
             if (::getppid() != parent)
                 ::_exit(0);
+            // Stopping is the labeller's job (it kills workers with SIGKILL); a Ctrl-C or a
+            // SIGTERM sent to the whole process group must not look like a planner crash.
             std::signal(SIGINT, SIG_IGN);
-            std::signal(SIGTERM, SIG_DFL);
+            std::signal(SIGTERM, SIG_IGN);
             ::close(requests[1]);
             ::close(replies[0]);
             RunRequest request;

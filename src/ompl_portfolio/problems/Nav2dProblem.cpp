@@ -127,7 +127,7 @@ namespace ompl_portfolio
         {
             j = ordered_json::parse(line);
         }
-        catch (const nlohmann::json::parse_error &e)
+        catch (const nlohmann::json::exception &e)  // parse errors, and numbers beyond a double's range
         {
             throw Error(std::string("not valid JSON (") + e.what() + ")");
         }
