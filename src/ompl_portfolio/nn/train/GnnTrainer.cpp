@@ -276,6 +276,20 @@ namespace ompl_portfolio
             metrics["test_accuracy"] = quality.accuracy;
             metrics["test_selected_s"] = quality.selectedSeconds;
             metrics["test_oracle_s"] = quality.bestSeconds;
+            // Single best solver: the planner with the lowest total on the training split.
+            std::vector<double> trainTotals(static_cast<std::size_t>(planners), 0.0);
+            for (std::size_t i : split.train)
+                for (int p = 0; p < planners; ++p)
+                    trainTotals[static_cast<std::size_t>(p)] += dataset.problems[i].meanSeconds[static_cast<std::size_t>(p)];
+            const std::size_t sbs = static_cast<std::size_t>(
+                std::min_element(trainTotals.begin(), trainTotals.end()) - trainTotals.begin());
+            double sbsSeconds = 0.0;
+            for (std::size_t i : split.test)
+                sbsSeconds += dataset.problems[i].meanSeconds[sbs];
+            metrics["sbs"] = dataset.planners[sbs];
+            metrics["test_sbs_s"] = sbsSeconds;
+            if (sbsSeconds > quality.bestSeconds)
+                metrics["test_gap_closed"] = (sbsSeconds - quality.selectedSeconds) / (sbsSeconds - quality.bestSeconds);
             if (options.task == PredictionTask::Regress)
             {
                 nlohmann::ordered_json rho;
