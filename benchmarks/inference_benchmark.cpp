@@ -80,7 +80,7 @@ namespace
     {
         wholeQuery(state, model(kPaper, {512}));
     }
-}  // namespace
+} // namespace
 
 BENCHMARK(BM_BuildGraph)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardCompact)->Unit(benchmark::kMicrosecond);

@@ -43,3 +43,12 @@ ompl_portfolio_add_test(test_graph
 
 ompl_portfolio_add_test(test_nn
   SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/GnnTrainerTest.cpp)
+
+# The installed CMake package works for a downstream project (find_package + link + run).
+# Not in sanitizer builds: a consumer without the sanitizer runtime cannot load that library.
+if(NOT OMPL_PORTFOLIO_SANITIZE)
+  add_test(NAME PackageConsumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_BINARY_DIR}/package_test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+  set_tests_properties(PackageConsumer PROPERTIES TIMEOUT 300)
+endif()

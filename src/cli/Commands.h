@@ -12,4 +12,4 @@ namespace ompl_portfolio::cli
     void addInfoCommand(CLI::App &app);
     void addTrainCommand(CLI::App &app);
     void addPredictCommand(CLI::App &app);
-}  // namespace ompl_portfolio::cli
+} // namespace ompl_portfolio::cli

@@ -18,14 +18,17 @@ namespace ompl_portfolio::cli
         CLI::App *cmd = app.add_subcommand("merge", "Join label databases (e.g. shards) into one");
         cmd->add_option("--out", o->out, "Output database (created if missing)")->required();
         cmd->add_option("inputs", o->inputs, "Input databases")->required();
-        cmd->callback([o] {
-            LabelDatabase out(o->out, LabelDatabase::Mode::Create);
-            for (const std::string &input : o->inputs)
+        cmd->callback(
+            [o]
             {
-                const std::size_t added = out.mergeFrom(input);
-                std::printf("merged %s: %zu runs added\n", input.c_str(), added);
-            }
-            std::printf("%s: %zu problems, %zu runs\n", o->out.c_str(), out.problemCount(), out.runCount());
-        });
+                LabelDatabase out(o->out, LabelDatabase::Mode::Create);
+                for (const std::string &input : o->inputs)
+                {
+                    const std::size_t added = out.mergeFrom(input);
+                    std::printf("merged %s: %zu runs added\n", input.c_str(), added);
+                }
+                std::printf("%s: %zu problems, %zu runs\n", o->out.c_str(), out.problemCount(),
+                            out.runCount());
+            });
     }
-}  // namespace ompl_portfolio::cli
+} // namespace ompl_portfolio::cli

@@ -25,41 +25,46 @@ namespace ompl_portfolio::cli
         cmd->add_option("--model", o->model, "Model file")->required();
         cmd->add_option("--problems", o->problems, "Problem file (.jsonl)")->required();
         cmd->add_flag("--json", o->json, "One JSON object per problem");
-        cmd->callback([o] {
-            const GnnModel model = GnnModel::load(o->model);
-            const auto problems = readProblemFile(o->problems);
-            const auto &names = model.planners();
-            for (const ProblemRecord &record : problems)
+        cmd->callback(
+            [o]
             {
-                const Scene scene = record.problem.scene();
-                const auto start = std::chrono::steady_clock::now();
-                const std::vector<double> scores = model.predict(scene);
-                const double micros =
-                    std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-                std::vector<std::size_t> order(scores.size());
-                std::iota(order.begin(), order.end(), 0);
-                std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return scores[a] < scores[b]; });
-                if (o->json)
+                const GnnModel model = GnnModel::load(o->model);
+                const auto problems = readProblemFile(o->problems);
+                const auto &names = model.planners();
+                for (const ProblemRecord &record : problems)
                 {
-                    nlohmann::ordered_json j;
-                    j["id"] = record.problem.id;
-                    j["ranking"] = nlohmann::ordered_json::array();
+                    const Scene scene = record.problem.scene();
+                    const auto start = std::chrono::steady_clock::now();
+                    const std::vector<double> scores = model.predict(scene);
+                    const double micros =
+                        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                            .count();
+                    std::vector<std::size_t> order(scores.size());
+                    std::iota(order.begin(), order.end(), 0);
+                    std::stable_sort(order.begin(), order.end(),
+                                     [&](auto a, auto b) { return scores[a] < scores[b]; });
+                    if (o->json)
+                    {
+                        nlohmann::ordered_json j;
+                        j["id"] = record.problem.id;
+                        j["ranking"] = nlohmann::ordered_json::array();
+                        for (std::size_t i : order)
+                            j["ranking"].push_back(names[i]);
+                        nlohmann::ordered_json values;
+                        for (std::size_t i = 0; i < names.size(); ++i)
+                            values[names[i]] =
+                                model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]);
+                        j[model.predictsTime() ? "predicted_s" : "probability"] = values;
+                        j["inference_us"] = micros;
+                        std::printf("%s\n", j.dump().c_str());
+                        continue;
+                    }
+                    std::printf("%s:", record.problem.id.c_str());
                     for (std::size_t i : order)
-                        j["ranking"].push_back(names[i]);
-                    nlohmann::ordered_json values;
-                    for (std::size_t i = 0; i < names.size(); ++i)
-                        values[names[i]] = model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]);
-                    j[model.predictsTime() ? "predicted_s" : "probability"] = values;
-                    j["inference_us"] = micros;
-                    std::printf("%s\n", j.dump().c_str());
-                    continue;
+                        std::printf(model.predictsTime() ? " %s %.4fs" : " %s p=%.3f", names[i].c_str(),
+                                    model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]));
+                    std::printf("  (%.1f us)\n", micros);
                 }
-                std::printf("%s:", record.problem.id.c_str());
-                for (std::size_t i : order)
-                    std::printf(model.predictsTime() ? " %s %.4fs" : " %s p=%.3f", names[i].c_str(),
-                                model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]));
-                std::printf("  (%.1f us)\n", micros);
-            }
-        });
+            });
     }
-}  // namespace ompl_portfolio::cli
+} // namespace ompl_portfolio::cli

@@ -35,14 +35,15 @@ namespace ompl_portfolio::cli
                         used = 0;
                     }
                     if (used != width.size() || w < 1)
-                        throw Error(std::string(option) + " must be widths like 64,64/32,32, got '" + text + "'");
+                        throw Error(std::string(option) + " must be widths like 64,64/32,32, got '" + text +
+                                    "'");
                     widths.push_back(w);
                 }
                 layers.push_back(widths);
             }
             return layers;
         }
-    }  // namespace
+    } // namespace
 
     void addTrainCommand(CLI::App &app)
     {
@@ -56,43 +57,54 @@ namespace ompl_portfolio::cli
         CLI::App *cmd = app.add_subcommand("train", "Train a runtime predictor on a label database");
         cmd->add_option("--db", o->db, "Label database")->required();
         cmd->add_option("--out", o->out, "Model file to write")->required();
-        cmd->add_option("--model", o->model, "Model kind: gnn")->check(CLI::IsMember({"gnn"}))->capture_default_str();
-        cmd->add_option("--task", o->task, "classify (which planner is fastest) or regress (log time per planner)")
+        cmd->add_option("--model", o->model, "Model kind: gnn")
+            ->check(CLI::IsMember({"gnn"}))
+            ->capture_default_str();
+        cmd->add_option("--task", o->task,
+                        "classify (which planner is fastest) or regress (log time per planner)")
             ->check(CLI::IsMember({"classify", "regress"}))
             ->capture_default_str();
         cmd->add_option("--planners", o->planners, "Planners (default: all in the database)")->delimiter(',');
-        cmd->add_option("--edge-conv", o->edgeConv, "EdgeConv MLP widths, layers separated by '/' (paper: 512,512/256,256)")
+        cmd->add_option("--edge-conv", o->edgeConv,
+                        "EdgeConv MLP widths, layers separated by '/' (paper: 512,512/256,256)")
             ->capture_default_str();
         cmd->add_option("--head", o->head, "Hidden widths of the head (paper: 512)")->capture_default_str();
         cmd->add_option("--k", o->train.graph.k, "Neighbours per node")->capture_default_str();
         cmd->add_option("--epochs", o->train.epochs, "Maximum epochs")->capture_default_str();
         cmd->add_option("--batch", o->train.batchSize, "Graphs per mini-batch")->capture_default_str();
         cmd->add_option("--lr", o->train.learningRate, "Adam learning rate")->capture_default_str();
-        cmd->add_option("--patience", o->train.patience, "Early stopping patience (epochs)")->capture_default_str();
+        cmd->add_option("--patience", o->train.patience, "Early stopping patience (epochs)")
+            ->capture_default_str();
         cmd->add_option("--seed", o->train.seed, "Initialisation and shuffling seed")->capture_default_str();
-        cmd->add_option("--split-seed", o->train.splitSeed, "Train/validation/test split seed")->capture_default_str();
-        cmd->callback([o] {
-            TrainOptions options = o->train;
-            options.task = predictionTaskFromString(o->task);
-            options.edgeConv = parseLayers(o->edgeConv, "--edge-conv");
-            const auto head = parseLayers(o->head, "--head");
-            if (head.size() != 1)
-                throw Error("--head must be one list of widths, e.g. 64 or 128,64");
-            options.head = head[0];
-            options.onEpoch = [](const EpochReport &r) {
-                std::printf("epoch %3d  train loss %.4f  val loss %.4f  val selected %.3f s  val accuracy %.3f  %.2f s%s\n",
-                            r.epoch, r.trainLoss, r.validationLoss, r.validationSelectedSeconds, r.validationAccuracy,
-                            r.seconds, r.improved ? "  *" : "");
-                std::fflush(stdout);
-            };
-            const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
-            const RuntimeDataset dataset = loadDataset(db, o->planners);
-            const TrainResult result = trainGnn(dataset, options);
-            result.model.save(o->out);
-            std::printf("trained on %zu problems (%zu validation, %zu test) in %.1f s, %.0f graphs/s; wrote %s\n",
-                        result.split.train.size(), result.split.validation.size(), result.split.test.size(),
-                        result.seconds, result.graphsPerSecond, o->out.c_str());
-            std::printf("held-out metrics: %s\n", result.model.metricsJson.c_str());
-        });
+        cmd->add_option("--split-seed", o->train.splitSeed, "Train/validation/test split seed")
+            ->capture_default_str();
+        cmd->callback(
+            [o]
+            {
+                TrainOptions options = o->train;
+                options.task = predictionTaskFromString(o->task);
+                options.edgeConv = parseLayers(o->edgeConv, "--edge-conv");
+                const auto head = parseLayers(o->head, "--head");
+                if (head.size() != 1)
+                    throw Error("--head must be one list of widths, e.g. 64 or 128,64");
+                options.head = head[0];
+                options.onEpoch = [](const EpochReport &r)
+                {
+                    std::printf("epoch %3d  train loss %.4f  val loss %.4f  val selected %.3f s  val "
+                                "accuracy %.3f  %.2f s%s\n",
+                                r.epoch, r.trainLoss, r.validationLoss, r.validationSelectedSeconds,
+                                r.validationAccuracy, r.seconds, r.improved ? "  *" : "");
+                    std::fflush(stdout);
+                };
+                const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
+                const RuntimeDataset dataset = loadDataset(db, o->planners);
+                const TrainResult result = trainGnn(dataset, options);
+                result.model.save(o->out);
+                std::printf(
+                    "trained on %zu problems (%zu validation, %zu test) in %.1f s, %.0f graphs/s; wrote %s\n",
+                    result.split.train.size(), result.split.validation.size(), result.split.test.size(),
+                    result.seconds, result.graphsPerSecond, o->out.c_str());
+                std::printf("held-out metrics: %s\n", result.model.metricsJson.c_str());
+            });
     }
-}  // namespace ompl_portfolio::cli
+} // namespace ompl_portfolio::cli

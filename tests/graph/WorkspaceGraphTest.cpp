@@ -21,7 +21,7 @@ namespace
         }
         return scene;
     }
-}  // namespace
+} // namespace
 
 TEST(WorkspaceGraph, OneNodePerObjectWithThePapersPlanarFeatures)
 {
@@ -64,12 +64,14 @@ TEST(WorkspaceGraph, EachNodeReceivesEdgesFromItsKNearestOthers)
             const Eigen::Vector3d pv = scene.objects[static_cast<std::size_t>(v)].pose.position;
             double farthest = 0.0;
             for (int u : sources[static_cast<std::size_t>(v)])
-                farthest = std::max(farthest, (scene.objects[static_cast<std::size_t>(u)].pose.position - pv).norm());
+                farthest = std::max(farthest,
+                                    (scene.objects[static_cast<std::size_t>(u)].pose.position - pv).norm());
             for (int u = 0; u < n; ++u)
             {
                 if (u != v && !sources[static_cast<std::size_t>(v)].count(u))
                 {
-                    EXPECT_GE((scene.objects[static_cast<std::size_t>(u)].pose.position - pv).norm(), farthest - 1e-12);
+                    EXPECT_GE((scene.objects[static_cast<std::size_t>(u)].pose.position - pv).norm(),
+                              farthest - 1e-12);
                 }
             }
         }
@@ -94,7 +96,7 @@ TEST(WorkspaceGraph, RejectsObjectsTheSchemaCannotEncode)
     EXPECT_THROW(buildGraph(scene, GraphOptions{}), Error);
 
     Scene spatial = Nav2dGenerator().generate(1, 1).scene();
-    EXPECT_THROW(buildGraph(spatial, GraphOptions{FeatureSchema::Spatial13, 4}), Error);  // start/goal nodes
+    EXPECT_THROW(buildGraph(spatial, GraphOptions{FeatureSchema::Spatial13, 4}), Error); // start/goal nodes
 
     Scene broken = Nav2dGenerator().generate(1, 1).scene();
     broken.objects[0].extents.x() = std::numeric_limits<double>::quiet_NaN();

@@ -44,7 +44,7 @@ namespace
         }
         return all;
     }
-}  // namespace
+} // namespace
 
 TEST(GnnModel, SavedAndLoadedModelPredictsBitIdentically)
 {
@@ -77,7 +77,8 @@ TEST(GnnModel, ClassifierScoresAreNegativeLogProbabilities)
 TEST(GnnModel, EveryTruncationIsAClearError)
 {
     const std::string text = smallModel(PredictionTask::Regress).toText();
-    for (std::size_t length = 0; length + 1 < text.size(); length += std::max<std::size_t>(1, text.size() / 300))
+    for (std::size_t length = 0; length + 1 < text.size();
+         length += std::max<std::size_t>(1, text.size() / 300))
     {
         try
         {
@@ -145,8 +146,9 @@ TEST(GnnModel, MismatchedOrForeignFilesAreRejectedWithTheirName)
     a.outputs = 3;
     EXPECT_THROW(GnnModel(a, GraphOptions{}, PredictionTask::Regress, {"RRT", "TRRT"}), Error);
     a.outputs = 2;
-    EXPECT_THROW(GnnModel(a, GraphOptions{FeatureSchema::Spatial13, 4}, PredictionTask::Regress, {"RRT", "TRRT"}),
-                 Error);
+    EXPECT_THROW(
+        GnnModel(a, GraphOptions{FeatureSchema::Spatial13, 4}, PredictionTask::Regress, {"RRT", "TRRT"}),
+        Error);
 }
 
 TEST(GnnModel, ASceneOfAnotherSchemaIsAnErrorNotAGuess)

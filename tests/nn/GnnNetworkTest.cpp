@@ -45,7 +45,7 @@ namespace
     {
         return static_cast<double>(outputs.cwiseProduct(weights).sum());
     }
-}  // namespace
+} // namespace
 
 class GnnGradient : public ::testing::TestWithParam<bool>
 {
@@ -76,7 +76,8 @@ TEST_P(GnnGradient, MatchesFiniteDifferencesForEveryParameter)
         weights.data()[i] = static_cast<float>(rng.uniform(-1, 1));
 
     std::vector<float> gradient(network.parameters().size(), 0.0f);
-    network.backward(batch, [&](const Eigen::MatrixXf &) { return weights; }, gradient);
+    network.backward(
+        batch, [&](const Eigen::MatrixXf &) { return weights; }, gradient);
 
     // Small enough that a perturbation rarely crosses SELU's kink at 0 (its slope jumps from
     // lambda * alpha to lambda there), large enough for float rounding.
@@ -180,7 +181,7 @@ TEST(GnnNetwork, RejectsInconsistentArchitectures)
     a.edgeConv = {};
     EXPECT_ANY_THROW(GnnNetwork{a});
     a = smallArchitecture(false);
-    a.globalInputs = 3;  // inputs without a branch
+    a.globalInputs = 3; // inputs without a branch
     EXPECT_ANY_THROW(GnnNetwork{a});
     a = smallArchitecture(false);
     a.head = {0};

@@ -44,7 +44,7 @@ namespace
         o.patience = 40;
         return o;
     }
-}  // namespace
+} // namespace
 
 TEST(GnnTrainer, LearnsASelectionRuleFromGraphs)
 {
@@ -58,7 +58,8 @@ TEST(GnnTrainer, LearnsASelectionRuleFromGraphs)
         std::size_t few = 0;
         for (const auto &p : d.problems)
             few += p.fastest() == 0 ? 1 : 0;
-        const double majority = std::max(few, d.problems.size() - few) / static_cast<double>(d.problems.size());
+        const double majority =
+            std::max(few, d.problems.size() - few) / static_cast<double>(d.problems.size());
         std::vector<std::vector<double>> scores, times;
         for (std::size_t i : r.split.test)
         {
@@ -121,7 +122,8 @@ TEST(SelectionMetrics, SpearmanAndSelectionQualityOnHandComputedCases)
     EXPECT_NEAR(spearman({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0, 1e-12);
     // Ties take average ranks: a = {1, 2, 2, 3} has ranks {0, 1.5, 1.5, 3}.
     EXPECT_NEAR(spearman({1, 2, 2, 3}, {1, 2, 3, 4}), 0.9486832980505138, 1e-9);
-    const SelectionQuality q = selectionQuality({{0.1, 0.2}, {0.5, 0.4}, {0.3, 0.3}}, {{1, 2}, {3, 4}, {5, 6}});
+    const SelectionQuality q =
+        selectionQuality({{0.1, 0.2}, {0.5, 0.4}, {0.3, 0.3}}, {{1, 2}, {3, 4}, {5, 6}});
     EXPECT_DOUBLE_EQ(q.selectedSeconds, 1 + 4 + 5);
     EXPECT_DOUBLE_EQ(q.bestSeconds, 1 + 3 + 5);
     EXPECT_NEAR(q.accuracy, 2.0 / 3.0, 1e-12);

@@ -18,4 +18,4 @@ namespace ompl_portfolio
 
     /// Error located in a text file: "FILE:LINE: message".
     Error fileError(const std::string &file, std::size_t line, const std::string &message);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

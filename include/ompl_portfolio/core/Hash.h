@@ -16,4 +16,4 @@ namespace ompl_portfolio
 
     /// The fingerprint as 16 lower-case hex digits.
     std::string toHex(std::uint64_t value);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -13,14 +13,11 @@ namespace ompl_portfolio
     /// Named entries of one kind (planner factories, scene providers, problem families).
     /// Duplicate names are rejected; an unknown name throws and lists the known ones, so a
     /// typo is never an empty result or a silent skip. Thread-safe.
-    template <typename Entry>
-    class Registry
+    template <typename Entry> class Registry
     {
     public:
         /// @param what  a noun for messages, e.g. "planner" or "scene provider".
-        explicit Registry(std::string what) : what_(std::move(what))
-        {
-        }
+        explicit Registry(std::string what) : what_(std::move(what)) {}
 
         void add(const std::string &name, Entry entry)
         {
@@ -82,4 +79,4 @@ namespace ompl_portfolio
         mutable std::mutex mutex_;
         std::map<std::string, Entry> entries_;
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -11,9 +11,7 @@ namespace ompl_portfolio
     class SplitMix64
     {
     public:
-        explicit SplitMix64(std::uint64_t state) : state_(state)
-        {
-        }
+        explicit SplitMix64(std::uint64_t state) : state_(state) {}
 
         std::uint64_t next()
         {
@@ -24,15 +22,9 @@ namespace ompl_portfolio
         }
 
         /// Uniform in [0, 1) with 53 random bits.
-        double unit()
-        {
-            return static_cast<double>(next() >> 11) * 0x1.0p-53;
-        }
+        double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-        double uniform(double lo, double hi)
-        {
-            return lo + (hi - lo) * unit();
-        }
+        double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
 
         /// Uniform integer in [lo, hi] (inclusive; the modulo bias is below 2^-50 for our ranges).
         int integer(int lo, int hi)
@@ -41,15 +33,12 @@ namespace ompl_portfolio
         }
 
         /// Angle in (-pi, pi].
-        double angle()
-        {
-            return M_PI - 2.0 * M_PI * unit();
-        }
+        double angle() { return M_PI - 2.0 * M_PI * unit(); }
 
         /// Standard normal (Box-Muller; one draw per call, the pair's second half is dropped).
         double normal()
         {
-            const double u1 = 1.0 - unit();  // in (0, 1], so log() is finite
+            const double u1 = 1.0 - unit(); // in (0, 1], so log() is finite
             const double u2 = unit();
             return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
         }
@@ -57,4 +46,4 @@ namespace ompl_portfolio
     private:
         std::uint64_t state_;
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

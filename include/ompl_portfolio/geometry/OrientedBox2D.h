@@ -31,4 +31,4 @@ namespace ompl_portfolio
         Eigen::Vector2d half_;
         Eigen::Vector2d axis_;
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -38,7 +38,7 @@ namespace ompl_portfolio
     /// node source[i] to node target[i].
     struct WorkspaceGraph
     {
-        Eigen::MatrixXf features;  ///< nodes x featureCount(schema), row-major use
+        Eigen::MatrixXf features; ///< nodes x featureCount(schema), row-major use
         std::vector<int> source;
         std::vector<int> target;
 
@@ -49,4 +49,4 @@ namespace ompl_portfolio
     /// Build the graph. Throws Error if an object does not fit the schema (e.g. an arm link in
     /// a Planar8 graph), the bounds are empty, or a feature is not finite.
     WorkspaceGraph buildGraph(const Scene &scene, const GraphOptions &options);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

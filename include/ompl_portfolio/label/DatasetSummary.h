@@ -20,14 +20,14 @@ namespace ompl_portfolio
         std::size_t runs{0};
         std::vector<std::string> planners;
         int minRunsPerProblemPlanner{0};
-        std::map<std::string, std::size_t> winners;       ///< planner -> problems where it is fastest
-        std::size_t comparedProblems{0};                   ///< problems with runs of every planner
-        std::size_t unsolvedProblems{0};                   ///< of those, the ones no run solved
-        std::string sbs;                                   ///< lowest total mean time
+        std::map<std::string, std::size_t> winners; ///< planner -> problems where it is fastest
+        std::size_t comparedProblems{0};            ///< problems with runs of every planner
+        std::size_t unsolvedProblems{0};            ///< of those, the ones no run solved
+        std::string sbs;                            ///< lowest total mean time
         double sbsTotalSeconds{0.0};
         double vbsTotalSeconds{0.0};
-        std::map<std::string, double> totalSeconds;        ///< per planner, over the solved problems
-        std::map<std::string, double> solvedRunFraction;   ///< per planner, over all its runs
+        std::map<std::string, double> totalSeconds;      ///< per planner, over the solved problems
+        std::map<std::string, double> solvedRunFraction; ///< per planner, over all its runs
         double timeoutSeconds{0.0};
     };
 
@@ -37,4 +37,4 @@ namespace ompl_portfolio
 
     /// The summary as one JSON object (the `info --json` contract, docs/formats.md).
     std::string toJson(const DatasetSummary &summary);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

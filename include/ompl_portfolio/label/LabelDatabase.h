@@ -19,14 +19,14 @@ namespace ompl_portfolio
     /// How one labelling run ended. Only Exact counts as solved.
     enum class RunStatus
     {
-        Exact,          ///< exact solution within the limit
-        Approximate,    ///< the planner returned only an approximate solution
-        Timeout,        ///< no exact solution within the limit
-        Killed,         ///< overran the limit and was killed by the labeller
-        Censored,       ///< not run: the budget rule gave up on this planner for this problem
+        Exact,       ///< exact solution within the limit
+        Approximate, ///< the planner returned only an approximate solution
+        Timeout,     ///< no exact solution within the limit
+        Killed,      ///< overran the limit and was killed by the labeller
+        Censored,    ///< not run: the budget rule gave up on this planner for this problem
         InvalidStart,
         InvalidGoal,
-        Crash,          ///< the planner threw or its process died
+        Crash, ///< the planner threw or its process died
     };
     const char *toString(RunStatus status);
     RunStatus runStatusFromString(const std::string &name);
@@ -41,8 +41,8 @@ namespace ompl_portfolio
         int runIndex{0};
         std::uint32_t seed{0};
         RunStatus status{RunStatus::Timeout};
-        double wallSeconds{0.0};   ///< wall time of solve() only
-        double cpuSeconds{0.0};    ///< thread CPU time of solve()
+        double wallSeconds{0.0}; ///< wall time of solve() only
+        double cpuSeconds{0.0};  ///< thread CPU time of solve()
         std::uint64_t validityChecks{0};
         double timeoutSeconds{0.0};
 
@@ -68,9 +68,9 @@ namespace ompl_portfolio
 
         enum class Mode
         {
-            ReadOnly,     ///< the file must exist
-            ReadWrite,    ///< the file must exist
-            Create        ///< open or create
+            ReadOnly,  ///< the file must exist
+            ReadWrite, ///< the file must exist
+            Create     ///< open or create
         };
 
         /// Throws Error naming the file if it is missing (ReadOnly/ReadWrite), not a SQLite
@@ -98,7 +98,8 @@ namespace ompl_portfolio
         void insertRun(const RunRecord &run);
 
         /// Every run's (index, status), per (problem id, planner), indices ascending.
-        std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, RunStatus>>> runIndex() const;
+        std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, RunStatus>>>
+        runIndex() const;
         std::vector<RunRecord> runs() const;
         std::size_t runCount() const;
         /// Aggregates per (problem id, planner).
@@ -119,4 +120,4 @@ namespace ompl_portfolio
         sqlite3 *db_{nullptr};
         sqlite3_stmt *insertRun_{nullptr};
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

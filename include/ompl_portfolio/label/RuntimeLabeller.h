@@ -11,7 +11,7 @@ namespace ompl_portfolio
 {
     enum class ProgressStyle
     {
-        Automatic,  ///< a bar on a terminal, periodic lines otherwise
+        Automatic, ///< a bar on a terminal, periodic lines otherwise
         Bar,
         Lines,
         None
@@ -23,7 +23,7 @@ namespace ompl_portfolio
         std::vector<std::string> planners{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
         int runs{40};
         double timeoutSeconds{3.0};
-        int jobs{0};  ///< 0: number of cores
+        int jobs{0}; ///< 0: number of cores
         /// --shard I/N: only problems whose id hashes to share I (1-based) of N.
         int shardIndex{1};
         int shardCount{1};
@@ -38,15 +38,15 @@ namespace ompl_portfolio
     /// What a labelling call did.
     struct LabelReport
     {
-        std::size_t problems{0};        ///< problems in this shard
-        std::size_t alreadyDone{0};     ///< runs found in the database
-        std::size_t executed{0};        ///< runs executed now
-        std::size_t censored{0};        ///< runs recorded as censored now
-        std::size_t killed{0};          ///< runs killed for overrunning the limit
+        std::size_t problems{0};    ///< problems in this shard
+        std::size_t alreadyDone{0}; ///< runs found in the database
+        std::size_t executed{0};    ///< runs executed now
+        std::size_t censored{0};    ///< runs recorded as censored now
+        std::size_t killed{0};      ///< runs killed for overrunning the limit
         double elapsedSeconds{0.0};
-        double solveSeconds{0.0};       ///< sum of wall times of the executed solve() calls
+        double solveSeconds{0.0}; ///< sum of wall times of the executed solve() calls
         int jobs{0};
-        bool interrupted{false};        ///< stopped by SIGINT/SIGTERM; everything recorded is kept
+        bool interrupted{false}; ///< stopped by SIGINT/SIGTERM; everything recorded is kept
     };
 
     /// True if the problem with this id belongs to share `index` (1-based) of `count`.
@@ -67,5 +67,6 @@ namespace ompl_portfolio
 
     /// Execute one run in this process (what a worker does): seed OMPL, build the problem,
     /// solve with the limit, measure solve() only.
-    RunRecord executeRun(const Nav2dProblem &problem, const std::string &planner, int runIndex, double timeoutSeconds);
-}  // namespace ompl_portfolio
+    RunRecord executeRun(const Nav2dProblem &problem, const std::string &planner, int runIndex,
+                         double timeoutSeconds);
+} // namespace ompl_portfolio

@@ -24,7 +24,7 @@ namespace ompl_portfolio
         std::int32_t planner;
         std::int32_t runIndex;
         std::uint32_t seed;
-        std::int32_t status;  ///< a RunStatus
+        std::int32_t status; ///< a RunStatus
         double wallSeconds;
         double cpuSeconds;
         std::uint64_t validityChecks;
@@ -61,4 +61,4 @@ namespace ompl_portfolio
         int toWorker_{-1};
         int fromWorker_{-1};
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

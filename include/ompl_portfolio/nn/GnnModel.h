@@ -15,8 +15,8 @@ namespace ompl_portfolio
     /// What the network's outputs mean.
     enum class PredictionTask
     {
-        Classify,  ///< softmax over planners: which is fastest
-        Regress    ///< per planner, log of the mean time in seconds
+        Classify, ///< softmax over planners: which is fastest
+        Regress   ///< per planner, log of the mean time in seconds
     };
     const char *toString(PredictionTask task);
     PredictionTask predictionTaskFromString(const std::string &name);
@@ -27,7 +27,8 @@ namespace ompl_portfolio
     class GnnModel : public RuntimePredictor
     {
     public:
-        GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task, std::vector<std::string> planners);
+        GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
+                 std::vector<std::string> planners);
 
         static constexpr const char *kFormat = "ompl_portfolio.model/1";
 
@@ -64,4 +65,4 @@ namespace ompl_portfolio
         PredictionTask task_;
         std::vector<std::string> planners_;
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -44,10 +44,10 @@ namespace ompl_portfolio
     /// A batch of graphs stacked into one block-diagonal graph.
     struct GraphBatch
     {
-        Eigen::MatrixXf features;  ///< all nodes x nodeFeatures (already normalised)
+        Eigen::MatrixXf features; ///< all nodes x nodeFeatures (already normalised)
         std::vector<int> source, target;
-        std::vector<int> nodeGraph;  ///< graph index of each node
-        Eigen::MatrixXf global;      ///< graphs x globalInputs (may be 0 columns)
+        std::vector<int> nodeGraph; ///< graph index of each node
+        Eigen::MatrixXf global;     ///< graphs x globalInputs (may be 0 columns)
         int graphs{0};
 
         void add(const WorkspaceGraph &graph, const Eigen::VectorXf &globalInputs = {});
@@ -79,11 +79,12 @@ namespace ompl_portfolio
 
         /// Forward and backward: given dLoss/dOutput for the batch (graphs x outputs), adds
         /// dLoss/dParameters into `gradient` (same size as parameters()) and returns the outputs.
-        Eigen::MatrixXf backward(const GraphBatch &batch,
-                                 const std::function<Eigen::MatrixXf(const Eigen::MatrixXf &)> &outputGradient,
-                                 std::vector<float> &gradient) const;
+        Eigen::MatrixXf
+        backward(const GraphBatch &batch,
+                 const std::function<Eigen::MatrixXf(const Eigen::MatrixXf &)> &outputGradient,
+                 std::vector<float> &gradient) const;
 
-        struct Block  ///< a weight matrix (rows x cols) or bias (rows x 1) in parameters()
+        struct Block ///< a weight matrix (rows x cols) or bias (rows x 1) in parameters()
         {
             std::size_t offset;
             int rows, cols;
@@ -95,7 +96,7 @@ namespace ompl_portfolio
         struct EdgeConvLayer
         {
             Block weightSelf, weightNeighbour, bias;
-            std::vector<Dense> rest;  ///< the MLP's further layers
+            std::vector<Dense> rest; ///< the MLP's further layers
             int inputs, outputs;
         };
         /// Every intermediate of one forward pass, as views into one float arena.
@@ -105,7 +106,8 @@ namespace ompl_portfolio
         Block allocate(int rows, int cols);
         std::size_t traceSize(int nodes, int edges, int graphs) const;
         void forwardTrace(const float *features, int nodes, const int *source, const int *target, int edges,
-                          const int *nodeGraph, int graphs, const float *global, float *arena, Trace &trace) const;
+                          const int *nodeGraph, int graphs, const float *global, float *arena,
+                          Trace &trace) const;
 
         GnnArchitecture architecture_;
         std::vector<EdgeConvLayer> layers_;
@@ -118,4 +120,4 @@ namespace ompl_portfolio
     /// SELU (Klambauer et al. 2017) and its derivative.
     inline constexpr float kSeluLambda = 1.0507009873554805f;
     inline constexpr float kSeluAlpha = 1.6732632423543772f;
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

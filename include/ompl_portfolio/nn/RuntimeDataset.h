@@ -46,4 +46,4 @@ namespace ompl_portfolio
     };
     DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed, double testFraction = 0.2,
                                 double validationFraction = 0.1);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -26,4 +26,4 @@ namespace ompl_portfolio
         /// Planner indices, best first.
         std::vector<std::size_t> ranking(const Scene &scene) const;
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

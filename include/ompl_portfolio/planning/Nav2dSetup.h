@@ -50,4 +50,4 @@ namespace ompl_portfolio
     /// SE(2) space with the problem's bounds, the block validity checker, the motion resolution
     /// above, and a problem definition with the problem's start and goal.
     Nav2dPlanningContext makePlanningContext(const Nav2dProblem &problem);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

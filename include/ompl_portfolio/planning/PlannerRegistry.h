@@ -19,4 +19,4 @@ namespace ompl_portfolio
 
     /// The paper's portfolio, in its order: RRT, RRTConnect, TRRT, LazyRRT.
     const std::vector<std::string> &defaultPortfolio();
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -13,14 +13,14 @@ namespace ompl_portfolio
     /// chosen so that planner choice matters (README, "The nav2d data set").
     struct Nav2dParameters
     {
-        double workspace{0.9};        ///< block centre in [0, workspace]^2
-        double robotWidth{0.10};      ///< block length (local x)
-        double robotHeight{0.03};     ///< block thickness (local y)
+        double workspace{0.9};    ///< block centre in [0, workspace]^2
+        double robotWidth{0.10};  ///< block length (local x)
+        double robotHeight{0.03}; ///< block thickness (local y)
         int minBarriers{1};
         int maxBarriers{3};
         double barrierThicknessMin{0.02};
         double barrierThicknessMax{0.05};
-        double gapWidthMin{0.04};     ///< controlled gaps: always wider than robotHeight
+        double gapWidthMin{0.04}; ///< controlled gaps: always wider than robotHeight
         double gapWidthMax{0.12};
         /// Barrier centres are drawn in [barrierXMargin, workspace - barrierXMargin].
         double barrierXMargin{0.1};
@@ -47,4 +47,4 @@ namespace ompl_portfolio
     private:
         Nav2dParameters parameters_;
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -23,8 +23,8 @@ namespace ompl_portfolio
     struct PlanarBox
     {
         PlanarPose pose;
-        double width{0.0};   ///< along the box's local x axis
-        double height{0.0};  ///< along the box's local y axis
+        double width{0.0};  ///< along the box's local x axis
+        double height{0.0}; ///< along the box's local y axis
 
         OrientedBox2D toOrientedBox() const;
     };
@@ -63,4 +63,4 @@ namespace ompl_portfolio
 
     /// Parse one problem line; throws Error naming the field that is missing or wrong.
     Nav2dProblem problemFromJsonLine(const std::string &line);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -15,4 +15,4 @@ namespace ompl_portfolio
     /// Registry of problem families by name; "nav2d" (Nav2dGenerator with default parameters)
     /// is registered on first use.
     Registry<ProblemFamily> &problemFamilies();
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -23,4 +23,4 @@ namespace ompl_portfolio
     /// Write problems, one line each, atomically: a temporary file beside `path` is renamed
     /// over it, so a failed or killed write never leaves a half-written file.
     void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -9,8 +9,7 @@
 
 namespace fcl
 {
-    template <typename S>
-    class CollisionGeometry;
+    template <typename S> class CollisionGeometry;
 }
 
 namespace ompl_portfolio
@@ -47,10 +46,10 @@ namespace ompl_portfolio
     /// How an object's collision geometry is represented.
     enum class ShapeKind
     {
-        Box,     ///< a box of size `extents` centred at the pose (no `geometry` needed)
-        Mesh,    ///< triangle mesh (FCL BVH) in `geometry`
-        OcTree,  ///< OctoMap occupancy tree (FCL OcTree) in `geometry`
-        Other    ///< any other FCL shape in `geometry`
+        Box,    ///< a box of size `extents` centred at the pose (no `geometry` needed)
+        Mesh,   ///< triangle mesh (FCL BVH) in `geometry`
+        OcTree, ///< OctoMap occupancy tree (FCL OcTree) in `geometry`
+        Other   ///< any other FCL shape in `geometry`
     };
 
     /// One object of the workspace: an obstacle, the moving body at a pose, or a robot link.
@@ -77,4 +76,4 @@ namespace ompl_portfolio
 
         std::size_t count(ObjectKind kind) const;
     };
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

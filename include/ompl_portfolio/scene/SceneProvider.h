@@ -28,4 +28,4 @@ namespace ompl_portfolio
 
     /// The process-wide registry of scene providers by name.
     Registry<SceneProviderPtr> &sceneProviders();
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -29,4 +29,4 @@ namespace ompl_portfolio
         std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
         return buffer;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -34,7 +34,7 @@ namespace ompl_portfolio
         {
             return static_cast<std::size_t>(std::min_element(v.begin(), v.end()) - v.begin());
         }
-    }  // namespace
+    } // namespace
 
     double spearman(const std::vector<double> &a, const std::vector<double> &b)
     {
@@ -73,4 +73,4 @@ namespace ompl_portfolio
         q.accuracy = scores.empty() ? 0.0 : static_cast<double>(hits) / static_cast<double>(scores.size());
         return q;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -5,8 +5,9 @@
 
 namespace ompl_portfolio
 {
-    OrientedBox2D::OrientedBox2D(const Eigen::Vector2d &center, double angle, const Eigen::Vector2d &halfExtents)
-      : center_(center), angle_(angle), half_(halfExtents), axis_(std::cos(angle), std::sin(angle))
+    OrientedBox2D::OrientedBox2D(const Eigen::Vector2d &center, double angle,
+                                 const Eigen::Vector2d &halfExtents)
+        : center_(center), angle_(angle), half_(halfExtents), axis_(std::cos(angle), std::sin(angle))
     {
     }
 
@@ -26,4 +27,4 @@ namespace ompl_portfolio
                 return false;
         return true;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -34,14 +34,14 @@ namespace ompl_portfolio
         {
             switch (kind)
             {
-                case ObjectKind::StartPose:
-                    return 5;
-                case ObjectKind::Obstacle:
-                    return 6;
-                case ObjectKind::GoalPose:
-                    return 7;
-                default:
-                    throw Error(std::string("a planar8 graph has no node type for '") + toString(kind) + "'");
+            case ObjectKind::StartPose:
+                return 5;
+            case ObjectKind::Obstacle:
+                return 6;
+            case ObjectKind::GoalPose:
+                return 7;
+            default:
+                throw Error(std::string("a planar8 graph has no node type for '") + toString(kind) + "'");
             }
         }
 
@@ -49,17 +49,17 @@ namespace ompl_portfolio
         {
             switch (kind)
             {
-                case ObjectKind::Obstacle:
-                    return 10;
-                case ObjectKind::ActiveLink:
-                    return 11;
-                case ObjectKind::InactiveLink:
-                    return 12;
-                default:
-                    throw Error(std::string("a spatial13 graph has no node type for '") + toString(kind) + "'");
+            case ObjectKind::Obstacle:
+                return 10;
+            case ObjectKind::ActiveLink:
+                return 11;
+            case ObjectKind::InactiveLink:
+                return 12;
+            default:
+                throw Error(std::string("a spatial13 graph has no node type for '") + toString(kind) + "'");
             }
         }
-    }  // namespace
+    } // namespace
 
     WorkspaceGraph buildGraph(const Scene &scene, const GraphOptions &options)
     {
@@ -120,11 +120,15 @@ namespace ompl_portfolio
             order.erase(order.begin() + v);
             const auto &pv = positions[static_cast<std::size_t>(v)];
             const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(options.k), order.size());
-            std::partial_sort(order.begin(), order.begin() + static_cast<long>(k), order.end(), [&](int a, int b) {
-                const double da = (positions[static_cast<std::size_t>(a)] - pv).squaredNorm();
-                const double db = (positions[static_cast<std::size_t>(b)] - pv).squaredNorm();
-                return da < db || (da == db && a < b);
-            });
+            std::partial_sort(order.begin(), order.begin() + static_cast<long>(k), order.end(),
+                              [&](int a, int b)
+                              {
+                                  const double da =
+                                      (positions[static_cast<std::size_t>(a)] - pv).squaredNorm();
+                                  const double db =
+                                      (positions[static_cast<std::size_t>(b)] - pv).squaredNorm();
+                                  return da < db || (da == db && a < b);
+                              });
             for (std::size_t j = 0; j < k; ++j)
             {
                 graph.source.push_back(order[j]);
@@ -133,4 +137,4 @@ namespace ompl_portfolio
         }
         return graph;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -20,7 +20,7 @@ namespace ompl_portfolio
         const auto statistics = db.statistics();
         std::set<std::string> plannerSet;
         std::map<std::string, std::map<std::string, PlannerStatistics>> byProblem;
-        std::map<std::string, std::pair<long, long>> solvedRuns;  // planner -> (solved, runs)
+        std::map<std::string, std::pair<long, long>> solvedRuns; // planner -> (solved, runs)
         for (const auto &[key, stats] : statistics)
         {
             plannerSet.insert(key.second);
@@ -58,9 +58,9 @@ namespace ompl_portfolio
                 continue;
             }
             // Ties go to the planner listed first (alphabetical), deterministically.
-            const auto best = std::min_element(perPlanner.begin(), perPlanner.end(), [](const auto &a, const auto &b) {
-                return a.second.meanSeconds < b.second.meanSeconds;
-            });
+            const auto best = std::min_element(perPlanner.begin(), perPlanner.end(),
+                                               [](const auto &a, const auto &b)
+                                               { return a.second.meanSeconds < b.second.meanSeconds; });
             ++s.winners[best->first];
             s.vbsTotalSeconds += best->second.meanSeconds;
             for (const auto &[name, stats] : perPlanner)
@@ -69,8 +69,9 @@ namespace ompl_portfolio
         s.minRunsPerProblemPlanner = byProblem.empty() ? 0 : minRuns;
         if (!s.planners.empty())
         {
-            const auto sbs = std::min_element(s.totalSeconds.begin(), s.totalSeconds.end(),
-                                              [](const auto &a, const auto &b) { return a.second < b.second; });
+            const auto sbs =
+                std::min_element(s.totalSeconds.begin(), s.totalSeconds.end(),
+                                 [](const auto &a, const auto &b) { return a.second < b.second; });
             s.sbs = sbs->first;
             s.sbsTotalSeconds = sbs->second;
         }
@@ -97,4 +98,4 @@ namespace ompl_portfolio
         j["timeout_s"] = s.timeoutSeconds;
         return j.dump();
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

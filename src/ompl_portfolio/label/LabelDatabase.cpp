@@ -15,9 +15,9 @@ namespace ompl_portfolio
 {
     namespace
     {
-        constexpr RunStatus kAllStatuses[] = {RunStatus::Exact,        RunStatus::Approximate, RunStatus::Timeout,
-                                              RunStatus::Killed,       RunStatus::Censored,    RunStatus::InvalidStart,
-                                              RunStatus::InvalidGoal,  RunStatus::Crash};
+        constexpr RunStatus kAllStatuses[] = {
+            RunStatus::Exact,    RunStatus::Approximate,  RunStatus::Timeout,     RunStatus::Killed,
+            RunStatus::Censored, RunStatus::InvalidStart, RunStatus::InvalidGoal, RunStatus::Crash};
 
         /// A prepared statement that finalizes itself.
         class Statement
@@ -28,10 +28,7 @@ namespace ompl_portfolio
                 if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK)
                     throw Error(path + ": SQL error: " + sqlite3_errmsg(db));
             }
-            ~Statement()
-            {
-                sqlite3_finalize(stmt_);
-            }
+            ~Statement() { sqlite3_finalize(stmt_); }
             Statement(const Statement &) = delete;
             Statement &operator=(const Statement &) = delete;
 
@@ -55,27 +52,15 @@ namespace ompl_portfolio
             {
                 sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
             }
-            void bind(int i, double v)
-            {
-                sqlite3_bind_double(stmt_, i, v);
-            }
-            void bind(int i, std::int64_t v)
-            {
-                sqlite3_bind_int64(stmt_, i, v);
-            }
+            void bind(int i, double v) { sqlite3_bind_double(stmt_, i, v); }
+            void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
             std::string text(int i)
             {
                 const unsigned char *t = sqlite3_column_text(stmt_, i);
                 return t ? reinterpret_cast<const char *>(t) : "";
             }
-            double real(int i)
-            {
-                return sqlite3_column_double(stmt_, i);
-            }
-            std::int64_t integer(int i)
-            {
-                return sqlite3_column_int64(stmt_, i);
-            }
+            double real(int i) { return sqlite3_column_double(stmt_, i); }
+            std::int64_t integer(int i) { return sqlite3_column_int64(stmt_, i); }
 
         private:
             sqlite3 *db_;
@@ -89,31 +74,31 @@ namespace ompl_portfolio
             return ::stat(path.c_str(), &st) == 0;
         }
 
-        const char *kInsertRunSql =
-            "INSERT INTO runs(problem_id, planner, run_index, seed, solved, wall_s, cpu_s, validity_checks, status, "
-            "timeout_s) VALUES (?,?,?,?,?,?,?,?,?,?)";
-    }  // namespace
+        const char *kInsertRunSql = "INSERT INTO runs(problem_id, planner, run_index, seed, solved, wall_s, "
+                                    "cpu_s, validity_checks, status, "
+                                    "timeout_s) VALUES (?,?,?,?,?,?,?,?,?,?)";
+    } // namespace
 
     const char *toString(RunStatus status)
     {
         switch (status)
         {
-            case RunStatus::Exact:
-                return "exact";
-            case RunStatus::Approximate:
-                return "approximate";
-            case RunStatus::Timeout:
-                return "timeout";
-            case RunStatus::Killed:
-                return "killed";
-            case RunStatus::Censored:
-                return "censored";
-            case RunStatus::InvalidStart:
-                return "invalid_start";
-            case RunStatus::InvalidGoal:
-                return "invalid_goal";
-            case RunStatus::Crash:
-                return "crash";
+        case RunStatus::Exact:
+            return "exact";
+        case RunStatus::Approximate:
+            return "approximate";
+        case RunStatus::Timeout:
+            return "timeout";
+        case RunStatus::Killed:
+            return "killed";
+        case RunStatus::Censored:
+            return "censored";
+        case RunStatus::InvalidStart:
+            return "invalid_start";
+        case RunStatus::InvalidGoal:
+            return "invalid_goal";
+        case RunStatus::Crash:
+            return "crash";
         }
         return "unknown";
     }
@@ -205,9 +190,12 @@ namespace ompl_portfolio
         exec("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
         exec("CREATE TABLE problems(problem_id TEXT PRIMARY KEY, family TEXT NOT NULL, line TEXT NOT NULL, "
              "fingerprint TEXT NOT NULL)");
-        exec("CREATE TABLE runs(problem_id TEXT NOT NULL REFERENCES problems(problem_id), planner TEXT NOT NULL, "
-             "run_index INTEGER NOT NULL, seed INTEGER NOT NULL, solved INTEGER NOT NULL, wall_s REAL NOT NULL, "
-             "cpu_s REAL NOT NULL, validity_checks INTEGER NOT NULL, status TEXT NOT NULL, timeout_s REAL NOT NULL, "
+        exec("CREATE TABLE runs(problem_id TEXT NOT NULL REFERENCES problems(problem_id), planner TEXT NOT "
+             "NULL, "
+             "run_index INTEGER NOT NULL, seed INTEGER NOT NULL, solved INTEGER NOT NULL, wall_s REAL NOT "
+             "NULL, "
+             "cpu_s REAL NOT NULL, validity_checks INTEGER NOT NULL, status TEXT NOT NULL, timeout_s REAL "
+             "NOT NULL, "
              "PRIMARY KEY(problem_id, planner, run_index)) WITHOUT ROWID");
         exec("INSERT INTO meta VALUES('schema', 'ompl_portfolio.labels')");
         exec("INSERT INTO meta VALUES('schema_version', '" + std::to_string(kSchemaVersion) + "')");
@@ -252,8 +240,8 @@ namespace ompl_portfolio
         try
         {
             Statement find(db_, "SELECT line FROM problems WHERE problem_id = ?", path_);
-            Statement insert(db_, "INSERT INTO problems(problem_id, family, line, fingerprint) VALUES (?,?,?,?)",
-                             path_);
+            Statement insert(
+                db_, "INSERT INTO problems(problem_id, family, line, fingerprint) VALUES (?,?,?,?)", path_);
             for (const ProblemRecord &record : problems)
             {
                 find.reset();
@@ -262,8 +250,9 @@ namespace ompl_portfolio
                 if (find.step())
                 {
                     if (find.text(0) != record.line)
-                        throw Error("label database '" + path_ + "' already holds a different problem with id '" +
-                                    record.problem.id + "'");
+                        throw Error("label database '" + path_ +
+                                    "' already holds a different problem with id '" + record.problem.id +
+                                    "'");
                 }
                 else
                 {
@@ -342,28 +331,32 @@ namespace ompl_portfolio
         sqlite3_bind_text(insertRun_, 9, toString(run.status), -1, SQLITE_STATIC);
         sqlite3_bind_double(insertRun_, 10, run.timeoutSeconds);
         if (sqlite3_step(insertRun_) != SQLITE_DONE)
-            throw Error(path_ + ": cannot store run " + std::to_string(run.runIndex) + " of " + run.planner + " on " +
-                        run.problemId + ": " + sqlite3_errmsg(db_));
+            throw Error(path_ + ": cannot store run " + std::to_string(run.runIndex) + " of " + run.planner +
+                        " on " + run.problemId + ": " + sqlite3_errmsg(db_));
     }
 
     std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, RunStatus>>>
     LabelDatabase::runIndex() const
     {
         std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, RunStatus>>> index;
-        Statement s(db_, "SELECT problem_id, planner, run_index, status FROM runs ORDER BY problem_id, planner, run_index",
-                    path_);
+        Statement s(
+            db_,
+            "SELECT problem_id, planner, run_index, status FROM runs ORDER BY problem_id, planner, run_index",
+            path_);
         while (s.step())
-            index[{s.text(0), s.text(1)}].emplace_back(static_cast<int>(s.integer(2)), runStatusFromString(s.text(3)));
+            index[{s.text(0), s.text(1)}].emplace_back(static_cast<int>(s.integer(2)),
+                                                       runStatusFromString(s.text(3)));
         return index;
     }
 
     std::vector<RunRecord> LabelDatabase::runs() const
     {
         std::vector<RunRecord> result;
-        Statement s(db_,
-                    "SELECT problem_id, planner, run_index, seed, wall_s, cpu_s, validity_checks, status, timeout_s "
-                    "FROM runs ORDER BY problem_id, planner, run_index",
-                    path_);
+        Statement s(
+            db_,
+            "SELECT problem_id, planner, run_index, seed, wall_s, cpu_s, validity_checks, status, timeout_s "
+            "FROM runs ORDER BY problem_id, planner, run_index",
+            path_);
         while (s.step())
         {
             RunRecord r;
@@ -391,10 +384,11 @@ namespace ompl_portfolio
     std::map<std::pair<std::string, std::string>, PlannerStatistics> LabelDatabase::statistics() const
     {
         std::map<std::pair<std::string, std::string>, PlannerStatistics> result;
-        Statement s(db_,
-                    "SELECT problem_id, planner, count(*), sum(solved), "
-                    "avg(CASE WHEN solved THEN wall_s ELSE timeout_s END) FROM runs GROUP BY problem_id, planner",
-                    path_);
+        Statement s(
+            db_,
+            "SELECT problem_id, planner, count(*), sum(solved), "
+            "avg(CASE WHEN solved THEN wall_s ELSE timeout_s END) FROM runs GROUP BY problem_id, planner",
+            path_);
         while (s.step())
             result[{s.text(0), s.text(1)}] =
                 PlannerStatistics{static_cast<int>(s.integer(2)), static_cast<int>(s.integer(3)), s.real(4)};
@@ -414,8 +408,8 @@ namespace ompl_portfolio
                             "' (timeout " + *ours + " s)");
             const auto ourRule = meta("censor_after"), theirRule = other.meta("censor_after");
             if (ourRule && theirRule && *ourRule != *theirRule)
-                throw Error("cannot merge '" + otherPath + "' (censor_after " + *theirRule + ") into '" + path_ +
-                            "' (censor_after " + *ourRule + ")");
+                throw Error("cannot merge '" + otherPath + "' (censor_after " + *theirRule + ") into '" +
+                            path_ + "' (censor_after " + *ourRule + ")");
         }
         Statement attach(db_, "ATTACH DATABASE ? AS other", path_);
         attach.bind(1, otherPath);
@@ -426,10 +420,11 @@ namespace ompl_portfolio
             exec("BEGIN IMMEDIATE");
             try
             {
-                Statement conflictingProblems(db_,
-                                              "SELECT o.problem_id FROM other.problems o JOIN main.problems m "
-                                              "USING(problem_id) WHERE o.line != m.line LIMIT 1",
-                                              path_);
+                Statement conflictingProblems(
+                    db_,
+                    "SELECT o.problem_id FROM other.problems o JOIN main.problems m "
+                    "USING(problem_id) WHERE o.line != m.line LIMIT 1",
+                    path_);
                 if (conflictingProblems.step())
                     throw Error("cannot merge '" + otherPath + "': problem '" + conflictingProblems.text(0) +
                                 "' differs from the one in '" + path_ + "'");
@@ -441,8 +436,9 @@ namespace ompl_portfolio
                     "o.solved != m.solved OR o.timeout_s != m.timeout_s LIMIT 1",
                     path_);
                 if (conflictingRuns.step())
-                    throw Error("cannot merge '" + otherPath + "': run " + std::to_string(conflictingRuns.integer(2)) +
-                                " of " + conflictingRuns.text(1) + " on " + conflictingRuns.text(0) +
+                    throw Error("cannot merge '" + otherPath + "': run " +
+                                std::to_string(conflictingRuns.integer(2)) + " of " +
+                                conflictingRuns.text(1) + " on " + conflictingRuns.text(0) +
                                 " differs from the one in '" + path_ + "'");
                 exec("INSERT OR IGNORE INTO main.problems SELECT * FROM other.problems");
                 exec("INSERT OR IGNORE INTO main.runs SELECT * FROM other.runs");
@@ -464,4 +460,4 @@ namespace ompl_portfolio
         exec("DETACH DATABASE other");
         return added;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -111,14 +111,15 @@ namespace ompl_portfolio
                 const double elapsed = secondsSince(start_);
                 const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
                 const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
-                const double fraction = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
+                const double fraction =
+                    total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
                 if (style_ == ProgressStyle::Bar)
                 {
                     constexpr int width = 30;
                     const int filled = static_cast<int>(fraction * width);
                     std::fprintf(stderr, "\r[%s%s] %zu/%zu runs  %.1f runs/s  ETA %s ",
-                                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
-                                 total_, rate, formatDuration(eta).c_str());
+                                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                                 done, total_, rate, formatDuration(eta).c_str());
                 }
                 else
                     std::fprintf(stderr, "label: %zu/%zu runs (%.0f%%), %.1f runs/s, ETA %s\n", done, total_,
@@ -162,23 +163,23 @@ namespace ompl_portfolio
         {
             switch (static_cast<ompl::base::PlannerStatus::StatusType>(status))
             {
-                case ompl::base::PlannerStatus::EXACT_SOLUTION:
-                    // A solution found after the deadline does not count.
-                    return wall <= timeout ? RunStatus::Exact : RunStatus::Timeout;
-                case ompl::base::PlannerStatus::APPROXIMATE_SOLUTION:
-                    return RunStatus::Approximate;
-                case ompl::base::PlannerStatus::INVALID_START:
-                    return RunStatus::InvalidStart;
-                case ompl::base::PlannerStatus::INVALID_GOAL:
-                    return RunStatus::InvalidGoal;
-                case ompl::base::PlannerStatus::CRASH:
-                case ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
-                    return RunStatus::Crash;
-                default:
-                    return RunStatus::Timeout;
+            case ompl::base::PlannerStatus::EXACT_SOLUTION:
+                // A solution found after the deadline does not count.
+                return wall <= timeout ? RunStatus::Exact : RunStatus::Timeout;
+            case ompl::base::PlannerStatus::APPROXIMATE_SOLUTION:
+                return RunStatus::Approximate;
+            case ompl::base::PlannerStatus::INVALID_START:
+                return RunStatus::InvalidStart;
+            case ompl::base::PlannerStatus::INVALID_GOAL:
+                return RunStatus::InvalidGoal;
+            case ompl::base::PlannerStatus::CRASH:
+            case ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
+                return RunStatus::Crash;
+            default:
+                return RunStatus::Timeout;
             }
         }
-    }  // namespace
+    } // namespace
 
     bool inShard(const std::string &problemId, int index, int count)
     {
@@ -199,7 +200,7 @@ namespace ompl_portfolio
             throw Error("no planners given");
         for (std::size_t i = 0; i < options.planners.size(); ++i)
         {
-            planners().get(options.planners[i]);  // throws for an unknown name, listing the known ones
+            planners().get(options.planners[i]); // throws for an unknown name, listing the known ones
             for (std::size_t j = 0; j < i; ++j)
                 if (options.planners[i] == options.planners[j])
                     throw Error("planner '" + options.planners[i] + "' is listed twice");
@@ -207,12 +208,13 @@ namespace ompl_portfolio
         if (options.runs < 1)
             throw Error("--runs must be at least 1, got " + std::to_string(options.runs));
         if (!(options.timeoutSeconds > 0.0) || !std::isfinite(options.timeoutSeconds))
-            throw Error("--timeout must be a positive number of seconds, got " + std::to_string(options.timeoutSeconds));
+            throw Error("--timeout must be a positive number of seconds, got " +
+                        std::to_string(options.timeoutSeconds));
         if (options.jobs < 0)
             throw Error("--jobs must be at least 1, got " + std::to_string(options.jobs));
         if (options.shardCount < 1 || options.shardIndex < 1 || options.shardIndex > options.shardCount)
-            throw Error("--shard must be I/N with 1 <= I <= N, got " + std::to_string(options.shardIndex) + "/" +
-                        std::to_string(options.shardCount));
+            throw Error("--shard must be I/N with 1 <= I <= N, got " + std::to_string(options.shardIndex) +
+                        "/" + std::to_string(options.shardCount));
         if (options.censorAfter < 0)
             throw Error("--censor-after must be 0 (off) or more, got " + std::to_string(options.censorAfter));
     }
@@ -265,7 +267,8 @@ namespace ompl_portfolio
         validate(options);
         const auto started = Clock::now();
         LabelReport report;
-        report.jobs = options.jobs > 0 ? options.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+        report.jobs = options.jobs > 0 ? options.jobs
+                                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
         std::vector<ProblemRecord> shard;
         for (const ProblemRecord &record : problems)
@@ -286,8 +289,8 @@ namespace ompl_portfolio
         if (const auto stored = db.meta("censor_after"))
         {
             if (*stored != std::to_string(options.censorAfter))
-                throw Error("label database '" + databasePath + "' was labelled with --censor-after " + *stored +
-                            ", not " + std::to_string(options.censorAfter));
+                throw Error("label database '" + databasePath + "' was labelled with --censor-after " +
+                            *stored + ", not " + std::to_string(options.censorAfter));
         }
         else
             db.setMeta("censor_after", std::to_string(options.censorAfter));
@@ -337,13 +340,20 @@ namespace ompl_portfolio
         SignalGuard signals;
         const std::vector<std::string> plannerNames = options.planners;
         const double timeout = options.timeoutSeconds;
-        auto handler = [&shard, &plannerNames, timeout](const RunRequest &request) {
+        auto handler = [&shard, &plannerNames, timeout](const RunRequest &request)
+        {
             ompl::msg::noOutputHandler();
             const RunRecord r = executeRun(shard[static_cast<std::size_t>(request.problem)].problem,
-                                           plannerNames[static_cast<std::size_t>(request.planner)], request.runIndex,
-                                           timeout);
-            RunReply reply{request.problem, request.planner, request.runIndex, r.seed, static_cast<std::int32_t>(r.status),
-                           r.wallSeconds,   r.cpuSeconds,    r.validityChecks};
+                                           plannerNames[static_cast<std::size_t>(request.planner)],
+                                           request.runIndex, timeout);
+            RunReply reply{request.problem,
+                           request.planner,
+                           request.runIndex,
+                           r.seed,
+                           static_cast<std::int32_t>(r.status),
+                           r.wallSeconds,
+                           r.cpuSeconds,
+                           r.validityChecks};
             return reply;
         };
 
@@ -354,7 +364,8 @@ namespace ompl_portfolio
             Clock::time_point runStart;
             bool busy{false};
         };
-        const std::size_t workerCount = std::min<std::size_t>(static_cast<std::size_t>(report.jobs), queue.size());
+        const std::size_t workerCount =
+            std::min<std::size_t>(static_cast<std::size_t>(report.jobs), queue.size());
         std::vector<Slot> slots(workerCount);
         for (Slot &slot : slots)
             slot.worker = std::make_unique<WorkerProcess>(handler);
@@ -366,7 +377,8 @@ namespace ompl_portfolio
         std::size_t recorded = 0;
 
         auto record = [&](const PairWork &work, int runIndex, RunStatus status, double wall, double cpu,
-                          std::uint64_t checks) {
+                          std::uint64_t checks)
+        {
             RunRecord r;
             r.problemId = shard[static_cast<std::size_t>(work.problem)].problem.id;
             r.planner = plannerNames[static_cast<std::size_t>(work.planner)];
@@ -382,7 +394,8 @@ namespace ompl_portfolio
         };
 
         // Give a slot its next run: continue its pair, or take the next pair from the queue.
-        auto dispatch = [&](Slot &slot) {
+        auto dispatch = [&](Slot &slot)
+        {
             while (!slot.busy && !stopRequested)
             {
                 if (!slot.work)
@@ -407,14 +420,16 @@ namespace ompl_portfolio
                 }
                 const int runIndex = work.pending[work.next];
                 const std::string &problemId = shard[static_cast<std::size_t>(work.problem)].problem.id;
-                slot.worker->send({work.problem, work.planner, runIndex,
-                                   runSeed(problemId, plannerNames[static_cast<std::size_t>(work.planner)], runIndex)});
+                slot.worker->send(
+                    {work.problem, work.planner, runIndex,
+                     runSeed(problemId, plannerNames[static_cast<std::size_t>(work.planner)], runIndex)});
                 slot.runStart = Clock::now();
                 slot.busy = true;
             }
         };
 
-        auto finishRun = [&](Slot &slot, RunStatus status, double wall, double cpu, std::uint64_t checks) {
+        auto finishRun = [&](Slot &slot, RunStatus status, double wall, double cpu, std::uint64_t checks)
+        {
             PairWork &work = *slot.work;
             record(work, work.pending[work.next], status, wall, cpu, checks);
             work.trailingTimeouts = exhaustsBudget(status) ? work.trailingTimeouts + 1 : 0;
@@ -451,8 +466,8 @@ namespace ompl_portfolio
                     RunReply reply;
                     if (slot.worker->receive(reply))
                     {
-                        finishRun(slot, static_cast<RunStatus>(reply.status), reply.wallSeconds, reply.cpuSeconds,
-                                  reply.validityChecks);
+                        finishRun(slot, static_cast<RunStatus>(reply.status), reply.wallSeconds,
+                                  reply.cpuSeconds, reply.validityChecks);
                         ++report.executed;
                         report.solveSeconds += reply.wallSeconds;
                     }
@@ -470,7 +485,7 @@ namespace ompl_portfolio
                         slot.worker->restart();
                         const double wall = secondsSince(slot.runStart);
                         finishRun(slot, RunStatus::Killed, wall, 0.0, 0);
-                        report.solveSeconds += wall;  // spent inside solve(), not labeller overhead
+                        report.solveSeconds += wall; // spent inside solve(), not labeller overhead
                         ++report.executed;
                         ++report.killed;
                     }
@@ -489,10 +504,10 @@ namespace ompl_portfolio
             db.rollback();
             throw;
         }
-        slots.clear();  // stops the workers; runs in flight at a stop are simply not recorded
+        slots.clear(); // stops the workers; runs in flight at a stop are simply not recorded
         progress.finish(recorded);
         report.interrupted = stopRequested != 0;
         report.elapsedSeconds = secondsSince(started);
         return report;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

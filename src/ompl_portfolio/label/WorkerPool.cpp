@@ -47,7 +47,7 @@ namespace ompl_portfolio
             }
             return true;
         }
-    }  // namespace
+    } // namespace
 
     WorkerProcess::WorkerProcess(Handler handler) : handler_(std::move(handler))
     {
@@ -136,4 +136,4 @@ namespace ompl_portfolio
     {
         return readAll(fromWorker_, &reply, sizeof reply);
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

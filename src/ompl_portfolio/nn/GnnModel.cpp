@@ -40,13 +40,14 @@ namespace ompl_portfolio
         const std::vector<double> scores = predict(scene);
         std::vector<std::size_t> order(scores.size());
         std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
         return order;
     }
 
     GnnModel::GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
                        std::vector<std::string> planners)
-      : network_(std::move(architecture)), graph_(graph), task_(task), planners_(std::move(planners))
+        : network_(std::move(architecture)), graph_(graph), task_(task), planners_(std::move(planners))
     {
         const GnnArchitecture &a = network_.architecture();
         if (a.nodeFeatures != featureCount(graph_.schema))
@@ -65,8 +66,8 @@ namespace ompl_portfolio
     {
         const GnnArchitecture &a = network_.architecture();
         if (graph.features.cols() != a.nodeFeatures)
-            throw Error("graph has " + std::to_string(graph.features.cols()) + " features per node, the model expects " +
-                        std::to_string(a.nodeFeatures));
+            throw Error("graph has " + std::to_string(graph.features.cols()) +
+                        " features per node, the model expects " + std::to_string(a.nodeFeatures));
         thread_local std::vector<float> normalised, outputs;
         const std::size_t size = static_cast<std::size_t>(graph.features.size());
         if (normalised.size() < size)
@@ -77,12 +78,13 @@ namespace ompl_portfolio
         for (int c = 0; c < x.cols(); ++c)
             for (int r = 0; r < x.rows(); ++r)
                 x(r, c) = (graph.features(r, c) - featureMean[c]) / featureScale[c];
-        network_.forward(normalised.data(), graph.nodes(), graph.source.data(), graph.target.data(), graph.edges(),
-                         nullptr, outputs.data());
+        network_.forward(normalised.data(), graph.nodes(), graph.source.data(), graph.target.data(),
+                         graph.edges(), nullptr, outputs.data());
         if (task_ == PredictionTask::Regress)
         {
             for (int p = 0; p < a.outputs; ++p)
-                scores[p] = static_cast<double>(outputs[static_cast<std::size_t>(p)]) * outputScale[p] + outputOffset[p];
+                scores[p] = static_cast<double>(outputs[static_cast<std::size_t>(p)]) * outputScale[p] +
+                            outputOffset[p];
             return;
         }
         // -log softmax, computed stably.
@@ -123,9 +125,7 @@ namespace ompl_portfolio
         class Reader
         {
         public:
-            explicit Reader(std::string origin) : origin_(std::move(origin))
-            {
-            }
+            explicit Reader(std::string origin) : origin_(std::move(origin)) {}
 
             [[noreturn]] void fail(const std::string &what) const
             {
@@ -147,7 +147,8 @@ namespace ompl_portfolio
                 return v.get<std::string>();
             }
 
-            int integer(const ordered_json &j, const char *key, int lo, int hi, const std::string &path = "") const
+            int integer(const ordered_json &j, const char *key, int lo, int hi,
+                        const std::string &path = "") const
             {
                 const ordered_json &v = at(j, key, path);
                 if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
@@ -175,13 +176,16 @@ namespace ompl_portfolio
             {
                 const ordered_json &v = at(j, key, path);
                 if (!v.is_array() || static_cast<int>(v.size()) != size)
-                    fail("field '" + path + key + "' must be an array of " + std::to_string(size) + " numbers");
+                    fail("field '" + path + key + "' must be an array of " + std::to_string(size) +
+                         " numbers");
                 Eigen::VectorXf result(size);
                 for (int i = 0; i < size; ++i)
                 {
                     const ordered_json &x = v[static_cast<std::size_t>(i)];
-                    if (!x.is_number() || !std::isfinite(x.get<double>()) || (positive && !(x.get<double>() > 0)))
-                        fail("field '" + path + key + "' must hold finite" + (positive ? " positive" : "") + " numbers");
+                    if (!x.is_number() || !std::isfinite(x.get<double>()) ||
+                        (positive && !(x.get<double>() > 0)))
+                        fail("field '" + path + key + "' must hold finite" + (positive ? " positive" : "") +
+                             " numbers");
                     result[i] = x.get<float>();
                 }
                 return result;
@@ -190,7 +194,7 @@ namespace ompl_portfolio
         private:
             std::string origin_;
         };
-    }  // namespace
+    } // namespace
 
     std::string GnnModel::toText() const
     {
@@ -201,9 +205,9 @@ namespace ompl_portfolio
         j["task"] = toString(task_);
         j["planners"] = planners_;
         j["graph"] = {{"schema", toString(graph_.schema)}, {"k", graph_.k}};
-        j["architecture"] = {{"node_features", a.nodeFeatures}, {"edge_conv", a.edgeConv},
-                             {"global_inputs", a.globalInputs}, {"global_branch", a.globalBranch},
-                             {"head", a.head},                  {"outputs", a.outputs}};
+        j["architecture"] = {
+            {"node_features", a.nodeFeatures}, {"edge_conv", a.edgeConv}, {"global_inputs", a.globalInputs},
+            {"global_branch", a.globalBranch}, {"head", a.head},          {"outputs", a.outputs}};
         j["normalisation"] = {{"feature_mean", vectorToJson(featureMean)},
                               {"feature_scale", vectorToJson(featureScale)},
                               {"output_offset", vectorToJson(outputOffset)},
@@ -312,8 +316,8 @@ namespace ompl_portfolio
         std::vector<float> &values = model->network_.parameters();
         const ordered_json &count = r.at(p, "count", "parameters.");
         if (!count.is_number_unsigned() || count.get<std::size_t>() != values.size())
-            r.fail("field 'parameters.count' does not match the architecture (" + std::to_string(values.size()) +
-                   " parameters)");
+            r.fail("field 'parameters.count' does not match the architecture (" +
+                   std::to_string(values.size()) + " parameters)");
         const ordered_json &list = r.at(p, "values", "parameters.");
         if (!list.is_array() || list.size() != values.size())
             r.fail("field 'parameters.values' must hold " + std::to_string(values.size()) + " numbers");
@@ -359,4 +363,4 @@ namespace ompl_portfolio
             throw Error("cannot write model '" + path + "': " + reason);
         }
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -30,7 +30,7 @@ namespace ompl_portfolio
             y.noalias() = x * w.transpose();
             y.rowwise() += b.col(0).transpose();
         }
-    }  // namespace
+    } // namespace
 
     /// A matrix inside the arena.
     struct View
@@ -46,14 +46,14 @@ namespace ompl_portfolio
         {
             const float *input{nullptr};
             int inputWidth{0};
-            View self, neighbour;            // per-node parts of the first linear map
-            std::vector<View> pre, post;     // per MLP layer, per edge
-            View output;                     // per node
+            View self, neighbour;        // per-node parts of the first linear map
+            std::vector<View> pre, post; // per MLP layer, per edge
+            View output;                 // per node
         };
         std::vector<Layer> layers;
         std::vector<View> globalPre, globalPost;
         View readout;
-        std::vector<View> headPre, headPost;  // hidden layers
+        std::vector<View> headPre, headPost; // hidden layers
         View output;
         int nodes{0}, edges{0}, graphs{0};
     };
@@ -143,28 +143,31 @@ namespace ompl_portfolio
     GnnNetwork::Block GnnNetwork::allocate(int rows, int cols)
     {
         Block block{parameters_.size(), rows, cols};
-        parameters_.resize(parameters_.size() + static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), 0.0f);
+        parameters_.resize(
+            parameters_.size() + static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), 0.0f);
         return block;
     }
 
     void GnnNetwork::initialize(std::uint64_t seed)
     {
         SplitMix64 rng(seed);
-        auto fill = [&](const Block &b, double fanIn) {
+        auto fill = [&](const Block &b, double fanIn)
+        {
             const double sigma = 1.0 / std::sqrt(fanIn);
-            for (std::size_t i = 0; i < static_cast<std::size_t>(b.rows) * static_cast<std::size_t>(b.cols); ++i)
+            for (std::size_t i = 0; i < static_cast<std::size_t>(b.rows) * static_cast<std::size_t>(b.cols);
+                 ++i)
                 parameters_[b.offset + i] = static_cast<float>(sigma * rng.normal());
         };
-        auto zero = [&](const Block &b) {
-            std::fill_n(parameters_.begin() + static_cast<long>(b.offset), b.rows * b.cols, 0.0f);
-        };
+        auto zero = [&](const Block &b)
+        { std::fill_n(parameters_.begin() + static_cast<long>(b.offset), b.rows * b.cols, 0.0f); };
         for (const EdgeConvLayer &layer : layers_)
         {
             // theta's first map acts on [h_v; h_u - h_v] with fan-in 2d: draw W1, W2 and store
             // W_self = W1 - W2, W_nbr = W2, so the function's initial distribution is the paper's.
             fill(layer.weightSelf, 2.0 * layer.inputs);
             fill(layer.weightNeighbour, 2.0 * layer.inputs);
-            for (std::size_t i = 0; i < static_cast<std::size_t>(layer.weightSelf.rows * layer.weightSelf.cols); ++i)
+            for (std::size_t i = 0;
+                 i < static_cast<std::size_t>(layer.weightSelf.rows * layer.weightSelf.cols); ++i)
                 parameters_[layer.weightSelf.offset + i] -= parameters_[layer.weightNeighbour.offset + i];
             zero(layer.bias);
             for (const Dense &d : layer.rest)
@@ -193,8 +196,10 @@ namespace ompl_portfolio
         }
         for (int w : architecture_.globalBranch)
             size += 2 * static_cast<std::size_t>(g) * static_cast<std::size_t>(w);
-        size += static_cast<std::size_t>(g) *
-                static_cast<std::size_t>(readoutWidth_ + (architecture_.globalBranch.empty() ? 0 : architecture_.globalBranch.back()));
+        size +=
+            static_cast<std::size_t>(g) *
+            static_cast<std::size_t>(
+                readoutWidth_ + (architecture_.globalBranch.empty() ? 0 : architecture_.globalBranch.back()));
         for (int w : architecture_.head)
             size += 2 * static_cast<std::size_t>(g) * static_cast<std::size_t>(w);
         size += static_cast<std::size_t>(g) * static_cast<std::size_t>(architecture_.outputs);
@@ -202,14 +207,17 @@ namespace ompl_portfolio
     }
 
     void GnnNetwork::forwardTrace(const float *features, int n, const int *source, const int *target, int e,
-                                  const int *nodeGraph, int g, const float *global, float *arena, Trace &t) const
+                                  const int *nodeGraph, int g, const float *global, float *arena,
+                                  Trace &t) const
     {
-        auto carve = [&arena](int rows, int cols) {
+        auto carve = [&arena](int rows, int cols)
+        {
             View v{arena, rows, cols};
             arena += static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
             return v;
         };
-        auto param = [this](const Block &b) { return ConstMatrixMap(parameters_.data() + b.offset, b.rows, b.cols); };
+        auto param = [this](const Block &b)
+        { return ConstMatrixMap(parameters_.data() + b.offset, b.rows, b.cols); };
         t.nodes = n;
         t.edges = e;
         t.graphs = g;
@@ -305,20 +313,20 @@ namespace ompl_portfolio
     {
         const int n = static_cast<int>(batch.features.rows()), e = static_cast<int>(batch.source.size());
         if (batch.features.cols() != architecture_.nodeFeatures)
-            throw Error("graph has " + std::to_string(batch.features.cols()) + " node features, the network expects " +
-                        std::to_string(architecture_.nodeFeatures));
+            throw Error("graph has " + std::to_string(batch.features.cols()) +
+                        " node features, the network expects " + std::to_string(architecture_.nodeFeatures));
         std::vector<float> arena(traceSize(n, e, batch.graphs));
         Trace trace;
-        forwardTrace(batch.features.data(), n, batch.source.data(), batch.target.data(), e, batch.nodeGraph.data(),
-                     batch.graphs, batch.global.data(), arena.data(), trace);
+        forwardTrace(batch.features.data(), n, batch.source.data(), batch.target.data(), e,
+                     batch.nodeGraph.data(), batch.graphs, batch.global.data(), arena.data(), trace);
         return trace.output.map();
     }
 
     void GnnNetwork::forward(const WorkspaceGraph &graph, const float *globalInputs, float *out) const
     {
         if (graph.features.cols() != architecture_.nodeFeatures)
-            throw Error("graph has " + std::to_string(graph.features.cols()) + " node features, the network expects " +
-                        std::to_string(architecture_.nodeFeatures));
+            throw Error("graph has " + std::to_string(graph.features.cols()) +
+                        " node features, the network expects " + std::to_string(architecture_.nodeFeatures));
         forward(graph.features.data(), graph.nodes(), graph.source.data(), graph.target.data(), graph.edges(),
                 globalInputs, out);
     }
@@ -340,9 +348,10 @@ namespace ompl_portfolio
         std::copy_n(trace.output.data, architecture_.outputs, out);
     }
 
-    Eigen::MatrixXf GnnNetwork::backward(const GraphBatch &batch,
-                                         const std::function<Eigen::MatrixXf(const Eigen::MatrixXf &)> &outputGradient,
-                                         std::vector<float> &gradient) const
+    Eigen::MatrixXf
+    GnnNetwork::backward(const GraphBatch &batch,
+                         const std::function<Eigen::MatrixXf(const Eigen::MatrixXf &)> &outputGradient,
+                         std::vector<float> &gradient) const
     {
         const int n = static_cast<int>(batch.features.rows()), e = static_cast<int>(batch.source.size());
         const int g = batch.graphs;
@@ -350,27 +359,30 @@ namespace ompl_portfolio
             throw Error("gradient buffer has the wrong size");
         std::vector<float> arena(traceSize(n, e, g));
         Trace t;
-        forwardTrace(batch.features.data(), n, batch.source.data(), batch.target.data(), e, batch.nodeGraph.data(), g,
-                     batch.global.data(), arena.data(), t);
+        forwardTrace(batch.features.data(), n, batch.source.data(), batch.target.data(), e,
+                     batch.nodeGraph.data(), g, batch.global.data(), arena.data(), t);
         const Eigen::MatrixXf output = t.output.map();
 
-        auto param = [this](const Block &b) { return ConstMatrixMap(parameters_.data() + b.offset, b.rows, b.cols); };
-        auto grad = [&gradient](const Block &b) { return MatrixMap(gradient.data() + b.offset, b.rows, b.cols); };
+        auto param = [this](const Block &b)
+        { return ConstMatrixMap(parameters_.data() + b.offset, b.rows, b.cols); };
+        auto grad = [&gradient](const Block &b)
+        { return MatrixMap(gradient.data() + b.offset, b.rows, b.cols); };
         // dY -> (accumulate dW, db), return dX, for Y = X W^T + b.
-        auto affineBackward = [&](const Eigen::MatrixXf &dy, const Eigen::MatrixXf &x, const Dense &d) {
+        auto affineBackward = [&](const Eigen::MatrixXf &dy, const Eigen::MatrixXf &x, const Dense &d)
+        {
             grad(d.weight).noalias() += dy.transpose() * x;
             grad(d.bias).col(0) += dy.colwise().sum().transpose();
             return Eigen::MatrixXf(dy * param(d.weight));
         };
-        auto throughSelu = [](const Eigen::MatrixXf &dy, const MatrixMap &pre) {
-            return Eigen::MatrixXf(dy.cwiseProduct(pre.unaryExpr(&seluDerivative)));
-        };
+        auto throughSelu = [](const Eigen::MatrixXf &dy, const MatrixMap &pre)
+        { return Eigen::MatrixXf(dy.cwiseProduct(pre.unaryExpr(&seluDerivative))); };
 
         // Head.
         Eigen::MatrixXf dx = outputGradient(output);
         for (std::size_t j = head_.size(); j-- > 0;)
         {
-            const Eigen::MatrixXf x = j == 0 ? Eigen::MatrixXf(t.readout.map()) : Eigen::MatrixXf(t.headPost[j - 1].map());
+            const Eigen::MatrixXf x =
+                j == 0 ? Eigen::MatrixXf(t.readout.map()) : Eigen::MatrixXf(t.headPost[j - 1].map());
             dx = affineBackward(dx, x, head_[j]);
             if (j > 0)
                 dx = throughSelu(dx, t.headPre[j - 1].map());
@@ -384,14 +396,15 @@ namespace ompl_portfolio
             for (std::size_t j = globalBranch_.size(); j-- > 0;)
             {
                 db = throughSelu(db, t.globalPre[j].map());
-                const Eigen::MatrixXf x = j == 0 ? Eigen::MatrixXf(batch.global) : Eigen::MatrixXf(t.globalPost[j - 1].map());
+                const Eigen::MatrixXf x =
+                    j == 0 ? Eigen::MatrixXf(batch.global) : Eigen::MatrixXf(t.globalPost[j - 1].map());
                 db = affineBackward(db, x, globalBranch_[j]);
             }
         }
 
         // EdgeConv layers, last to first.
         int readoutOffset = readoutWidth_;
-        Eigen::MatrixXf dNext;  // dLoss/d(this layer's output) coming from the layer above
+        Eigen::MatrixXf dNext; // dLoss/d(this layer's output) coming from the layer above
         for (std::size_t l = layers_.size(); l-- > 0;)
         {
             const EdgeConvLayer &layer = layers_[l];
@@ -399,7 +412,8 @@ namespace ompl_portfolio
             readoutOffset -= layer.outputs;
             Eigen::MatrixXf dOut = dNext.size() ? dNext : Eigen::MatrixXf::Zero(n, layer.outputs);
             for (int v = 0; v < n; ++v)
-                dOut.row(v) += dReadout.row(batch.nodeGraph[static_cast<std::size_t>(v)]).segment(readoutOffset, layer.outputs);
+                dOut.row(v) += dReadout.row(batch.nodeGraph[static_cast<std::size_t>(v)])
+                                   .segment(readoutOffset, layer.outputs);
             Eigen::MatrixXf ds(e, layer.outputs);
             for (int i = 0; i < e; ++i)
                 ds.row(i) = dOut.row(batch.target[static_cast<std::size_t>(i)]);
@@ -409,7 +423,8 @@ namespace ompl_portfolio
                 ds = affineBackward(ds, tl.post[j - 1].map(), layer.rest[j - 1]);
             }
             const Eigen::MatrixXf dz = throughSelu(ds, tl.pre[0].map());
-            Eigen::MatrixXf dSelf = Eigen::MatrixXf::Zero(n, dz.cols()), dNeighbour = Eigen::MatrixXf::Zero(n, dz.cols());
+            Eigen::MatrixXf dSelf = Eigen::MatrixXf::Zero(n, dz.cols()),
+                            dNeighbour = Eigen::MatrixXf::Zero(n, dz.cols());
             for (int i = 0; i < e; ++i)
             {
                 dSelf.row(batch.target[static_cast<std::size_t>(i)]) += dz.row(i);
@@ -424,4 +439,4 @@ namespace ompl_portfolio
         }
         return output;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

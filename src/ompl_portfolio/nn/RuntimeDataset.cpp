@@ -17,7 +17,8 @@ namespace ompl_portfolio
 
     std::size_t LabelledProblem::fastest() const
     {
-        return static_cast<std::size_t>(std::min_element(meanSeconds.begin(), meanSeconds.end()) - meanSeconds.begin());
+        return static_cast<std::size_t>(std::min_element(meanSeconds.begin(), meanSeconds.end()) -
+                                        meanSeconds.begin());
     }
 
     RuntimeDataset loadDataset(const LabelDatabase &db, const std::vector<std::string> &planners)
@@ -27,7 +28,8 @@ namespace ompl_portfolio
         std::set<std::string> present;
         for (const auto &entry : statistics)
             present.insert(entry.first.second);
-        dataset.planners = planners.empty() ? std::vector<std::string>(present.begin(), present.end()) : planners;
+        dataset.planners =
+            planners.empty() ? std::vector<std::string>(present.begin(), present.end()) : planners;
         for (const std::string &name : dataset.planners)
             if (!present.count(name))
                 throw Error("label database '" + db.path() + "' has no runs of planner '" + name + "'");
@@ -88,4 +90,4 @@ namespace ompl_portfolio
         }
         return split;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -6,8 +6,10 @@
 
 namespace ompl_portfolio
 {
-    BlockValidityChecker::BlockValidityChecker(const ompl::base::SpaceInformationPtr &si, const Nav2dProblem &problem)
-      : ompl::base::StateValidityChecker(si), halfExtents_(0.5 * problem.robotWidth, 0.5 * problem.robotHeight)
+    BlockValidityChecker::BlockValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                               const Nav2dProblem &problem)
+        : ompl::base::StateValidityChecker(si),
+          halfExtents_(0.5 * problem.robotWidth, 0.5 * problem.robotHeight)
     {
         for (const PlanarBox &box : problem.obstacles)
             obstacles_.push_back(box.toOrientedBox());
@@ -52,4 +54,4 @@ namespace ompl_portfolio
         context.pdef->setStartAndGoalStates(start, goal);
         return context;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -26,35 +26,37 @@ namespace ompl_portfolio
         template <typename P>
         void registerPlanner(Registry<PlannerFactory> &registry, const std::string &name)
         {
-            registry.add(name, [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
-                return std::make_shared<P>(si);
-            });
+            registry.add(name,
+                         [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
+                         { return std::make_shared<P>(si); });
         }
-    }  // namespace
+    } // namespace
 
     Registry<PlannerFactory> &planners()
     {
         namespace og = ompl::geometric;
         static Registry<PlannerFactory> registry("planner");
         static std::once_flag builtIns;
-        std::call_once(builtIns, [] {
-            Registry<PlannerFactory> &r = registry;
-            registerPlanner<og::RRT>(r, "RRT");
-            registerPlanner<og::RRTConnect>(r, "RRTConnect");
-            registerPlanner<og::TRRT>(r, "TRRT");
-            registerPlanner<og::LazyRRT>(r, "LazyRRT");
-            registerPlanner<og::BiTRRT>(r, "BiTRRT");
-            registerPlanner<og::RRTstar>(r, "RRTstar");
-            registerPlanner<og::EST>(r, "EST");
-            registerPlanner<og::BiEST>(r, "BiEST");
-            registerPlanner<og::SBL>(r, "SBL");
-            registerPlanner<og::KPIECE1>(r, "KPIECE1");
-            registerPlanner<og::BKPIECE1>(r, "BKPIECE1");
-            registerPlanner<og::LBKPIECE1>(r, "LBKPIECE1");
-            registerPlanner<og::STRIDE>(r, "STRIDE");
-            registerPlanner<og::PRM>(r, "PRM");
-            registerPlanner<og::LazyPRM>(r, "LazyPRM");
-        });
+        std::call_once(builtIns,
+                       []
+                       {
+                           Registry<PlannerFactory> &r = registry;
+                           registerPlanner<og::RRT>(r, "RRT");
+                           registerPlanner<og::RRTConnect>(r, "RRTConnect");
+                           registerPlanner<og::TRRT>(r, "TRRT");
+                           registerPlanner<og::LazyRRT>(r, "LazyRRT");
+                           registerPlanner<og::BiTRRT>(r, "BiTRRT");
+                           registerPlanner<og::RRTstar>(r, "RRTstar");
+                           registerPlanner<og::EST>(r, "EST");
+                           registerPlanner<og::BiEST>(r, "BiEST");
+                           registerPlanner<og::SBL>(r, "SBL");
+                           registerPlanner<og::KPIECE1>(r, "KPIECE1");
+                           registerPlanner<og::BKPIECE1>(r, "BKPIECE1");
+                           registerPlanner<og::LBKPIECE1>(r, "LBKPIECE1");
+                           registerPlanner<og::STRIDE>(r, "STRIDE");
+                           registerPlanner<og::PRM>(r, "PRM");
+                           registerPlanner<og::LazyPRM>(r, "LazyPRM");
+                       });
         return registry;
     }
 
@@ -63,4 +65,4 @@ namespace ompl_portfolio
         static const std::vector<std::string> names{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
         return names;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -20,7 +20,7 @@ namespace ompl_portfolio
         };
 
         constexpr int kMaxAttempts = 1000;
-    }  // namespace
+    } // namespace
 
     Nav2dGenerator::Nav2dGenerator(Nav2dParameters parameters) : parameters_(parameters)
     {
@@ -52,21 +52,23 @@ namespace ompl_portfolio
             for (int tries = 0; tries < kMaxAttempts && static_cast<int>(barriers.size()) < count; ++tries)
             {
                 const double x = rng.uniform(p.barrierXMargin, p.workspace - p.barrierXMargin);
-                const bool spaced = std::all_of(barriers.begin(), barriers.end(), [&](const Barrier &b) {
-                    return std::abs(b.x - x) >= p.minBarrierSpacing;
-                });
+                const bool spaced =
+                    std::all_of(barriers.begin(), barriers.end(),
+                                [&](const Barrier &b) { return std::abs(b.x - x) >= p.minBarrierSpacing; });
                 if (controlled && !spaced)
                     continue;
                 Barrier b;
                 b.x = x;
                 b.thickness = rng.uniform(p.barrierThicknessMin, p.barrierThicknessMax);
-                b.gapWidth = rng.uniform(controlled ? p.gapWidthMin : p.uncontrolledGapWidthMin, p.gapWidthMax);
+                b.gapWidth =
+                    rng.uniform(controlled ? p.gapWidthMin : p.uncontrolledGapWidthMin, p.gapWidthMax);
                 b.gapCenter = rng.uniform(0.5 * b.gapWidth, p.workspace - 0.5 * b.gapWidth);
                 barriers.push_back(b);
             }
             if (static_cast<int>(barriers.size()) < count)
                 continue;
-            std::sort(barriers.begin(), barriers.end(), [](const Barrier &a, const Barrier &b) { return a.x < b.x; });
+            std::sort(barriers.begin(), barriers.end(),
+                      [](const Barrier &a, const Barrier &b) { return a.x < b.x; });
 
             Nav2dProblem problem;
             char id[64];
@@ -81,14 +83,18 @@ namespace ompl_portfolio
             for (const Barrier &b : barriers)
             {
                 const double bottom = -overhang, top = p.workspace + overhang;
-                const double gapLow = b.gapCenter - 0.5 * b.gapWidth, gapHigh = b.gapCenter + 0.5 * b.gapWidth;
+                const double gapLow = b.gapCenter - 0.5 * b.gapWidth,
+                             gapHigh = b.gapCenter + 0.5 * b.gapWidth;
                 if (gapLow > bottom)
-                    problem.obstacles.push_back({{b.x, 0.5 * (bottom + gapLow), 0.0}, b.thickness, gapLow - bottom});
+                    problem.obstacles.push_back(
+                        {{b.x, 0.5 * (bottom + gapLow), 0.0}, b.thickness, gapLow - bottom});
                 if (top > gapHigh)
-                    problem.obstacles.push_back({{b.x, 0.5 * (gapHigh + top), 0.0}, b.thickness, top - gapHigh});
+                    problem.obstacles.push_back(
+                        {{b.x, 0.5 * (gapHigh + top), 0.0}, b.thickness, top - gapHigh});
             }
 
-            auto placeBlock = [&](double y, PlanarPose &pose) {
+            auto placeBlock = [&](double y, PlanarPose &pose)
+            {
                 for (int tries = 0; tries < kMaxAttempts; ++tries)
                 {
                     pose = PlanarPose{rng.uniform(0.0, p.workspace), y, rng.angle()};
@@ -107,7 +113,9 @@ namespace ompl_portfolio
             g["controlled"] = controlled;
             nlohmann::ordered_json bj = nlohmann::ordered_json::array();
             for (const Barrier &b : barriers)
-                bj.push_back({{"x", b.x}, {"thickness", b.thickness}, {"gap_center", b.gapCenter},
+                bj.push_back({{"x", b.x},
+                              {"thickness", b.thickness},
+                              {"gap_center", b.gapCenter},
                               {"gap_width", b.gapWidth}});
             g["barriers"] = bj;
             g["parameters"] = {{"workspace", p.workspace},
@@ -129,4 +137,4 @@ namespace ompl_portfolio
         throw Error("nav2d generator: no valid placement for problem " + std::to_string(index) + " of seed " +
                     std::to_string(seed) + " after " + std::to_string(kMaxAttempts) + " attempts");
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -88,16 +88,18 @@ namespace ompl_portfolio
                 throw Error("field '" + path + "' must be positive");
             return v;
         }
-    }  // namespace
+    } // namespace
 
     Scene Nav2dProblem::scene() const
     {
         Scene scene;
         scene.dimension = 2;
-        scene.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(xMin, yMin, 0.0), Eigen::Vector3d(xMax, yMax, 0.0));
+        scene.bounds =
+            Eigen::AlignedBox3d(Eigen::Vector3d(xMin, yMin, 0.0), Eigen::Vector3d(xMax, yMax, 0.0));
         scene.objects.push_back(planarObject("start", ObjectKind::StartPose, robotAt(start)));
         for (std::size_t i = 0; i < obstacles.size(); ++i)
-            scene.objects.push_back(planarObject("obstacle" + std::to_string(i), ObjectKind::Obstacle, obstacles[i]));
+            scene.objects.push_back(
+                planarObject("obstacle" + std::to_string(i), ObjectKind::Obstacle, obstacles[i]));
         scene.objects.push_back(planarObject("goal", ObjectKind::GoalPose, robotAt(goal)));
         return scene;
     }
@@ -127,7 +129,7 @@ namespace ompl_portfolio
         {
             j = ordered_json::parse(line);
         }
-        catch (const nlohmann::json::exception &e)  // parse errors, and numbers beyond a double's range
+        catch (const nlohmann::json::exception &e) // parse errors, and numbers beyond a double's range
         {
             throw Error(std::string("not valid JSON (") + e.what() + ")");
         }
@@ -135,7 +137,8 @@ namespace ompl_portfolio
             throw Error("a problem line must be a JSON object");
         const ordered_json &format = field(j, "format", "");
         if (!format.is_string() || format.get<std::string>() != kProblemFormat)
-            throw Error("field 'format' must be \"" + std::string(kProblemFormat) + "\", found " + format.dump());
+            throw Error("field 'format' must be \"" + std::string(kProblemFormat) + "\", found " +
+                        format.dump());
 
         Nav2dProblem p;
         const ordered_json &id = field(j, "id", "");
@@ -187,4 +190,4 @@ namespace ompl_portfolio
         p.generatorJson = generator.dump();
         return p;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

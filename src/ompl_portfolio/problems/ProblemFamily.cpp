@@ -11,11 +11,13 @@ namespace ompl_portfolio
     {
         static Registry<ProblemFamily> registry("problem family");
         static std::once_flag builtIns;
-        std::call_once(builtIns, [] {
-            registry.add("nav2d", [generator = Nav2dGenerator()](std::uint64_t seed, std::uint64_t index) {
-                return generator.generate(seed, index);
+        std::call_once(
+            builtIns,
+            []
+            {
+                registry.add("nav2d", [generator = Nav2dGenerator()](std::uint64_t seed, std::uint64_t index)
+                             { return generator.generate(seed, index); });
             });
-        });
         return registry;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -71,4 +71,4 @@ namespace ompl_portfolio
             throw Error("cannot write problem file '" + path + "': " + reason);
         }
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -12,16 +12,16 @@ namespace ompl_portfolio
     {
         switch (kind)
         {
-            case ObjectKind::Obstacle:
-                return "obstacle";
-            case ObjectKind::StartPose:
-                return "start";
-            case ObjectKind::GoalPose:
-                return "goal";
-            case ObjectKind::ActiveLink:
-                return "active_link";
-            case ObjectKind::InactiveLink:
-                return "inactive_link";
+        case ObjectKind::Obstacle:
+            return "obstacle";
+        case ObjectKind::StartPose:
+            return "start";
+        case ObjectKind::GoalPose:
+            return "goal";
+        case ObjectKind::ActiveLink:
+            return "active_link";
+        case ObjectKind::InactiveLink:
+            return "inactive_link";
         }
         return "unknown";
     }
@@ -60,7 +60,7 @@ namespace ompl_portfolio
 
     std::size_t Scene::count(ObjectKind kind) const
     {
-        return static_cast<std::size_t>(
-            std::count_if(objects.begin(), objects.end(), [kind](const WorkspaceObject &o) { return o.kind == kind; }));
+        return static_cast<std::size_t>(std::count_if(
+            objects.begin(), objects.end(), [kind](const WorkspaceObject &o) { return o.kind == kind; }));
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -8,4 +8,4 @@ namespace ompl_portfolio
         static Registry<SceneProviderPtr> registry("scene provider");
         return registry;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

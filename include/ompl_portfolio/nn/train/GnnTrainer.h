@@ -19,7 +19,7 @@ namespace ompl_portfolio
         /// Sum over validation problems of the true mean time of the planner the model picks.
         double validationSelectedSeconds{0.0};
         double validationAccuracy{0.0};
-        double seconds{0.0};  ///< wall time of the epoch
+        double seconds{0.0}; ///< wall time of the epoch
         bool improved{false};
     };
 
@@ -34,7 +34,7 @@ namespace ompl_portfolio
         int epochs{300};
         int batchSize{32};
         double learningRate{1e-3};
-        int patience{40};  ///< stop after this many epochs without a better validation loss
+        int patience{40}; ///< stop after this many epochs without a better validation loss
         std::uint64_t seed{1};
         std::uint64_t splitSeed{1};
         double testFraction{0.2};
@@ -58,4 +58,4 @@ namespace ompl_portfolio
 
     /// Regression targets: log of the mean time, floored so that 0-time labels stay finite.
     double logTimeTarget(double meanSeconds);
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio

@@ -22,8 +22,7 @@ namespace ompl_portfolio
         class Adam
         {
         public:
-            Adam(std::size_t size, double learningRate)
-              : rate_(learningRate), m_(size, 0.0f), v_(size, 0.0f)
+            Adam(std::size_t size, double learningRate) : rate_(learningRate), m_(size, 0.0f), v_(size, 0.0f)
             {
             }
 
@@ -51,12 +50,12 @@ namespace ompl_portfolio
         struct Examples
         {
             std::vector<WorkspaceGraph> graphs;
-            Eigen::MatrixXf targets;  ///< problems x planners: standardised log times
+            Eigen::MatrixXf targets; ///< problems x planners: standardised log times
             std::vector<int> fastest;
         };
 
-        GraphBatch batchOf(const Examples &examples, const std::vector<std::size_t> &indices, std::size_t begin,
-                           std::size_t end)
+        GraphBatch batchOf(const Examples &examples, const std::vector<std::size_t> &indices,
+                           std::size_t begin, std::size_t end)
         {
             GraphBatch batch;
             for (std::size_t i = begin; i < end; ++i)
@@ -66,7 +65,8 @@ namespace ompl_portfolio
 
         /// Loss of a batch's outputs and its gradient with respect to them.
         double lossAndGradient(PredictionTask task, const Eigen::MatrixXf &outputs, const Examples &examples,
-                               const std::vector<std::size_t> &indices, std::size_t begin, Eigen::MatrixXf *gradient)
+                               const std::vector<std::size_t> &indices, std::size_t begin,
+                               Eigen::MatrixXf *gradient)
         {
             const int g = static_cast<int>(outputs.rows()), p = static_cast<int>(outputs.cols());
             if (gradient)
@@ -77,7 +77,8 @@ namespace ompl_portfolio
                 const std::size_t example = indices[begin + static_cast<std::size_t>(i)];
                 if (task == PredictionTask::Regress)
                 {
-                    const Eigen::RowVectorXf diff = outputs.row(i) - examples.targets.row(static_cast<long>(example));
+                    const Eigen::RowVectorXf diff =
+                        outputs.row(i) - examples.targets.row(static_cast<long>(example));
                     loss += diff.squaredNorm() / (g * p);
                     if (gradient)
                         gradient->row(i) = 2.0f * diff / static_cast<float>(g * p);
@@ -99,7 +100,7 @@ namespace ompl_portfolio
             }
             return loss;
         }
-    }  // namespace
+    } // namespace
 
     double logTimeTarget(double meanSeconds)
     {
@@ -110,7 +111,8 @@ namespace ompl_portfolio
     {
         if (dataset.problems.empty())
             throw Error("no labelled problems to train on");
-        if (options.epochs < 1 || options.batchSize < 1 || !(options.learningRate > 0) || options.patience < 1)
+        if (options.epochs < 1 || options.batchSize < 1 || !(options.learningRate > 0) ||
+            options.patience < 1)
             throw Error("training options: epochs, batch size, learning rate and patience must be positive");
         const auto started = Clock::now();
         const int planners = static_cast<int>(dataset.planners.size());
@@ -120,9 +122,11 @@ namespace ompl_portfolio
         architecture.edgeConv = options.edgeConv;
         architecture.head = options.head;
         architecture.outputs = planners;
-        TrainResult result{GnnModel(architecture, options.graph, options.task, dataset.planners), {}, {}, 0.0, 0.0};
+        TrainResult result{
+            GnnModel(architecture, options.graph, options.task, dataset.planners), {}, {}, 0.0, 0.0};
         GnnModel &model = result.model;
-        result.split = splitByProblem(dataset, options.splitSeed, options.testFraction, options.validationFraction);
+        result.split =
+            splitByProblem(dataset, options.splitSeed, options.testFraction, options.validationFraction);
         const DatasetSplit &split = result.split;
         if (split.train.empty() || split.validation.empty())
             throw Error("too few problems for a train/validation split");
@@ -143,14 +147,16 @@ namespace ompl_portfolio
             const int f = architecture.nodeFeatures;
             Eigen::VectorXd sum = Eigen::VectorXd::Zero(f), squares = Eigen::VectorXd::Zero(f);
             double nodes = 0;
-            Eigen::VectorXd tSum = Eigen::VectorXd::Zero(planners), tSquares = Eigen::VectorXd::Zero(planners);
+            Eigen::VectorXd tSum = Eigen::VectorXd::Zero(planners),
+                            tSquares = Eigen::VectorXd::Zero(planners);
             for (std::size_t i : split.train)
             {
                 const Eigen::MatrixXd x = examples.graphs[i].features.cast<double>();
                 sum += x.colwise().sum().transpose();
                 squares += x.array().square().colwise().sum().matrix().transpose();
                 nodes += static_cast<double>(x.rows());
-                const Eigen::VectorXd t = examples.targets.row(static_cast<long>(i)).transpose().cast<double>();
+                const Eigen::VectorXd t =
+                    examples.targets.row(static_cast<long>(i)).transpose().cast<double>();
                 tSum += t;
                 tSquares += t.array().square().matrix();
             }
@@ -169,9 +175,11 @@ namespace ompl_portfolio
             }
             for (WorkspaceGraph &graph : examples.graphs)
                 for (int c = 0; c < f; ++c)
-                    graph.features.col(c) = (graph.features.col(c).array() - model.featureMean[c]) / model.featureScale[c];
+                    graph.features.col(c) =
+                        (graph.features.col(c).array() - model.featureMean[c]) / model.featureScale[c];
             for (int p = 0; p < planners; ++p)
-                examples.targets.col(p) = (examples.targets.col(p).array() - model.outputOffset[p]) / model.outputScale[p];
+                examples.targets.col(p) =
+                    (examples.targets.col(p).array() - model.outputOffset[p]) / model.outputScale[p];
         }
 
         GnnNetwork &network = model.network();
@@ -185,7 +193,8 @@ namespace ompl_portfolio
         double trainingSeconds = 0.0;
 
         // Scores of a set of problems in "lower is faster" form, for selection metrics.
-        auto evaluate = [&](const std::vector<std::size_t> &indices, double *loss) {
+        auto evaluate = [&](const std::vector<std::size_t> &indices, double *loss)
+        {
             std::vector<std::vector<double>> scores, times;
             double total = 0.0;
             for (std::size_t begin = 0; begin < indices.size(); begin += 256)
@@ -199,11 +208,13 @@ namespace ompl_portfolio
                 {
                     std::vector<double> s(static_cast<std::size_t>(planners));
                     for (int p = 0; p < planners; ++p)
-                        s[static_cast<std::size_t>(p)] = options.task == PredictionTask::Regress
-                                                             ? out(i, p) * model.outputScale[p] + model.outputOffset[p]
-                                                             : -out(i, p);
+                        s[static_cast<std::size_t>(p)] =
+                            options.task == PredictionTask::Regress
+                                ? out(i, p) * model.outputScale[p] + model.outputOffset[p]
+                                : -out(i, p);
                     scores.push_back(std::move(s));
-                    times.push_back(dataset.problems[indices[begin + static_cast<std::size_t>(i)]].meanSeconds);
+                    times.push_back(
+                        dataset.problems[indices[begin + static_cast<std::size_t>(i)]].meanSeconds);
                 }
             }
             if (loss)
@@ -219,15 +230,18 @@ namespace ompl_portfolio
             for (std::size_t i = order.size(); i > 1; --i)
                 std::swap(order[i - 1], order[shuffle.next() % i]);
             double trainLoss = 0.0;
-            for (std::size_t begin = 0; begin < order.size(); begin += static_cast<std::size_t>(options.batchSize))
+            for (std::size_t begin = 0; begin < order.size();
+                 begin += static_cast<std::size_t>(options.batchSize))
             {
-                const std::size_t end = std::min(order.size(), begin + static_cast<std::size_t>(options.batchSize));
+                const std::size_t end =
+                    std::min(order.size(), begin + static_cast<std::size_t>(options.batchSize));
                 const GraphBatch batch = batchOf(examples, order, begin, end);
                 std::fill(gradient.begin(), gradient.end(), 0.0f);
                 double batchLoss = 0.0;
                 network.backward(
                     batch,
-                    [&](const Eigen::MatrixXf &outputs) {
+                    [&](const Eigen::MatrixXf &outputs)
+                    {
                         Eigen::MatrixXf d;
                         batchLoss = lossAndGradient(options.task, outputs, examples, order, begin, &d);
                         return d;
@@ -280,7 +294,8 @@ namespace ompl_portfolio
             std::vector<double> trainTotals(static_cast<std::size_t>(planners), 0.0);
             for (std::size_t i : split.train)
                 for (int p = 0; p < planners; ++p)
-                    trainTotals[static_cast<std::size_t>(p)] += dataset.problems[i].meanSeconds[static_cast<std::size_t>(p)];
+                    trainTotals[static_cast<std::size_t>(p)] +=
+                        dataset.problems[i].meanSeconds[static_cast<std::size_t>(p)];
             const std::size_t sbs = static_cast<std::size_t>(
                 std::min_element(trainTotals.begin(), trainTotals.end()) - trainTotals.begin());
             double sbsSeconds = 0.0;
@@ -289,7 +304,8 @@ namespace ompl_portfolio
             metrics["sbs"] = dataset.planners[sbs];
             metrics["test_sbs_s"] = sbsSeconds;
             if (sbsSeconds > quality.bestSeconds)
-                metrics["test_gap_closed"] = (sbsSeconds - quality.selectedSeconds) / (sbsSeconds - quality.bestSeconds);
+                metrics["test_gap_closed"] =
+                    (sbsSeconds - quality.selectedSeconds) / (sbsSeconds - quality.bestSeconds);
             if (options.task == PredictionTask::Regress)
             {
                 nlohmann::ordered_json rho;
@@ -299,7 +315,8 @@ namespace ompl_portfolio
                     for (std::size_t k = 0; k < split.test.size(); ++k)
                     {
                         predicted.push_back(scores[k][static_cast<std::size_t>(p)]);
-                        actual.push_back(dataset.problems[split.test[k]].meanSeconds[static_cast<std::size_t>(p)]);
+                        actual.push_back(
+                            dataset.problems[split.test[k]].meanSeconds[static_cast<std::size_t>(p)]);
                     }
                     rho[dataset.planners[static_cast<std::size_t>(p)]] = spearman(predicted, actual);
                 }
@@ -324,7 +341,8 @@ namespace ompl_portfolio
         model.trainingJson = training.dump();
 
         result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-        result.graphsPerSecond = trainingSeconds > 0 ? static_cast<double>(graphsSeen) / trainingSeconds : 0.0;
+        result.graphsPerSecond =
+            trainingSeconds > 0 ? static_cast<double>(graphsSeen) / trainingSeconds : 0.0;
         return result;
     }
-}  // namespace ompl_portfolio
+} // namespace ompl_portfolio
