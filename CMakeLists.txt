@@ -33,6 +33,13 @@ find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Gradient-boosted trees for the classical baseline. Debian 12's XGBoost CMake config points at
+# /usr/bin/xgboost from another package, so use the C API's header and library directly.
+find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
+find_library(XGBOOST_LIBRARY NAMES xgboost REQUIRED)
+add_library(xgboost_c_api INTERFACE IMPORTED)
+set_target_properties(xgboost_c_api PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${XGBOOST_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${XGBOOST_LIBRARY}")
 include(FindOMPLTarget) # wraps OMPL's variable-only config into an imported target
 
 set(OMPL_PORTFOLIO_WARNINGS -Wall -Wextra -Wpedantic)
@@ -41,6 +48,7 @@ set(OMPL_PORTFOLIO_WARNINGS -Wall -Wextra -Wpedantic)
 add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/Error.cpp
   src/ompl_portfolio/core/Hash.cpp
+  src/ompl_portfolio/core/FileIO.cpp
   src/ompl_portfolio/scene/Scene.cpp
   src/ompl_portfolio/scene/SceneProvider.cpp
   src/ompl_portfolio/geometry/OrientedBox2D.cpp
@@ -57,9 +65,13 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
   src/ompl_portfolio/nn/GnnModel.cpp
+  src/ompl_portfolio/nn/LoadPredictor.cpp
   src/ompl_portfolio/nn/RuntimeDataset.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
   src/ompl_portfolio/eval/SelectionMetrics.cpp
+  src/ompl_portfolio/eval/HeldOutMetrics.cpp
+  src/ompl_portfolio/baselines/ProblemFeatures.cpp
+  src/ompl_portfolio/baselines/TreeModel.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC
@@ -68,7 +80,7 @@ target_include_directories(ompl_portfolio PUBLIC
 target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
   PUBLIC ompl::ompl Eigen3::Eigen fcl
-  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api)
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- command-line program -------------------------------------------------

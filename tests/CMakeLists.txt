@@ -52,3 +52,6 @@ if(NOT OMPL_PORTFOLIO_SANITIZE)
             -DWORK_DIR=${CMAKE_BINARY_DIR}/package_test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
   set_tests_properties(PackageConsumer PROPERTIES TIMEOUT 300)
 endif()
+
+ompl_portfolio_add_test(test_baselines
+  SOURCES baselines/TreeModelTest.cpp)

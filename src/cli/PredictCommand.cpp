@@ -28,7 +28,8 @@ namespace ompl_portfolio::cli
         cmd->callback(
             [o]
             {
-                const GnnModel model = GnnModel::load(o->model);
+                const std::unique_ptr<RuntimePredictor> predictor = loadPredictor(o->model);
+                const RuntimePredictor &model = *predictor;
                 const auto problems = readProblemFile(o->problems);
                 const auto &names = model.planners();
                 for (const ProblemRecord &record : problems)

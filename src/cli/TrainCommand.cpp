@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/baselines/TreeModel.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 
 #include <cstdio>
@@ -57,8 +58,9 @@ namespace ompl_portfolio::cli
         CLI::App *cmd = app.add_subcommand("train", "Train a runtime predictor on a label database");
         cmd->add_option("--db", o->db, "Label database")->required();
         cmd->add_option("--out", o->out, "Model file to write")->required();
-        cmd->add_option("--model", o->model, "Model kind: gnn")
-            ->check(CLI::IsMember({"gnn"}))
+        cmd->add_option("--model", o->model,
+                        "Model kind: gnn, or trees (gradient-boosted trees on hand-made features)")
+            ->check(CLI::IsMember({"gnn", "trees"}))
             ->capture_default_str();
         cmd->add_option("--task", o->task,
                         "classify (which planner is fastest) or regress (log time per planner)")
@@ -98,6 +100,20 @@ namespace ompl_portfolio::cli
                 };
                 const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
                 const RuntimeDataset dataset = loadDataset(db, o->planners);
+                if (o->model == "trees")
+                {
+                    if (options.task != PredictionTask::Regress)
+                        throw Error("--model trees predicts times: use --task regress");
+                    TreeOptions trees;
+                    trees.seed = options.seed;
+                    trees.splitSeed = options.splitSeed;
+                    const TreeModel model = TreeModel::train(dataset, trees);
+                    model.save(o->out);
+                    std::printf("trained gradient-boosted trees on %zu problems; wrote %s\n",
+                                dataset.problems.size(), o->out.c_str());
+                    std::printf("held-out metrics: %s\n", model.metricsJson.c_str());
+                    return;
+                }
                 const TrainResult result = trainGnn(dataset, options);
                 result.model.save(o->out);
                 std::printf(

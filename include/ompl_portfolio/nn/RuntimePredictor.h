@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/scene/Scene.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,4 +27,7 @@ namespace ompl_portfolio
         /// Planner indices, best first.
         std::vector<std::size_t> ranking(const Scene &scene) const;
     };
+
+    /// Load any model file (`kind` gnn or trees); throws Error naming the file.
+    std::unique_ptr<RuntimePredictor> loadPredictor(const std::string &path);
 } // namespace ompl_portfolio

@@ -2,20 +2,15 @@
 #include "ompl_portfolio/nn/GnnModel.h"
 
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/core/FileIO.h"
+#include "ModelDocument.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <numeric>
 #include <optional>
-#include <sstream>
-
-#include <unistd.h>
 
 namespace ompl_portfolio
 {
@@ -113,14 +108,6 @@ namespace ompl_portfolio
             return a;
         }
 
-        /// Checksum of the whole document without its "fnv1a64" field: any change to a value
-        /// (not just to the weights) is detected, so a damaged file never loads as a wrong model.
-        std::string documentChecksum(ordered_json document)
-        {
-            document.erase("fnv1a64");
-            return toHex(fnv1a64(document.dump()));
-        }
-
         /// Checked access into the model document; errors name the field.
         class Reader
         {
@@ -216,7 +203,7 @@ namespace ompl_portfolio
         j["metrics"] = ordered_json::parse(metricsJson);
         const std::vector<float> &values = network_.parameters();
         j["parameters"] = {{"count", values.size()}, {"values", values}};
-        j["fnv1a64"] = documentChecksum(j);
+        j["fnv1a64"] = modelDocumentChecksum(j);
         return j.dump() + "\n";
     }
 
@@ -237,7 +224,7 @@ namespace ompl_portfolio
         const std::string format = r.string(j, "format");
         if (format != kFormat)
             r.fail("format '" + format + "', this program reads '" + kFormat + "'");
-        if (r.string(j, "fnv1a64") != documentChecksum(j))
+        if (r.string(j, "fnv1a64") != modelDocumentChecksum(j))
             r.fail("checksum mismatch: the file is corrupted or was edited");
         if (r.string(j, "kind") != "gnn")
             r.fail("field 'kind' must be \"gnn\"");
@@ -333,34 +320,11 @@ namespace ompl_portfolio
 
     GnnModel GnnModel::load(const std::string &path)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw Error("cannot read model '" + path + "': " + std::strerror(errno));
-        std::ostringstream text;
-        text << in.rdbuf();
-        return fromText(text.str(), path);
+        return fromText(readFile(path, "model"), path);
     }
 
     void GnnModel::save(const std::string &path) const
     {
-        const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-        {
-            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-            if (!out)
-                throw Error("cannot write model '" + path + "': " + std::strerror(errno));
-            out << toText();
-            out.flush();
-            if (!out)
-            {
-                std::remove(temporary.c_str());
-                throw Error("cannot write model '" + path + "': write failed");
-            }
-        }
-        if (std::rename(temporary.c_str(), path.c_str()) != 0)
-        {
-            const std::string reason = std::strerror(errno);
-            std::remove(temporary.c_str());
-            throw Error("cannot write model '" + path + "': " + reason);
-        }
+        writeFileAtomically(path, toText(), "model");
     }
 } // namespace ompl_portfolio

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/problems/ProblemFile.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/FileIO.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -50,25 +51,9 @@ namespace ompl_portfolio
 
     void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems)
     {
-        const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-        {
-            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-            if (!out)
-                throw Error("cannot write problem file '" + path + "': " + std::strerror(errno));
-            for (const Nav2dProblem &problem : problems)
-                out << toJsonLine(problem) << '\n';
-            out.flush();
-            if (!out)
-            {
-                std::remove(temporary.c_str());
-                throw Error("cannot write problem file '" + path + "': write failed");
-            }
-        }
-        if (std::rename(temporary.c_str(), path.c_str()) != 0)
-        {
-            const std::string reason = std::strerror(errno);
-            std::remove(temporary.c_str());
-            throw Error("cannot write problem file '" + path + "': " + reason);
-        }
+        std::string text;
+        for (const Nav2dProblem &problem : problems)
+            text += toJsonLine(problem) + '\n';
+        writeFileAtomically(path, text, "problem file");
     }
 } // namespace ompl_portfolio

@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
+#include "ompl_portfolio/eval/HeldOutMetrics.h"
 #include "ompl_portfolio/eval/SelectionMetrics.h"
 
 #include <nlohmann/json.hpp>
@@ -280,50 +281,11 @@ namespace ompl_portfolio
         network.parameters() = best;
 
         // Held-out metrics, stored in the model.
-        nlohmann::ordered_json metrics;
-        if (!split.test.empty())
         {
-            double testLoss = 0.0;
-            const auto [quality, scores] = evaluate(split.test, &testLoss);
-            metrics["test_problems"] = split.test.size();
-            metrics["test_loss"] = testLoss;
-            metrics["test_accuracy"] = quality.accuracy;
-            metrics["test_selected_s"] = quality.selectedSeconds;
-            metrics["test_oracle_s"] = quality.bestSeconds;
-            // Single best solver: the planner with the lowest total on the training split.
-            std::vector<double> trainTotals(static_cast<std::size_t>(planners), 0.0);
-            for (std::size_t i : split.train)
-                for (int p = 0; p < planners; ++p)
-                    trainTotals[static_cast<std::size_t>(p)] +=
-                        dataset.problems[i].meanSeconds[static_cast<std::size_t>(p)];
-            const std::size_t sbs = static_cast<std::size_t>(
-                std::min_element(trainTotals.begin(), trainTotals.end()) - trainTotals.begin());
-            double sbsSeconds = 0.0;
-            for (std::size_t i : split.test)
-                sbsSeconds += dataset.problems[i].meanSeconds[sbs];
-            metrics["sbs"] = dataset.planners[sbs];
-            metrics["test_sbs_s"] = sbsSeconds;
-            if (sbsSeconds > quality.bestSeconds)
-                metrics["test_gap_closed"] =
-                    (sbsSeconds - quality.selectedSeconds) / (sbsSeconds - quality.bestSeconds);
-            if (options.task == PredictionTask::Regress)
-            {
-                nlohmann::ordered_json rho;
-                for (int p = 0; p < planners; ++p)
-                {
-                    std::vector<double> predicted, actual;
-                    for (std::size_t k = 0; k < split.test.size(); ++k)
-                    {
-                        predicted.push_back(scores[k][static_cast<std::size_t>(p)]);
-                        actual.push_back(
-                            dataset.problems[split.test[k]].meanSeconds[static_cast<std::size_t>(p)]);
-                    }
-                    rho[dataset.planners[static_cast<std::size_t>(p)]] = spearman(predicted, actual);
-                }
-                metrics["test_spearman"] = rho;
-            }
+            const auto scores = evaluate(split.test, nullptr).second;
+            model.metricsJson =
+                heldOutMetricsJson(dataset, split, scores, options.task == PredictionTask::Regress);
         }
-        model.metricsJson = metrics.dump();
         nlohmann::ordered_json training;
         training["data_fingerprint"] = dataset.fingerprint;
         training["problems"] = dataset.problems.size();

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// Gradient-boosted trees (XGBoost) setup for the classical baseline.
+    struct TreeOptions
+    {
+        int rounds{300};
+        int maxDepth{4};
+        double learningRate{0.05};
+        double subsample{0.8};
+        std::uint64_t seed{1};
+        std::uint64_t splitSeed{1};
+        double testFraction{0.2};
+        double validationFraction{0.1};
+    };
+
+    /// The algorithm-selection field's strong classical baseline: per planner, a gradient-boosted
+    /// tree regressor of the log mean time on handMadeFeatures(). XGBoost (Debian's
+    /// libxgboost-dev) does the boosting; see CONTRIBUTING.md for why. Trained on the same
+    /// seeded split by problem as the GNN, so their held-out metrics compare directly.
+    class TreeModel : public RuntimePredictor
+    {
+    public:
+        static constexpr const char *kFormat = "ompl_portfolio.model/1";
+
+        static TreeModel train(const RuntimeDataset &dataset, const TreeOptions &options);
+        /// Throws Error naming the file and what is wrong.
+        static TreeModel load(const std::string &path);
+        static TreeModel fromText(const std::string &text, const std::string &origin);
+        void save(const std::string &path) const;
+        std::string toText() const;
+
+        const std::vector<std::string> &planners() const override { return planners_; }
+        bool predictsTime() const override { return true; }
+        std::vector<double> predict(const Scene &scene) const override;
+
+        std::string trainingJson{"{}"};
+        std::string metricsJson{"{}"};
+
+    private:
+        struct BoosterFree
+        {
+            void operator()(void *booster) const;
+        };
+        using Booster = std::unique_ptr<void, BoosterFree>; ///< an XGBoost BoosterHandle
+
+        TreeModel() = default;
+
+        std::vector<std::string> planners_;
+        std::vector<Booster> boosters_;        ///< one per planner
+        std::vector<std::string> boosterJson_; ///< each booster as XGBoost's JSON model
+        /// XGBoost's DMatrix-based prediction is not documented as thread-safe: serialise it.
+        std::unique_ptr<std::mutex> mutex_{std::make_unique<std::mutex>()};
+    };
+} // namespace ompl_portfolio

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/baselines/ProblemFeatures.h"
+#include "ompl_portfolio/baselines/TreeModel.h"
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/SplitMix64.h"
+#include "ompl_portfolio/problems/Nav2dGenerator.h"
+
+#include "support/TempDirectory.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+using namespace ompl_portfolio;
+
+namespace
+{
+    /// Labels that depend on the narrowest crossed gap: a tree should find them.
+    RuntimeDataset gapDataset(int problems)
+    {
+        RuntimeDataset d;
+        d.planners = {"Narrow", "Wide"};
+        d.timeoutSeconds = 1.0;
+        d.fingerprint = "gaps";
+        const Nav2dGenerator generator;
+        for (int i = 0; i < problems; ++i)
+        {
+            LabelledProblem lp;
+            lp.problem = generator.generate(23, static_cast<std::uint64_t>(i));
+            const double gapRatio = handMadeFeatures(lp.problem.scene())[3];
+            lp.meanSeconds = {gapRatio < 2.5 ? 0.01 : 0.05, 0.03};
+            lp.solvedRuns = {10, 10};
+            lp.runs = {10, 10};
+            d.problems.push_back(lp);
+        }
+        return d;
+    }
+
+    TreeOptions quick()
+    {
+        TreeOptions o;
+        o.rounds = 40;
+        return o;
+    }
+} // namespace
+
+TEST(ProblemFeatures, RecoverBarriersAndGapsFromTheScene)
+{
+    Nav2dProblem p;
+    p.id = "hand";
+    p.start = {0.1, 0.0, 0.0};
+    p.goal = {0.8, 0.9, M_PI / 2};
+    // One barrier at x = 0.45 with a gap from y = 0.40 to 0.46 (0.06 = 2 x the block's 0.03).
+    p.obstacles.push_back({{0.45, 0.165, 0.0}, 0.03, 0.47});
+    p.obstacles.push_back({{0.45, 0.73, 0.0}, 0.03, 0.54});
+    // One barrier outside [start x, goal x], with a wide gap.
+    p.obstacles.push_back({{0.85, 0.2, 0.0}, 0.02, 0.4});
+    const auto f = handMadeFeatures(p.scene());
+    ASSERT_EQ(f.size(), handMadeFeatureNames().size());
+    EXPECT_FLOAT_EQ(f[0], 3);      // obstacles
+    EXPECT_FLOAT_EQ(f[1], 2);      // barriers
+    EXPECT_FLOAT_EQ(f[2], 1);      // crossed
+    EXPECT_NEAR(f[3], 2.0, 1e-5);  // narrowest crossed gap / thickness
+    EXPECT_NEAR(f[5], 0.03, 1e-6); // crossed thickness
+    EXPECT_NEAR(f[7], 0.7, 1e-6);  // |dx|
+    EXPECT_NEAR(f[8], 0.0, 1e-6);  // start horizontal
+    EXPECT_NEAR(f[9], 1.0, 1e-6);  // goal vertical
+}
+
+TEST(TreeModel, LearnsAGapRuleAndReportsHeldOutMetrics)
+{
+    const RuntimeDataset d = gapDataset(300);
+    const TreeModel model = TreeModel::train(d, quick());
+    EXPECT_NE(model.metricsJson.find("\"test_accuracy\":1.0"), std::string::npos) << model.metricsJson;
+    EXPECT_NE(model.trainingJson.find("\"data_fingerprint\":\"gaps\""), std::string::npos);
+}
+
+TEST(TreeModel, SavedAndLoadedModelPredictsBitIdentically)
+{
+    test::TempDirectory dir;
+    const TreeModel model = TreeModel::train(gapDataset(80), quick());
+    model.save(dir.file("trees.json"));
+    const auto loaded = loadPredictor(dir.file("trees.json"));
+    ASSERT_TRUE(loaded->predictsTime());
+    for (std::uint64_t i = 0; i < 10; ++i)
+    {
+        const Scene scene = Nav2dGenerator().generate(99, i).scene();
+        const auto a = model.predict(scene), b = loaded->predict(scene);
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+    }
+}
+
+TEST(TreeModel, IsDeterministicGivenItsSeeds)
+{
+    const RuntimeDataset d = gapDataset(80);
+    EXPECT_EQ(TreeModel::train(d, quick()).toText(), TreeModel::train(d, quick()).toText());
+}
+
+TEST(TreeModel, CorruptedFilesAreClearErrors)
+{
+    const std::string text = TreeModel::train(gapDataset(60), quick()).toText();
+    for (std::size_t length : {std::size_t{0}, std::size_t{10}, text.size() / 2, text.size() - 3})
+        EXPECT_THROW(TreeModel::fromText(text.substr(0, length), "cut.json"), Error);
+    SplitMix64 rng(5);
+    int rejected = 0;
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        std::string mutated = text;
+        mutated[rng.next() % mutated.size()] = "0123456789x\""[rng.next() % 12];
+        try
+        {
+            TreeModel::fromText(mutated, "mutated.json");
+        }
+        catch (const Error &)
+        {
+            ++rejected;
+        }
+    }
+    EXPECT_GT(rejected, 40);
+    EXPECT_THROW(TreeModel::train(RuntimeDataset{}, quick()), Error);
+}
