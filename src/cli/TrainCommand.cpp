@@ -75,6 +75,9 @@ namespace ompl_portfolio::cli
         cmd->add_option("--epochs", o->train.epochs, "Maximum epochs")->capture_default_str();
         cmd->add_option("--batch", o->train.batchSize, "Graphs per mini-batch")->capture_default_str();
         cmd->add_option("--lr", o->train.learningRate, "Adam learning rate")->capture_default_str();
+        cmd->add_option("--relative-weight", o->train.relativeWeight,
+                        "Regression: weight of a loss on per-problem centred log-time residuals")
+            ->capture_default_str();
         cmd->add_option("--patience", o->train.patience, "Early stopping patience (epochs)")
             ->capture_default_str();
         cmd->add_option("--seed", o->train.seed, "Initialisation and shuffling seed")->capture_default_str();

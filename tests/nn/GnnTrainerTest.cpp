@@ -49,26 +49,29 @@ namespace
 TEST(GnnTrainer, LearnsASelectionRuleFromGraphs)
 {
     const RuntimeDataset d = syntheticDataset(200);
-    for (PredictionTask task : {PredictionTask::Regress, PredictionTask::Classify})
-    {
-        const TrainResult r = trainGnn(d, quickOptions(task));
-        ASSERT_FALSE(r.history.empty());
-        EXPECT_LT(r.history.back().trainLoss, r.history.front().trainLoss);
-        // Held-out accuracy well above always picking the more common winner.
-        std::size_t few = 0;
-        for (const auto &p : d.problems)
-            few += p.fastest() == 0 ? 1 : 0;
-        const double majority =
-            std::max(few, d.problems.size() - few) / static_cast<double>(d.problems.size());
-        std::vector<std::vector<double>> scores, times;
-        for (std::size_t i : r.split.test)
+    for (const double relative : {0.0, 1.0})
+        for (PredictionTask task : {PredictionTask::Regress, PredictionTask::Classify})
         {
-            scores.push_back(r.model.predict(d.problems[i].problem.scene()));
-            times.push_back(d.problems[i].meanSeconds);
+            TrainOptions options = quickOptions(task);
+            options.relativeWeight = relative;
+            const TrainResult r = trainGnn(d, options);
+            ASSERT_FALSE(r.history.empty());
+            EXPECT_LT(r.history.back().trainLoss, r.history.front().trainLoss);
+            // Held-out accuracy well above always picking the more common winner.
+            std::size_t few = 0;
+            for (const auto &p : d.problems)
+                few += p.fastest() == 0 ? 1 : 0;
+            const double majority =
+                std::max(few, d.problems.size() - few) / static_cast<double>(d.problems.size());
+            std::vector<std::vector<double>> scores, times;
+            for (std::size_t i : r.split.test)
+            {
+                scores.push_back(r.model.predict(d.problems[i].problem.scene()));
+                times.push_back(d.problems[i].meanSeconds);
+            }
+            const SelectionQuality q = selectionQuality(scores, times);
+            EXPECT_GT(q.accuracy, std::min(0.97, majority + 0.1)) << toString(task);
         }
-        const SelectionQuality q = selectionQuality(scores, times);
-        EXPECT_GT(q.accuracy, std::min(0.97, majority + 0.1)) << toString(task);
-    }
 }
 
 TEST(GnnTrainer, IsDeterministicGivenItsSeeds)

@@ -65,9 +65,14 @@ namespace ompl_portfolio
         }
 
         /// Loss of a batch's outputs and its gradient with respect to them.
+        /// Loss of a batch's outputs and its gradient with respect to them. For regression, the
+        /// mean squared error of the standardised log times plus `relativeWeight` times the mean
+        /// squared error of the log-time residuals centred per problem: that term only sees how
+        /// the planners of one problem compare, which is what the selector uses.
         double lossAndGradient(PredictionTask task, const Eigen::MatrixXf &outputs, const Examples &examples,
                                const std::vector<std::size_t> &indices, std::size_t begin,
-                               Eigen::MatrixXf *gradient)
+                               Eigen::MatrixXf *gradient, double relativeWeight = 0.0,
+                               const Eigen::VectorXf *outputScale = nullptr)
         {
             const int g = static_cast<int>(outputs.rows()), p = static_cast<int>(outputs.cols());
             if (gradient)
@@ -83,6 +88,16 @@ namespace ompl_portfolio
                     loss += diff.squaredNorm() / (g * p);
                     if (gradient)
                         gradient->row(i) = 2.0f * diff / static_cast<float>(g * p);
+                    if (relativeWeight > 0.0 && outputScale)
+                    {
+                        // Residuals in log seconds, centred over the problem's planners.
+                        Eigen::RowVectorXf logResidual = diff.cwiseProduct(outputScale->transpose());
+                        logResidual.array() -= logResidual.mean();
+                        loss += relativeWeight * logResidual.squaredNorm() / (g * p);
+                        if (gradient)
+                            gradient->row(i) += static_cast<float>(2.0 * relativeWeight / (g * p)) *
+                                                logResidual.cwiseProduct(outputScale->transpose());
+                    }
                 }
                 else
                 {
@@ -203,7 +218,8 @@ namespace ompl_portfolio
                 const std::size_t end = std::min(indices.size(), begin + 256);
                 const GraphBatch batch = batchOf(examples, indices, begin, end);
                 const Eigen::MatrixXf out = network.forward(batch);
-                total += lossAndGradient(options.task, out, examples, indices, begin, nullptr) *
+                total += lossAndGradient(options.task, out, examples, indices, begin, nullptr,
+                                         options.relativeWeight, &model.outputScale) *
                          static_cast<double>(end - begin);
                 for (int i = 0; i < out.rows(); ++i)
                 {
@@ -244,7 +260,8 @@ namespace ompl_portfolio
                     [&](const Eigen::MatrixXf &outputs)
                     {
                         Eigen::MatrixXf d;
-                        batchLoss = lossAndGradient(options.task, outputs, examples, order, begin, &d);
+                        batchLoss = lossAndGradient(options.task, outputs, examples, order, begin, &d,
+                                                    options.relativeWeight, &model.outputScale);
                         return d;
                     },
                     gradient);
@@ -299,6 +316,7 @@ namespace ompl_portfolio
         training["epochs_run"] = result.history.size();
         training["batch_size"] = options.batchSize;
         training["learning_rate"] = options.learningRate;
+        training["relative_weight"] = options.relativeWeight;
         training["best_validation_loss"] = bestLoss;
         model.trainingJson = training.dump();
 
