@@ -103,14 +103,8 @@ namespace ompl_portfolio
         for (std::size_t i : split.test)
             scores.push_back(model.predict(dataset.problems[i].problem.scene()));
         model.metricsJson = heldOutMetricsJson(dataset, split, scores, true);
-        ordered_json training;
-        training["data_fingerprint"] = dataset.fingerprint;
-        training["problems"] = dataset.problems.size();
-        training["timeout_s"] = dataset.timeoutSeconds;
-        training["split_seed"] = options.splitSeed;
-        training["test_fraction"] = options.testFraction;
-        training["validation_fraction"] = options.validationFraction;
-        training["train_problems"] = split.train.size();
+        ordered_json training = trainingRecord(dataset, split, options.splitSeed, options.testFraction,
+                                               options.validationFraction);
         training["rounds"] = options.rounds;
         training["max_depth"] = options.maxDepth;
         training["learning_rate"] = options.learningRate;

@@ -6,6 +6,8 @@
 #include "ompl_portfolio/eval/HeldOutMetrics.h"
 #include "ompl_portfolio/eval/SelectionMetrics.h"
 
+#include "../ModelDocument.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -303,15 +305,8 @@ namespace ompl_portfolio
             model.metricsJson =
                 heldOutMetricsJson(dataset, split, scores, options.task == PredictionTask::Regress);
         }
-        nlohmann::ordered_json training;
-        training["data_fingerprint"] = dataset.fingerprint;
-        training["problems"] = dataset.problems.size();
-        training["timeout_s"] = dataset.timeoutSeconds;
-        training["split_seed"] = options.splitSeed;
-        training["test_fraction"] = options.testFraction;
-        training["validation_fraction"] = options.validationFraction;
-        training["train_problems"] = split.train.size();
-        training["validation_problems"] = split.validation.size();
+        nlohmann::ordered_json training = trainingRecord(dataset, split, options.splitSeed,
+                                                         options.testFraction, options.validationFraction);
         training["seed"] = options.seed;
         training["epochs_run"] = result.history.size();
         training["batch_size"] = options.batchSize;
