@@ -55,3 +55,10 @@ endif()
 
 ompl_portfolio_add_test(test_baselines
   SOURCES baselines/TreeModelTest.cpp)
+
+# Counts heap allocations with a replaced operator new, so it is its own executable; sanitizers
+# replace the allocator themselves.
+if(NOT OMPL_PORTFOLIO_SANITIZE)
+  ompl_portfolio_add_test(test_inference_allocation
+    SOURCES nn/InferenceAllocationTest.cpp)
+endif()
