@@ -65,7 +65,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
   src/ompl_portfolio/nn/GnnModel.cpp
-  src/ompl_portfolio/nn/LoadPredictor.cpp
+  src/ompl_portfolio/nn/RuntimePredictor.cpp
   src/ompl_portfolio/nn/RuntimeDataset.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
   src/ompl_portfolio/eval/SelectionMetrics.cpp

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 
 namespace ompl_portfolio::cli
 {
@@ -40,10 +39,7 @@ namespace ompl_portfolio::cli
                     const double micros =
                         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
                             .count();
-                    std::vector<std::size_t> order(scores.size());
-                    std::iota(order.begin(), order.end(), 0);
-                    std::stable_sort(order.begin(), order.end(),
-                                     [&](auto a, auto b) { return scores[a] < scores[b]; });
+                    const std::vector<std::size_t> order = rankingOf(scores);
                     if (o->json)
                     {
                         nlohmann::ordered_json j;

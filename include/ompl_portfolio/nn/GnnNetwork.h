@@ -37,7 +37,6 @@ namespace ompl_portfolio
         std::vector<int> head{64};
         int outputs{4};
 
-        std::size_t parameterCount() const;
         bool operator==(const GnnArchitecture &other) const;
     };
 

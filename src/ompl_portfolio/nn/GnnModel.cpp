@@ -30,16 +30,6 @@ namespace ompl_portfolio
         throw Error("unknown task '" + name + "' (known: classify, regress)");
     }
 
-    std::vector<std::size_t> RuntimePredictor::ranking(const Scene &scene) const
-    {
-        const std::vector<double> scores = predict(scene);
-        std::vector<std::size_t> order(scores.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
-        return order;
-    }
-
     GnnModel::GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
                        std::vector<std::string> planners)
         : network_(std::move(architecture)), graph_(graph), task_(task), planners_(std::move(planners))

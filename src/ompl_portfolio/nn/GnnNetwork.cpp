@@ -58,11 +58,6 @@ namespace ompl_portfolio
         int nodes{0}, edges{0}, graphs{0};
     };
 
-    std::size_t GnnArchitecture::parameterCount() const
-    {
-        return GnnNetwork(*this).parameters().size();
-    }
-
     bool GnnArchitecture::operator==(const GnnArchitecture &o) const
     {
         return nodeFeatures == o.nodeFeatures && edgeConv == o.edgeConv && globalInputs == o.globalInputs &&

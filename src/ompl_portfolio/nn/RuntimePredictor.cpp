@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/nn/RuntimePredictor.h"
+
 #include "ompl_portfolio/baselines/TreeModel.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
@@ -6,8 +8,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <numeric>
+
 namespace ompl_portfolio
 {
+    std::vector<std::size_t> rankingOf(const std::vector<double> &scores)
+    {
+        std::vector<std::size_t> order(scores.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
+        return order;
+    }
+
+    std::vector<std::size_t> RuntimePredictor::ranking(const Scene &scene) const
+    {
+        return rankingOf(predict(scene));
+    }
+
     std::unique_ptr<RuntimePredictor> loadPredictor(const std::string &path)
     {
         const std::string text = readFile(path, "model");
