@@ -45,6 +45,18 @@ include(FindOMPLTarget) # wraps OMPL's variable-only config into an imported tar
 set(OMPL_PORTFOLIO_WARNINGS -Wall -Wextra -Wpedantic)
 
 # ---- core library ---------------------------------------------------------
+# The default runtime model is compiled into the library, so a PortfolioPlanner works without a
+# model path or installed data files.
+set(OMPL_PORTFOLIO_DEFAULT_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/models/nav2d_gnn_regress.json
+  CACHE FILEPATH "Model file compiled into the library as the PortfolioPlanner's default")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${OMPL_PORTFOLIO_DEFAULT_MODEL}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp -DFUNCTION=defaultModelText
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${OMPL_PORTFOLIO_DEFAULT_MODEL} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding the default model ${OMPL_PORTFOLIO_DEFAULT_MODEL}")
+
 add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/Error.cpp
   src/ompl_portfolio/core/Hash.cpp
@@ -72,6 +84,10 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/eval/HeldOutMetrics.cpp
   src/ompl_portfolio/baselines/ProblemFeatures.cpp
   src/ompl_portfolio/baselines/TreeModel.cpp
+  src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
+  src/ompl_portfolio/nn/DefaultModel.cpp
+  src/ompl_portfolio/planning/PortfolioPlanner.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC

@@ -62,3 +62,6 @@ if(NOT OMPL_PORTFOLIO_SANITIZE)
   ompl_portfolio_add_test(test_inference_allocation
     SOURCES nn/InferenceAllocationTest.cpp)
 endif()
+
+ompl_portfolio_add_test(test_planning
+  SOURCES planning/PortfolioPlannerTest.cpp)

@@ -44,6 +44,7 @@ namespace ompl_portfolio
         const std::vector<std::string> &planners() const override { return planners_; }
         bool predictsTime() const override { return true; }
         std::vector<double> predict(const Scene &scene) const override;
+        std::string singleBestPlanner() const override;
 
         std::string trainingJson{"{}"};
         std::string metricsJson{"{}"};

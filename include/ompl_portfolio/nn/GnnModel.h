@@ -43,6 +43,7 @@ namespace ompl_portfolio
         const std::vector<std::string> &planners() const override { return planners_; }
         bool predictsTime() const override { return task_ == PredictionTask::Regress; }
         std::vector<double> predict(const Scene &scene) const override;
+        std::string singleBestPlanner() const override;
         /// Raw outputs for an already-built graph (normalises features itself).
         void predictGraph(const WorkspaceGraph &graph, double *scores) const;
 

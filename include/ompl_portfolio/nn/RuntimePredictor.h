@@ -26,6 +26,10 @@ namespace ompl_portfolio
 
         /// Planner indices, best first.
         std::vector<std::size_t> ranking(const Scene &scene) const;
+
+        /// The planner to use when a scene cannot be predicted: the single best planner on the
+        /// model's training data if the model records it, else the first planner.
+        virtual std::string singleBestPlanner() const { return planners().front(); }
     };
 
     /// Indices of `scores` from lowest (fastest) to highest; ties keep planner order.
@@ -33,4 +37,6 @@ namespace ompl_portfolio
 
     /// Load any model file (`kind` gnn or trees); throws Error naming the file.
     std::unique_ptr<RuntimePredictor> loadPredictor(const std::string &path);
+    /// The same for a model file's text; `origin` names it in errors.
+    std::unique_ptr<RuntimePredictor> predictorFromText(const std::string &text, const std::string &origin);
 } // namespace ompl_portfolio

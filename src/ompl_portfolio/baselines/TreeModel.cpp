@@ -114,6 +114,11 @@ namespace ompl_portfolio
         return model;
     }
 
+    std::string TreeModel::singleBestPlanner() const
+    {
+        return singleBestFromMetrics(metricsJson, planners_);
+    }
+
     std::vector<double> TreeModel::predict(const Scene &scene) const
     {
         const std::vector<float> features = handMadeFeatures(scene);

@@ -81,6 +81,11 @@ namespace ompl_portfolio
             scores[p] = -(static_cast<double>(outputs[static_cast<std::size_t>(p)] - top) - std::log(sum));
     }
 
+    std::string GnnModel::singleBestPlanner() const
+    {
+        return singleBestFromMetrics(metricsJson, planners_);
+    }
+
     std::vector<double> GnnModel::predict(const Scene &scene) const
     {
         std::vector<double> scores(planners_.size());

@@ -34,4 +34,20 @@ namespace ompl_portfolio
         training["validation_problems"] = split.validation.size();
         return training;
     }
+
+    /// The "sbs" entry of a model's held-out metrics if it names one of its planners, else the
+    /// first planner.
+    inline std::string singleBestFromMetrics(const std::string &metricsJson,
+                                             const std::vector<std::string> &planners)
+    {
+        const auto metrics = nlohmann::json::parse(metricsJson, nullptr, false);
+        if (metrics.is_object() && metrics.contains("sbs") && metrics["sbs"].is_string())
+        {
+            const std::string name = metrics["sbs"].get<std::string>();
+            for (const std::string &planner : planners)
+                if (planner == name)
+                    return name;
+        }
+        return planners.front();
+    }
 } // namespace ompl_portfolio

@@ -29,7 +29,11 @@ namespace ompl_portfolio
 
     std::unique_ptr<RuntimePredictor> loadPredictor(const std::string &path)
     {
-        const std::string text = readFile(path, "model");
+        return predictorFromText(readFile(path, "model"), path);
+    }
+
+    std::unique_ptr<RuntimePredictor> predictorFromText(const std::string &text, const std::string &origin)
+    {
         std::string kind;
         try
         {
@@ -42,7 +46,7 @@ namespace ompl_portfolio
             // Reported below by the model reader, with its details.
         }
         if (kind == "trees")
-            return std::make_unique<TreeModel>(TreeModel::fromText(text, path));
-        return std::make_unique<GnnModel>(GnnModel::fromText(text, path));
+            return std::make_unique<TreeModel>(TreeModel::fromText(text, origin));
+        return std::make_unique<GnnModel>(GnnModel::fromText(text, origin));
     }
 } // namespace ompl_portfolio

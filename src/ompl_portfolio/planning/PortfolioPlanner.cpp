@@ -1,0 +1,340 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/planning/PortfolioPlanner.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/nn/DefaultModel.h"
+#include "ompl_portfolio/planning/PlannerRegistry.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/String.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace ompl_portfolio
+{
+    namespace
+    {
+        std::vector<std::string> splitNames(const std::string &names)
+        {
+            std::vector<std::string> result;
+            std::stringstream stream(names);
+            std::string name;
+            while (std::getline(stream, name, ','))
+            {
+                name.erase(0, name.find_first_not_of(" \t"));
+                name.erase(name.find_last_not_of(" \t") + 1);
+                if (!name.empty())
+                    result.push_back(name);
+            }
+            return result;
+        }
+
+        std::string joinNames(const std::vector<std::string> &names)
+        {
+            std::string joined;
+            for (const std::string &name : names)
+                joined += (joined.empty() ? "" : ",") + name;
+            return joined;
+        }
+
+        std::size_t indexOf(const std::vector<std::string> &names, const std::string &name)
+        {
+            return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+        }
+    } // namespace
+
+    PortfolioPlanner::PortfolioPlanner(const ompl::base::SpaceInformationPtr &si)
+        : PortfolioPlanner(si, nullptr)
+    {
+    }
+
+    PortfolioPlanner::PortfolioPlanner(const ompl::base::SpaceInformationPtr &si,
+                                       std::shared_ptr<const RuntimePredictor> predictor)
+        : ompl::base::Planner(si, "Portfolio"), explicitPredictor_(std::move(predictor))
+    {
+        specs_.approximateSolutions = true; // children may report approximate solutions
+        specs_.multithreaded = false;
+        declareParam<std::string>("model", this, &PortfolioPlanner::setModel, &PortfolioPlanner::getModel);
+        declareParam<std::string>("scene_provider", this, &PortfolioPlanner::setSceneProviderName,
+                                  &PortfolioPlanner::getSceneProviderName);
+        declareParam<std::string>("children", this, &PortfolioPlanner::setChildren,
+                                  &PortfolioPlanner::getChildren);
+        declareParam<std::string>("fallback", this, &PortfolioPlanner::setFallback,
+                                  &PortfolioPlanner::getFallback);
+        declareParam<double>("schedule_factor", this, &PortfolioPlanner::setScheduleFactor,
+                             &PortfolioPlanner::getScheduleFactor, "0.:0.5:100.");
+    }
+
+    PortfolioPlanner::~PortfolioPlanner() = default;
+
+    void PortfolioPlanner::setModel(const std::string &path)
+    {
+        if (path == modelPath_)
+            return;
+        modelPath_ = path;
+        predictor_.reset();
+        children_.clear();
+        setup_ = false;
+    }
+
+    void PortfolioPlanner::setSceneProviderName(const std::string &name)
+    {
+        sceneProviderName_ = name;
+    }
+
+    void PortfolioPlanner::setSceneProvider(SceneProviderPtr provider)
+    {
+        sceneProvider_ = std::move(provider);
+    }
+
+    void PortfolioPlanner::setChildren(const std::string &names)
+    {
+        std::vector<std::string> parsed = splitNames(names);
+        for (std::size_t i = 0; i < parsed.size(); ++i)
+        {
+            planners().get(parsed[i]); // throws for an unknown name, listing the known ones
+            if (indexOf(parsed, parsed[i]) != i)
+                throw Error("child planner '" + parsed[i] + "' is listed twice");
+        }
+        if (parsed == childNames_)
+            return;
+        childNames_ = std::move(parsed);
+        children_.clear();
+        setup_ = false;
+    }
+
+    std::string PortfolioPlanner::getChildren() const
+    {
+        if (!childNames_.empty())
+            return joinNames(childNames_);
+        std::vector<std::string> names;
+        for (const auto &child : children_)
+            names.push_back(child->getName());
+        return joinNames(names);
+    }
+
+    void PortfolioPlanner::setFallback(const std::string &name)
+    {
+        if (!name.empty())
+            planners().get(name);
+        fallbackName_ = name;
+    }
+
+    void PortfolioPlanner::setScheduleFactor(double factor)
+    {
+        if (!(factor >= 0.0) || !std::isfinite(factor))
+            throw Error("schedule_factor must be a finite number >= 0");
+        scheduleFactor_ = factor;
+    }
+
+    void PortfolioPlanner::resolvePredictor()
+    {
+        if (predictor_ || !predictorError_.empty())
+            return;
+        try
+        {
+            if (explicitPredictor_)
+                predictor_ = explicitPredictor_;
+            else if (modelPath_.empty())
+                predictor_ = defaultPredictor();
+            else
+                predictor_ = loadPredictor(modelPath_);
+        }
+        catch (const std::exception &e)
+        {
+            predictorError_ = e.what();
+            OMPL_WARN("%s: no runtime model (%s); every solve runs the fallback planner", getName().c_str(),
+                      predictorError_.c_str());
+        }
+    }
+
+    void PortfolioPlanner::createChildren()
+    {
+        std::vector<std::string> names = childNames_;
+        if (names.empty())
+            names = predictor_ ? predictor_->planners() : defaultPortfolio();
+        if (!fallbackName_.empty() && indexOf(names, fallbackName_) == names.size())
+            names.push_back(fallbackName_); // a fallback outside the portfolio still has to run
+        children_.clear();
+        for (const std::string &name : names)
+        {
+            ompl::base::PlannerPtr child = planners().get(name)(si_);
+            if (pdef_)
+                child->setProblemDefinition(pdef_);
+            children_.push_back(std::move(child));
+        }
+    }
+
+    void PortfolioPlanner::setup()
+    {
+        Planner::setup();
+        resolvePredictor();
+        if (children_.empty())
+            createChildren();
+        // Children need a problem definition for their own setup (some read the objective).
+        if (pdef_)
+            for (const auto &child : children_)
+                if (!child->isSetup())
+                    child->setup();
+    }
+
+    void PortfolioPlanner::checkValidity()
+    {
+        Planner::checkValidity();
+        for (const auto &child : children_)
+            child->checkValidity();
+    }
+
+    void PortfolioPlanner::setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef)
+    {
+        Planner::setProblemDefinition(pdef);
+        for (const auto &child : children_)
+            child->setProblemDefinition(pdef);
+    }
+
+    void PortfolioPlanner::clear()
+    {
+        Planner::clear();
+        for (const auto &child : children_)
+            child->clear();
+        selection_ = Selection();
+        lastChild_.reset();
+    }
+
+    SceneProviderPtr PortfolioPlanner::sceneProvider() const
+    {
+        if (sceneProvider_)
+            return sceneProvider_;
+        if (!sceneProviderName_.empty())
+            return sceneProviders().get(sceneProviderName_);
+        const std::vector<std::string> names = sceneProviders().names();
+        if (names.size() != 1)
+            throw Error(names.empty() ? std::string("no scene provider is registered")
+                                      : "several scene providers are registered (" + joinNames(names) +
+                                            "); set the parameter scene_provider");
+        return sceneProviders().get(names.front());
+    }
+
+    PortfolioPlanner::Selection PortfolioPlanner::select() const
+    {
+        const ompl::time::point start = ompl::time::now();
+        Selection selection;
+        std::vector<std::string> childNames;
+        for (const auto &child : children_)
+            childNames.push_back(child->getName());
+        const double unknown = std::numeric_limits<double>::quiet_NaN();
+
+        try
+        {
+            if (!predictor_)
+                throw Error(predictorError_);
+            const Scene scene = sceneProvider()->sceneFor(*pdef_);
+            const std::vector<double> scores = predictor_->predict(scene);
+            const std::vector<std::string> &modelPlanners = predictor_->planners();
+            // Children the model does not know go last, in the order given.
+            std::vector<double> childScores(childNames.size(), std::numeric_limits<double>::infinity());
+            for (std::size_t i = 0; i < childNames.size(); ++i)
+            {
+                const std::size_t m = indexOf(modelPlanners, childNames[i]);
+                if (m < modelPlanners.size())
+                {
+                    if (!std::isfinite(scores[m]))
+                        throw Error("the model predicted a non-finite score for " + childNames[i]);
+                    childScores[i] = scores[m];
+                }
+            }
+            for (std::size_t i : rankingOf(childScores))
+            {
+                selection.ranking.push_back(childNames[i]);
+                selection.predictedSeconds.push_back(
+                    predictor_->predictsTime() && std::isfinite(childScores[i]) ? std::exp(childScores[i])
+                                                                                : unknown);
+            }
+            if (std::none_of(childScores.begin(), childScores.end(),
+                             [](double v) { return std::isfinite(v); }))
+                throw Error("the model predicts none of the children (" + joinNames(childNames) + ")");
+        }
+        catch (const std::exception &e)
+        {
+            selection = Selection();
+            selection.fallbackReason = e.what();
+            const std::string fallback =
+                !fallbackName_.empty() ? fallbackName_
+                : predictor_ && indexOf(childNames, predictor_->singleBestPlanner()) < childNames.size()
+                    ? predictor_->singleBestPlanner()
+                    : childNames.front();
+            selection.ranking.push_back(fallback);
+            for (const std::string &name : childNames)
+                if (name != fallback)
+                    selection.ranking.push_back(name);
+            selection.predictedSeconds.assign(selection.ranking.size(), unknown);
+        }
+        selection.selectionSeconds = ompl::time::seconds(ompl::time::now() - start);
+        return selection;
+    }
+
+    ompl::base::PlannerStatus PortfolioPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        if (!isSetup())
+            setup();
+        checkValidity();
+
+        selection_ = select();
+        if (!selection_.fallbackReason.empty())
+            OMPL_WARN("%s: cannot predict (%s); running %s", getName().c_str(),
+                      selection_.fallbackReason.c_str(), selection_.ranking.front().c_str());
+        else
+            OMPL_DEBUG("%s: chose %s in %.1f us", getName().c_str(), selection_.ranking.front().c_str(),
+                       1e6 * selection_.selectionSeconds);
+
+        const bool schedule = scheduleFactor_ > 0.0 && std::isfinite(selection_.predictedSeconds.front());
+        const std::size_t attempts = schedule ? selection_.ranking.size() : 1;
+        ompl::base::PlannerStatus status = ompl::base::PlannerStatus::TIMEOUT;
+        for (std::size_t i = 0; i < attempts && !ptc(); ++i)
+        {
+            const std::string &name = selection_.ranking[i];
+            lastChild_ =
+                *std::find_if(children_.begin(), children_.end(),
+                              [&](const ompl::base::PlannerPtr &child) { return child->getName() == name; });
+            if (!lastChild_->isSetup())
+                lastChild_->setup();
+            selection_.ran.push_back(name);
+            const bool last = i + 1 == attempts || !std::isfinite(selection_.predictedSeconds[i + 1]);
+            status = last ? lastChild_->solve(ptc)
+                          : lastChild_->solve(ompl::base::plannerOrTerminationCondition(
+                                ptc, ompl::base::timedPlannerTerminationCondition(
+                                         scheduleFactor_ * selection_.predictedSeconds[i])));
+            if (status == ompl::base::PlannerStatus::EXACT_SOLUTION || last)
+                break;
+        }
+        return status;
+    }
+
+    void PortfolioPlanner::getPlannerData(ompl::base::PlannerData &data) const
+    {
+        Planner::getPlannerData(data);
+        if (lastChild_)
+            lastChild_->getPlannerData(data);
+        if (selection_.ranking.empty())
+            return;
+        const std::string &chosen = selection_.ranking.front();
+        data.properties["chosen planner VARCHAR(128)"] = chosen;
+        std::size_t chosenIndex = 0;
+        for (std::size_t i = 0; i < children_.size(); ++i)
+            if (children_[i]->getName() == chosen)
+                chosenIndex = i;
+        data.properties["chosen planner index INTEGER"] = std::to_string(chosenIndex);
+        data.properties["selection time us REAL"] = ompl::toString(1e6 * selection_.selectionSeconds);
+        data.properties["fallback BOOLEAN"] = selection_.fallbackReason.empty() ? "0" : "1";
+        data.properties["children run INTEGER"] = std::to_string(selection_.ran.size());
+        for (std::size_t i = 0; i < selection_.ranking.size(); ++i)
+            if (std::isfinite(selection_.predictedSeconds[i]))
+                data.properties["predicted time " + selection_.ranking[i] + " REAL"] =
+                    ompl::toString(selection_.predictedSeconds[i]);
+    }
+} // namespace ompl_portfolio

@@ -1,0 +1,281 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/nn/DefaultModel.h"
+#include "ompl_portfolio/nn/GnnModel.h"
+#include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/planning/PortfolioPlanner.h"
+#include "ompl_portfolio/scene/RigidBodySceneProvider.h"
+#include "support/Problems.h"
+#include "support/TempDirectory.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace ompl_portfolio;
+
+namespace
+{
+    /// Registers a provider for the lifetime of a test, so tests never see each other's.
+    class ScopedProvider
+    {
+    public:
+        ScopedProvider(std::string name, SceneProviderPtr provider) : name_(std::move(name))
+        {
+            sceneProviders().add(name_, std::move(provider));
+        }
+        ~ScopedProvider() { sceneProviders().remove(name_); }
+
+    private:
+        std::string name_;
+    };
+
+    /// Fixed predicted seconds per planner, whatever the scene.
+    class FixedPredictor : public RuntimePredictor
+    {
+    public:
+        FixedPredictor(std::vector<std::string> planners, std::vector<double> seconds)
+            : planners_(std::move(planners)), seconds_(std::move(seconds))
+        {
+        }
+        const std::vector<std::string> &planners() const override { return planners_; }
+        bool predictsTime() const override { return true; }
+        std::vector<double> predict(const Scene &) const override
+        {
+            std::vector<double> logs;
+            for (double s : seconds_)
+                logs.push_back(std::log(s));
+            return logs;
+        }
+
+    private:
+        std::vector<std::string> planners_;
+        std::vector<double> seconds_;
+    };
+
+    class ThrowingProvider : public SceneProvider
+    {
+    public:
+        Scene sceneFor(const ompl::base::ProblemDefinition &) const override
+        {
+            throw Error("the depth camera is unplugged");
+        }
+    };
+
+    class PortfolioPlannerTest : public ::testing::Test
+    {
+    protected:
+        void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
+
+        Nav2dProblem problem{test::easyProblem("easy")};
+        Nav2dPlanningContext context{makePlanningContext(problem)};
+    };
+} // namespace
+
+TEST_F(PortfolioPlannerTest, DropInWithRegisteredBoxSceneSolvesWithThePredictedFastestChild)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    auto planner = std::make_shared<PortfolioPlanner>(context.si);
+    planner->setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+
+    const auto &selection = planner->lastSelection();
+    EXPECT_TRUE(selection.fallbackReason.empty()) << selection.fallbackReason;
+    ASSERT_EQ(selection.ranking.size(), 4u);
+    EXPECT_GT(selection.selectionSeconds, 0.0);
+    EXPECT_EQ(selection.ran, std::vector<std::string>{selection.ranking.front()});
+
+    // The choice is the default model's argmin for this problem's scene.
+    const auto model = defaultPredictor();
+    const std::size_t best = model->ranking(problem.scene()).front();
+    EXPECT_EQ(selection.ranking.front(), model->planners()[best]);
+    EXPECT_NEAR(selection.predictedSeconds.front(), std::exp(model->predict(problem.scene())[best]), 1e-9);
+    // The solution names the child that found it.
+    EXPECT_EQ(context.pdef->getSolutions().front().plannerName_, selection.ranking.front());
+}
+
+TEST_F(PortfolioPlannerTest, SceneFromProviderEqualsTheProblemsOwnScene)
+{
+    const Scene fromPdef = RigidBodySceneProvider::forProblem(problem)->sceneFor(*context.pdef);
+    const Scene own = problem.scene();
+    ASSERT_EQ(fromPdef.objects.size(), own.objects.size());
+    for (std::size_t i = 0; i < own.objects.size(); ++i)
+    {
+        EXPECT_EQ(fromPdef.objects[i].kind, own.objects[i].kind);
+        EXPECT_TRUE(fromPdef.objects[i].pose.position.isApprox(own.objects[i].pose.position, 1e-12));
+        EXPECT_NEAR(fromPdef.objects[i].pose.yaw(), own.objects[i].pose.yaw(), 1e-12);
+        EXPECT_EQ(fromPdef.objects[i].extents, own.objects[i].extents);
+    }
+}
+
+TEST_F(PortfolioPlannerTest, PlannerDataCarriesTheDecision)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ompl::base::PlannerData data(context.si);
+    planner.getPlannerData(data);
+    EXPECT_GT(data.numVertices(), 0u); // the child's tree
+    EXPECT_EQ(data.properties.at("chosen planner VARCHAR(128)"), planner.lastSelection().ranking.front());
+    EXPECT_EQ(data.properties.at("fallback BOOLEAN"), "0");
+    EXPECT_EQ(data.properties.at("children run INTEGER"), "1");
+    EXPECT_GT(std::stod(data.properties.at("selection time us REAL")), 0.0);
+    for (const std::string child : {"RRT", "RRTConnect", "TRRT", "LazyRRT"})
+        EXPECT_EQ(data.properties.count("predicted time " + child + " REAL"), 1u) << child;
+
+    planner.clear();
+    EXPECT_TRUE(planner.lastSelection().ranking.empty());
+    ompl::base::PlannerData cleared(context.si);
+    planner.getPlannerData(cleared);
+    EXPECT_EQ(cleared.properties.count("chosen planner VARCHAR(128)"), 0u);
+}
+
+TEST_F(PortfolioPlannerTest, ParametersAreDeclaredTheOmplWay)
+{
+    PortfolioPlanner planner(context.si);
+    for (const char *name : {"model", "scene_provider", "children", "fallback", "schedule_factor"})
+        EXPECT_TRUE(planner.params().hasParam(name)) << name;
+    EXPECT_TRUE(planner.params().setParam("children", "RRTConnect,RRT"));
+    EXPECT_EQ(planner.getChildren(), "RRTConnect,RRT");
+    EXPECT_THROW(planner.setChildren("RRTConnect,RRTConect"), Error);
+    EXPECT_THROW(planner.setChildren("RRT,RRT"), Error);
+    EXPECT_THROW(planner.setFallback("Dijkstra"), Error);
+    EXPECT_THROW(planner.setScheduleFactor(-1.0), Error);
+}
+
+TEST_F(PortfolioPlannerTest, SetupBeforeAProblemDefinitionExists)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setup(); // as MoveIt does: no problem definition yet
+    EXPECT_EQ(planner.children().size(), 4u);
+    planner.setProblemDefinition(context.pdef);
+    EXPECT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST_F(PortfolioPlannerTest, ChildrenRestrictTheChoice)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setChildren("RRT,TRRT");
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto &ranking = planner.lastSelection().ranking;
+    ASSERT_EQ(ranking.size(), 2u);
+    EXPECT_TRUE(ranking.front() == "RRT" || ranking.front() == "TRRT");
+}
+
+TEST_F(PortfolioPlannerTest, WithoutSceneProviderFallsBackToTheSingleBestPlanner)
+{
+    PortfolioPlanner planner(context.si);
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto &selection = planner.lastSelection();
+    EXPECT_NE(selection.fallbackReason.find("no scene provider"), std::string::npos)
+        << selection.fallbackReason;
+    EXPECT_EQ(selection.ranking.front(), defaultPredictor()->singleBestPlanner());
+    EXPECT_EQ(defaultPredictor()->singleBestPlanner(), "RRTConnect"); // recorded in the shipped model
+}
+
+TEST_F(PortfolioPlannerTest, UnreadableModelFallsBackAndNamesTheFile)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    test::TempDirectory dir;
+    test::writeBytes(dir.file("model.json"), "{\"format\": \"ompl_portfolio.model/1\", \"kind\"");
+    PortfolioPlanner planner(context.si);
+    planner.setModel(dir.file("model.json"));
+    planner.setFallback("TRRT");
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto &selection = planner.lastSelection();
+    EXPECT_NE(selection.fallbackReason.find(dir.file("model.json")), std::string::npos)
+        << selection.fallbackReason;
+    EXPECT_EQ(selection.ranking.front(), "TRRT");
+    EXPECT_TRUE(std::isnan(selection.predictedSeconds.front()));
+}
+
+TEST_F(PortfolioPlannerTest, ModelOfAnotherFeatureSchemaFallsBack)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    GnnArchitecture architecture;
+    architecture.nodeFeatures = featureCount(FeatureSchema::Spatial13);
+    GraphOptions spatial{FeatureSchema::Spatial13, 4};
+    auto model = std::make_shared<GnnModel>(architecture, spatial, PredictionTask::Regress,
+                                            std::vector<std::string>{"RRT", "RRTConnect", "TRRT", "LazyRRT"});
+    model->network().initialize(3);
+    model->featureMean = Eigen::VectorXf::Zero(13);
+    model->featureScale = Eigen::VectorXf::Ones(13);
+    model->outputOffset = Eigen::VectorXf::Zero(4);
+    model->outputScale = Eigen::VectorXf::Ones(4);
+    PortfolioPlanner planner(context.si, model);
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(planner.lastSelection().fallbackReason.empty());
+    EXPECT_EQ(planner.lastSelection().ranking.front(), "RRT"); // no "sbs" recorded: first planner
+}
+
+TEST_F(PortfolioPlannerTest, ThrowingSceneProviderFallsBack)
+{
+    PortfolioPlanner planner(context.si);
+    planner.setSceneProvider(std::make_shared<ThrowingProvider>());
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NE(planner.lastSelection().fallbackReason.find("depth camera"), std::string::npos);
+}
+
+TEST_F(PortfolioPlannerTest, GoalRegionIsNotASceneButStillSolves)
+{
+    // A goal that is not a single state has no goal pose for the graph: fall back, don't fail.
+    class NearGoal : public ompl::base::GoalRegion
+    {
+    public:
+        NearGoal(const ompl::base::SpaceInformationPtr &si, ompl::base::ScopedState<> goal)
+            : GoalRegion(si), goal_(std::move(goal))
+        {
+            setThreshold(0.05);
+        }
+        double distanceGoal(const ompl::base::State *state) const override
+        {
+            return si_->distance(state, goal_.get());
+        }
+
+    private:
+        ompl::base::ScopedState<> goal_;
+    };
+    ompl::base::ScopedState<> goal(context.si);
+    goal = context.pdef->getGoal()->as<ompl::base::GoalState>()->getState();
+    context.pdef->setGoal(std::make_shared<NearGoal>(context.si, goal));
+    PortfolioPlanner planner(context.si);
+    planner.setSceneProvider(RigidBodySceneProvider::forProblem(problem));
+    planner.setProblemDefinition(context.pdef);
+    EXPECT_NE(planner.solve(5.0), ompl::base::PlannerStatus::CRASH);
+    EXPECT_NE(planner.lastSelection().fallbackReason.find("single state"), std::string::npos);
+}
+
+TEST_F(PortfolioPlannerTest, ScheduleHandsOverToTheNextChildWhenTheFirstOverruns)
+{
+    const Nav2dProblem blocked = test::infeasibleProblem("blocked");
+    Nav2dPlanningContext blockedContext = makePlanningContext(blocked);
+    auto predictor =
+        std::make_shared<FixedPredictor>(std::vector<std::string>{"RRT", "RRTConnect", "TRRT", "LazyRRT"},
+                                         std::vector<double>{0.02, 0.01, 0.03, 0.04});
+    PortfolioPlanner planner(blockedContext.si, predictor);
+    planner.setSceneProvider(RigidBodySceneProvider::forProblem(blocked));
+    planner.setScheduleFactor(2.0);
+    planner.setProblemDefinition(blockedContext.pdef);
+    EXPECT_NE(planner.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner.lastSelection().ran,
+              (std::vector<std::string>{"RRTConnect", "RRT", "TRRT", "LazyRRT"}));
+
+    planner.setScheduleFactor(0.0); // off: only the predicted-fastest child runs
+    planner.clear();
+    blockedContext.pdef->clearSolutionPaths();
+    EXPECT_NE(planner.solve(0.2), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner.lastSelection().ran, std::vector<std::string>{"RRTConnect"});
+}
