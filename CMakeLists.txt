@@ -87,6 +87,8 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
   src/ompl_portfolio/nn/DefaultModel.cpp
   src/ompl_portfolio/planning/PortfolioPlanner.cpp
+  src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
+  src/ompl_portfolio/benchmark/BenchmarkExperiments.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)

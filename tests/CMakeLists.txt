@@ -65,3 +65,7 @@ endif()
 
 ompl_portfolio_add_test(test_planning
   SOURCES planning/PortfolioPlannerTest.cpp)
+
+# Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
+ompl_portfolio_add_test(test_benchmark_runner
+  SOURCES benchmark/BenchmarkRunnerTest.cpp)

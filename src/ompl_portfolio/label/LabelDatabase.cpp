@@ -4,6 +4,8 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
 
+#include "../core/SqliteStatement.h"
+
 #include <sqlite3.h>
 
 #include <cmath>
@@ -18,55 +20,6 @@ namespace ompl_portfolio
         constexpr RunStatus kAllStatuses[] = {
             RunStatus::Exact,    RunStatus::Approximate,  RunStatus::Timeout,     RunStatus::Killed,
             RunStatus::Censored, RunStatus::InvalidStart, RunStatus::InvalidGoal, RunStatus::Crash};
-
-        /// A prepared statement that finalizes itself.
-        class Statement
-        {
-        public:
-            Statement(sqlite3 *db, const std::string &sql, const std::string &path) : db_(db), path_(path)
-            {
-                if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK)
-                    throw Error(path + ": SQL error: " + sqlite3_errmsg(db));
-            }
-            ~Statement() { sqlite3_finalize(stmt_); }
-            Statement(const Statement &) = delete;
-            Statement &operator=(const Statement &) = delete;
-
-            /// True while there is a row.
-            bool step()
-            {
-                const int rc = sqlite3_step(stmt_);
-                if (rc == SQLITE_ROW)
-                    return true;
-                if (rc == SQLITE_DONE)
-                    return false;
-                throw Error(path_ + ": SQL error: " + sqlite3_errmsg(db_));
-            }
-            /// Make the statement ready to run again with new bindings.
-            void reset()
-            {
-                sqlite3_reset(stmt_);
-                sqlite3_clear_bindings(stmt_);
-            }
-            void bind(int i, const std::string &v)
-            {
-                sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-            }
-            void bind(int i, double v) { sqlite3_bind_double(stmt_, i, v); }
-            void bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
-            std::string text(int i)
-            {
-                const unsigned char *t = sqlite3_column_text(stmt_, i);
-                return t ? reinterpret_cast<const char *>(t) : "";
-            }
-            double real(int i) { return sqlite3_column_double(stmt_, i); }
-            std::int64_t integer(int i) { return sqlite3_column_int64(stmt_, i); }
-
-        private:
-            sqlite3 *db_;
-            std::string path_;
-            sqlite3_stmt *stmt_{nullptr};
-        };
 
         bool fileExists(const std::string &path)
         {
@@ -138,7 +91,7 @@ namespace ompl_portfolio
             // before anything could be written to a foreign file.
             bool empty = false;
             {
-                Statement probe(db_, "SELECT count(*) FROM sqlite_master", path_);
+                SqliteStatement probe(db_, "SELECT count(*) FROM sqlite_master", path_);
                 probe.step();
                 empty = probe.integer(0) == 0;
             }
@@ -204,7 +157,8 @@ namespace ompl_portfolio
 
     void LabelDatabase::checkSchema()
     {
-        Statement table(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'", path_);
+        SqliteStatement table(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'",
+                              path_);
         table.step();
         if (table.integer(0) == 0)
             throw Error("'" + path_ + "' is an SQLite database but not a label database (no 'meta' table)");
@@ -219,7 +173,7 @@ namespace ompl_portfolio
 
     std::optional<std::string> LabelDatabase::meta(const std::string &key) const
     {
-        Statement s(db_, "SELECT value FROM meta WHERE key = ?", path_);
+        SqliteStatement s(db_, "SELECT value FROM meta WHERE key = ?", path_);
         s.bind(1, key);
         if (!s.step())
             return std::nullopt;
@@ -228,7 +182,7 @@ namespace ompl_portfolio
 
     void LabelDatabase::setMeta(const std::string &key, const std::string &value)
     {
-        Statement s(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", path_);
+        SqliteStatement s(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", path_);
         s.bind(1, key);
         s.bind(2, value);
         s.step();
@@ -239,8 +193,8 @@ namespace ompl_portfolio
         exec("BEGIN");
         try
         {
-            Statement find(db_, "SELECT line FROM problems WHERE problem_id = ?", path_);
-            Statement insert(
+            SqliteStatement find(db_, "SELECT line FROM problems WHERE problem_id = ?", path_);
+            SqliteStatement insert(
                 db_, "INSERT INTO problems(problem_id, family, line, fingerprint) VALUES (?,?,?,?)", path_);
             for (const ProblemRecord &record : problems)
             {
@@ -275,7 +229,7 @@ namespace ompl_portfolio
     std::vector<ProblemRecord> LabelDatabase::problems() const
     {
         std::vector<ProblemRecord> result;
-        Statement s(db_, "SELECT problem_id, line FROM problems ORDER BY problem_id", path_);
+        SqliteStatement s(db_, "SELECT problem_id, line FROM problems ORDER BY problem_id", path_);
         while (s.step())
         {
             ProblemRecord record;
@@ -295,7 +249,7 @@ namespace ompl_portfolio
 
     std::size_t LabelDatabase::problemCount() const
     {
-        Statement s(db_, "SELECT count(*) FROM problems", path_);
+        SqliteStatement s(db_, "SELECT count(*) FROM problems", path_);
         s.step();
         return static_cast<std::size_t>(s.integer(0));
     }
@@ -339,7 +293,7 @@ namespace ompl_portfolio
     LabelDatabase::runIndex() const
     {
         std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, RunStatus>>> index;
-        Statement s(
+        SqliteStatement s(
             db_,
             "SELECT problem_id, planner, run_index, status FROM runs ORDER BY problem_id, planner, run_index",
             path_);
@@ -352,7 +306,7 @@ namespace ompl_portfolio
     std::vector<RunRecord> LabelDatabase::runs() const
     {
         std::vector<RunRecord> result;
-        Statement s(
+        SqliteStatement s(
             db_,
             "SELECT problem_id, planner, run_index, seed, wall_s, cpu_s, validity_checks, status, timeout_s "
             "FROM runs ORDER BY problem_id, planner, run_index",
@@ -376,7 +330,7 @@ namespace ompl_portfolio
 
     std::size_t LabelDatabase::runCount() const
     {
-        Statement s(db_, "SELECT count(*) FROM runs", path_);
+        SqliteStatement s(db_, "SELECT count(*) FROM runs", path_);
         s.step();
         return static_cast<std::size_t>(s.integer(0));
     }
@@ -384,7 +338,7 @@ namespace ompl_portfolio
     std::map<std::pair<std::string, std::string>, PlannerStatistics> LabelDatabase::statistics() const
     {
         std::map<std::pair<std::string, std::string>, PlannerStatistics> result;
-        Statement s(
+        SqliteStatement s(
             db_,
             "SELECT problem_id, planner, count(*), sum(solved), "
             "avg(CASE WHEN solved THEN wall_s ELSE timeout_s END) FROM runs GROUP BY problem_id, planner",
@@ -411,7 +365,7 @@ namespace ompl_portfolio
                 throw Error("cannot merge '" + otherPath + "' (censor_after " + *theirRule + ") into '" +
                             path_ + "' (censor_after " + *ourRule + ")");
         }
-        Statement attach(db_, "ATTACH DATABASE ? AS other", path_);
+        SqliteStatement attach(db_, "ATTACH DATABASE ? AS other", path_);
         attach.bind(1, otherPath);
         attach.step();
         std::size_t added = 0;
@@ -420,7 +374,7 @@ namespace ompl_portfolio
             exec("BEGIN IMMEDIATE");
             try
             {
-                Statement conflictingProblems(
+                SqliteStatement conflictingProblems(
                     db_,
                     "SELECT o.problem_id FROM other.problems o JOIN main.problems m "
                     "USING(problem_id) WHERE o.line != m.line LIMIT 1",
@@ -428,7 +382,7 @@ namespace ompl_portfolio
                 if (conflictingProblems.step())
                     throw Error("cannot merge '" + otherPath + "': problem '" + conflictingProblems.text(0) +
                                 "' differs from the one in '" + path_ + "'");
-                Statement conflictingRuns(
+                SqliteStatement conflictingRuns(
                     db_,
                     "SELECT o.problem_id, o.planner, o.run_index FROM other.runs o JOIN main.runs m "
                     "USING(problem_id, planner, run_index) WHERE o.seed != m.seed OR o.status != m.status OR "

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/scene/SceneProvider.h"
+
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// One parameter of a planner instance, with where it was given (e.g. "bench.cfg:12") so an
+    /// unknown name or a bad value is reported at its source.
+    struct PlannerParameter
+    {
+        std::string name;
+        std::string value;
+        std::string where;
+    };
+
+    /// A planner to benchmark: a type from planners() or kPortfolioPlannerType, an optional
+    /// display name (empty: the planner's own), and parameters set through its ParamSet.
+    struct PlannerInstance
+    {
+        std::string type;
+        std::string name;
+        std::vector<PlannerParameter> parameters;
+        std::string where;
+    };
+
+    /// The planner type of the PortfolioPlanner in benchmark configurations.
+    inline constexpr const char *kPortfolioPlannerType = "Portfolio";
+
+    /// One experiment: a problem ready for OMPL (SimpleSetup with space, validity checker, start
+    /// and goal), its scene for the PortfolioPlanner, and a validity-check counter.
+    struct BenchmarkExperiment
+    {
+        std::string name;
+        ompl::geometric::SimpleSetupPtr setup;
+        SceneProviderPtr scene;
+        /// Reads and resets the number of validity checks (may be empty).
+        std::function<std::uint64_t()> takeValidityChecks;
+        /// Recorded as experiment properties (column of the experiments table), e.g. problem id.
+        std::map<std::string, std::string> properties;
+    };
+
+    struct BenchmarkLimits
+    {
+        double timeLimitSeconds{5.0};
+        double memoryLimitMb{4096.0};
+        unsigned runCount{10};
+        bool simplify{true};
+    };
+
+    /// Per planner, over every run of every experiment.
+    struct PlannerSummary
+    {
+        std::string planner;
+        int runs{0};
+        int solved{0};
+        /// Wall time of solve() (Benchmark's "time"), unsolved runs as recorded (about the limit).
+        double totalSeconds{0.0};
+        double meanSeconds{0.0};
+        double medianSeconds{0.0};
+        /// Unsolved runs count as 10 times the time limit.
+        double par10Seconds{0.0};
+        /// PortfolioPlanner only: how often each child was chosen, and the mean selection time.
+        std::map<std::string, int> chosen;
+        double meanSelectionMicros{0.0};
+    };
+
+    /// Build a planner instance for a problem: the type from planners() (or a PortfolioPlanner
+    /// using `scene`), renamed, parameters set. Throws Error "WHERE: ..." for an unknown
+    /// parameter (listing the planner's parameters) or a value the planner rejects.
+    ompl::base::PlannerPtr makeBenchmarkPlanner(const PlannerInstance &instance,
+                                                const ompl::base::SpaceInformationPtr &si,
+                                                const SceneProviderPtr &scene);
+
+    /// Runs experiments with ompl::tools::Benchmark and writes one OMPL log per experiment to
+    /// `outputDirectory`/<experiment name>.log (atomically, when the experiment is complete).
+    /// Experiments whose log already exists are skipped, so a killed benchmark resumes where it
+    /// stopped. Returns the paths of every experiment's log, done now or before.
+    std::vector<std::string> runBenchmarks(const std::vector<BenchmarkExperiment> &experiments,
+                                           const std::vector<PlannerInstance> &planners,
+                                           const BenchmarkLimits &limits, const std::string &outputDirectory,
+                                           const std::function<void(const std::string &)> &progress = {});
+
+    /// Turn OMPL logs into the SQLite database Planner Arena reads, with Debian's
+    /// ompl_benchmark_statistics (package ompl-demos). Replaces `database` atomically.
+    void writeStatisticsDatabase(const std::vector<std::string> &logFiles, const std::string &database);
+
+    /// Per-planner summary read back from such a database.
+    std::vector<PlannerSummary> summarizeStatisticsDatabase(const std::string &database);
+
+    /// A fixed-width text table of the summaries (one planner per line).
+    std::string summaryTable(const std::vector<PlannerSummary> &summaries);
+} // namespace ompl_portfolio

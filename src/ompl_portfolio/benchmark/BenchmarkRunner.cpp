@@ -1,0 +1,338 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/benchmark/BenchmarkRunner.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/planning/PlannerRegistry.h"
+#include "ompl_portfolio/planning/PortfolioPlanner.h"
+
+#include "../core/SqliteStatement.h"
+
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+extern char **environ;
+
+namespace ompl_portfolio
+{
+    namespace
+    {
+        namespace fs = std::filesystem;
+
+        std::string joined(const std::vector<std::string> &names)
+        {
+            std::string result;
+            for (const std::string &name : names)
+                result += (result.empty() ? "" : ", ") + name;
+            return result;
+        }
+
+        /// Experiment names become file names: keep them portable.
+        std::string fileNameOf(const std::string &name)
+        {
+            std::string result = name;
+            for (char &c : result)
+                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
+                    c = '_';
+            return result.empty() ? "experiment" : result;
+        }
+
+        /// Runs a program found on PATH with stdout discarded and stderr into `errorFile`;
+        /// returns its exit status, -1 if it cannot be started.
+        int runProgram(const std::vector<std::string> &arguments, const std::string &errorFile)
+        {
+            std::vector<char *> argv;
+            for (const std::string &argument : arguments)
+                argv.push_back(const_cast<char *>(argument.c_str()));
+            argv.push_back(nullptr);
+            posix_spawn_file_actions_t actions;
+            posix_spawn_file_actions_init(&actions);
+            posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+            posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errorFile.c_str(),
+                                             O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            pid_t pid = 0;
+            const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+            posix_spawn_file_actions_destroy(&actions);
+            if (rc != 0)
+                return -1;
+            int status = 0;
+            while (waitpid(pid, &status, 0) < 0)
+                if (errno != EINTR)
+                    return -1;
+            return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        }
+
+        /// The last non-empty line of a small text file ("" if none).
+        std::string lastLineOf(const std::string &path)
+        {
+            std::ifstream in(path);
+            std::string line, last;
+            while (std::getline(in, line))
+                if (!line.empty())
+                    last = line;
+            return last;
+        }
+
+        bool hasColumn(sqlite3 *db, const std::string &path, const std::string &table,
+                       const std::string &column)
+        {
+            SqliteStatement info(db, "PRAGMA table_info(" + table + ")", path);
+            while (info.step())
+                if (info.text(1) == column)
+                    return true;
+            return false;
+        }
+    } // namespace
+
+    ompl::base::PlannerPtr makeBenchmarkPlanner(const PlannerInstance &instance,
+                                                const ompl::base::SpaceInformationPtr &si,
+                                                const SceneProviderPtr &scene)
+    {
+        const std::string where = instance.where.empty() ? "" : instance.where + ": ";
+        ompl::base::PlannerPtr planner;
+        try
+        {
+            if (instance.type == kPortfolioPlannerType)
+            {
+                auto portfolio = std::make_shared<PortfolioPlanner>(si);
+                portfolio->setSceneProvider(scene);
+                planner = portfolio;
+            }
+            else
+                planner = planners().get(instance.type)(si);
+        }
+        catch (const Error &e)
+        {
+            throw Error(where + e.what());
+        }
+        if (!instance.name.empty())
+            planner->setName(instance.name);
+        for (const PlannerParameter &parameter : instance.parameters)
+        {
+            const std::string at = parameter.where.empty() ? where : parameter.where + ": ";
+            if (!planner->params().hasParam(parameter.name))
+            {
+                std::vector<std::string> known;
+                planner->params().getParamNames(known);
+                throw Error(at + "planner " + instance.type + " has no parameter '" + parameter.name +
+                            "' (known: " + joined(known) + ")");
+            }
+            bool accepted = false;
+            try
+            {
+                accepted = planner->params().setParam(parameter.name, parameter.value);
+            }
+            catch (const std::exception &e)
+            {
+                throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
+                            " of " + instance.type + ": " + e.what());
+            }
+            if (!accepted)
+                throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
+                            " of " + instance.type);
+        }
+        return planner;
+    }
+
+    std::vector<std::string> runBenchmarks(const std::vector<BenchmarkExperiment> &experiments,
+                                           const std::vector<PlannerInstance> &planners,
+                                           const BenchmarkLimits &limits, const std::string &outputDirectory,
+                                           const std::function<void(const std::string &)> &progress)
+    {
+        if (planners.empty())
+            throw Error("a benchmark needs at least one planner");
+        std::error_code ec;
+        fs::create_directories(outputDirectory, ec);
+        if (ec)
+            throw Error(outputDirectory + ": cannot create the output directory: " + ec.message());
+
+        std::set<std::string> fileNames;
+        std::vector<std::string> logs;
+        for (std::size_t e = 0; e < experiments.size(); ++e)
+        {
+            const BenchmarkExperiment &experiment = experiments[e];
+            const std::string fileName = fileNameOf(experiment.name);
+            if (!fileNames.insert(fileName).second)
+                throw Error("two experiments are named '" + experiment.name + "'");
+            const std::string log = (fs::path(outputDirectory) / (fileName + ".log")).string();
+            logs.push_back(log);
+            const std::string counter =
+                "[" + std::to_string(e + 1) + "/" + std::to_string(experiments.size()) + "] ";
+            if (fs::exists(log))
+            {
+                if (progress)
+                    progress(counter + experiment.name + ": kept " + log);
+                continue;
+            }
+
+            ompl::tools::Benchmark benchmark(*experiment.setup, experiment.name);
+            for (const auto &property : experiment.properties)
+                benchmark.addExperimentParameter(property.first, "VARCHAR(128)", property.second);
+            std::set<std::string> plannerNames;
+            for (const PlannerInstance &instance : planners)
+            {
+                ompl::base::PlannerPtr planner =
+                    makeBenchmarkPlanner(instance, experiment.setup->getSpaceInformation(), experiment.scene);
+                // ompl_benchmark_statistics tells planners apart by name.
+                if (!plannerNames.insert(planner->getName()).second)
+                    throw Error((instance.where.empty() ? "" : instance.where + ": ") +
+                                "two planners are named '" + planner->getName() + "'; rename one");
+                benchmark.addPlanner(planner);
+            }
+            if (experiment.takeValidityChecks)
+            {
+                benchmark.setPreRunEvent([&](const ompl::base::PlannerPtr &)
+                                         { experiment.takeValidityChecks(); });
+                benchmark.setPostRunEvent(
+                    [&](const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &run)
+                    { run["validity checks INTEGER"] = std::to_string(experiment.takeValidityChecks()); });
+            }
+            const ompl::tools::Benchmark::Request request(limits.timeLimitSeconds, limits.memoryLimitMb,
+                                                          limits.runCount, 0.05, false, false,
+                                                          limits.simplify);
+            benchmark.benchmark(request);
+
+            // Written whole or not at all, so a killed benchmark never leaves a partial log.
+            const std::string partial = log + ".partial";
+            if (!benchmark.saveResultsToFile(partial.c_str()))
+                throw Error(partial + ": cannot write the benchmark log");
+            fs::rename(partial, log, ec);
+            if (ec)
+                throw Error(log + ": cannot write the benchmark log: " + ec.message());
+            if (progress)
+                progress(counter + experiment.name + ": wrote " + log);
+        }
+        return logs;
+    }
+
+    void writeStatisticsDatabase(const std::vector<std::string> &logFiles, const std::string &database)
+    {
+        if (logFiles.empty())
+            throw Error(database + ": no benchmark logs to put in the database");
+        const std::string partial = database + ".partial";
+        std::error_code ec;
+        fs::remove(partial, ec);
+        std::vector<std::string> command{"ompl_benchmark_statistics", "-d", partial};
+        command.insert(command.end(), logFiles.begin(), logFiles.end());
+        const std::string errors = database + ".errors";
+        const int status = runProgram(command, errors);
+        const std::string lastError = lastLineOf(errors);
+        fs::remove(errors, ec);
+        if (status == -1)
+            throw Error("cannot run ompl_benchmark_statistics (install the Debian package ompl-demos)");
+        if (status != 0)
+        {
+            fs::remove(partial, ec);
+            throw Error("ompl_benchmark_statistics failed with exit status " + std::to_string(status) +
+                        " writing " + database + (lastError.empty() ? "" : ": " + lastError));
+        }
+        fs::rename(partial, database, ec);
+        if (ec)
+            throw Error(database + ": " + ec.message());
+    }
+
+    std::vector<PlannerSummary> summarizeStatisticsDatabase(const std::string &database)
+    {
+        sqlite3 *db = nullptr;
+        if (sqlite3_open_v2(database.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK)
+        {
+            sqlite3_close(db);
+            throw Error(database + ": cannot open the benchmark database");
+        }
+        std::unique_ptr<sqlite3, int (*)(sqlite3 *)> closer(db, sqlite3_close);
+
+        const bool portfolioColumns = hasColumn(db, database, "runs", "chosen_planner");
+        SqliteStatement runs(db,
+                             std::string("SELECT p.name, r.time, r.solved, e.timelimit, ") +
+                                 (portfolioColumns ? "r.chosen_planner, r.selection_time_us" : "NULL, NULL") +
+                                 " FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id"
+                                 " JOIN experiments e ON r.experimentid = e.id ORDER BY p.id, r.id",
+                             database);
+
+        std::vector<PlannerSummary> summaries;
+        std::map<std::string, std::vector<double>> times;
+        std::map<std::string, int> selections;
+        while (runs.step())
+        {
+            const std::string planner = runs.text(0);
+            auto it = std::find_if(summaries.begin(), summaries.end(),
+                                   [&](const PlannerSummary &s) { return s.planner == planner; });
+            if (it == summaries.end())
+            {
+                summaries.push_back(PlannerSummary{});
+                summaries.back().planner = planner;
+                it = summaries.end() - 1;
+            }
+            PlannerSummary &summary = *it;
+            const double time = runs.real(1);
+            const bool solved = runs.integer(2) != 0;
+            const double limit = runs.real(3);
+            summary.runs += 1;
+            summary.solved += solved ? 1 : 0;
+            summary.totalSeconds += time;
+            summary.par10Seconds += solved ? time : 10.0 * limit;
+            times[planner].push_back(time);
+            const std::string chosen = runs.text(4);
+            if (!chosen.empty())
+            {
+                summary.chosen[chosen] += 1;
+                summary.meanSelectionMicros += runs.real(5);
+                selections[planner] += 1;
+            }
+        }
+        for (PlannerSummary &summary : summaries)
+        {
+            std::vector<double> &t = times[summary.planner];
+            std::sort(t.begin(), t.end());
+            summary.meanSeconds = summary.totalSeconds / summary.runs;
+            const std::size_t n = t.size();
+            summary.medianSeconds = n % 2 == 1 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+            if (selections[summary.planner] > 0)
+                summary.meanSelectionMicros /= selections[summary.planner];
+        }
+        return summaries;
+    }
+
+    std::string summaryTable(const std::vector<PlannerSummary> &summaries)
+    {
+        std::ostringstream out;
+        char line[256];
+        std::snprintf(line, sizeof line, "%-24s %6s %8s %11s %10s %10s %11s\n", "planner", "runs", "solved",
+                      "total s", "mean s", "median s", "PAR10 s");
+        out << line;
+        for (const PlannerSummary &s : summaries)
+        {
+            std::snprintf(line, sizeof line, "%-24s %6d %7.1f%% %11.3f %10.4f %10.4f %11.3f\n",
+                          s.planner.c_str(), s.runs, s.runs ? 100.0 * s.solved / s.runs : 0.0, s.totalSeconds,
+                          s.meanSeconds, s.medianSeconds, s.par10Seconds);
+            out << line;
+        }
+        for (const PlannerSummary &s : summaries)
+        {
+            if (s.chosen.empty())
+                continue;
+            out << s.planner << " chose:";
+            for (const auto &choice : s.chosen)
+            {
+                std::snprintf(line, sizeof line, " %s %.1f%%", choice.first.c_str(),
+                              100.0 * choice.second / s.runs);
+                out << line;
+            }
+            std::snprintf(line, sizeof line, "; mean selection time %.1f us\n", s.meanSelectionMicros);
+            out << line;
+        }
+        return out.str();
+    }
+} // namespace ompl_portfolio
