@@ -61,6 +61,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/Error.cpp
   src/ompl_portfolio/core/Hash.cpp
   src/ompl_portfolio/core/FileIO.cpp
+  src/ompl_portfolio/core/Plugin.cpp
   src/ompl_portfolio/scene/Scene.cpp
   src/ompl_portfolio/scene/SceneProvider.cpp
   src/ompl_portfolio/geometry/OrientedBox2D.cpp
@@ -98,7 +99,7 @@ target_include_directories(ompl_portfolio PUBLIC
 target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
   PUBLIC ompl::ompl Eigen3::Eigen fcl
-  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api)
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api ${CMAKE_DL_LIBS})
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- command-line program -------------------------------------------------
@@ -133,6 +134,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ompl_portfolioConfi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_portfolioConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/ompl_portfolioConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)
+
+add_subdirectory(plugins)
 
 if(OMPL_PORTFOLIO_BUILD_TESTS)
   enable_testing()

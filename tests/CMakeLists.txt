@@ -69,3 +69,10 @@ ompl_portfolio_add_test(test_planning
 # Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
 ompl_portfolio_add_test(test_benchmark_runner
   SOURCES benchmark/BenchmarkRunnerTest.cpp)
+
+ompl_portfolio_add_test(test_core
+  SOURCES core/PluginTest.cpp)
+target_compile_definitions(test_core PRIVATE
+  OMPL_PORTFOLIO_EXAMPLE_PLUGIN="$<TARGET_FILE:ompl_portfolio_extra_planners>"
+  OMPL_PORTFOLIO_LIBRARY="$<TARGET_FILE:ompl_portfolio>")
+add_dependencies(test_core ompl_portfolio_extra_planners)

@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Plugin.h"
 
 #include <cstdio>
 
@@ -9,6 +10,11 @@ int main(int argc, char **argv)
 {
     CLI::App app{"ompl_portfolio: learned per-problem planner selection for OMPL"};
     app.require_subcommand(1);
+    // Loaded while parsing, before any command runs, so their planners and scene providers
+    // can be named on the command line.
+    app.add_option("--plugin", "Load a plugin (shared library) that registers planners or scene providers")
+        ->each([](const std::string &path) { ompl_portfolio::loadPlugin(path); })
+        ->type_name("PATH");
     ompl_portfolio::cli::addGenerateCommand(app);
     ompl_portfolio::cli::addLabelCommand(app);
     ompl_portfolio::cli::addMergeCommand(app);

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Generates a problem and plans it with RRTConnect through the installed library.
+// A downstream program: registers the scene of its problem and plans with the PortfolioPlanner
+// exactly as it would with any OMPL planner. No model path: the library's own model is used.
 #include <ompl_portfolio/planning/Nav2dSetup.h>
-#include <ompl_portfolio/planning/PlannerRegistry.h>
+#include <ompl_portfolio/planning/PortfolioPlanner.h>
 #include <ompl_portfolio/problems/Nav2dGenerator.h>
-
-#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl_portfolio/scene/RigidBodySceneProvider.h>
 
 #include <cstdio>
 
@@ -12,9 +12,15 @@ int main()
 {
     const ompl_portfolio::Nav2dProblem problem = ompl_portfolio::Nav2dGenerator().generate(1, 0);
     const ompl_portfolio::Nav2dPlanningContext context = ompl_portfolio::makePlanningContext(problem);
-    auto planner = ompl_portfolio::planners().get("RRTConnect")(context.si);
+    ompl_portfolio::sceneProviders().add("workspace",
+                                         ompl_portfolio::RigidBodySceneProvider::forProblem(problem));
+
+    auto planner = std::make_shared<ompl_portfolio::PortfolioPlanner>(context.si);
     planner->setProblemDefinition(context.pdef);
-    const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(5.0));
-    std::printf("%s %s\n", problem.id.c_str(), status.asString().c_str());
-    return status == ompl::base::PlannerStatus::EXACT_SOLUTION ? 0 : 1;
+    const ompl::base::PlannerStatus status = planner->solve(5.0);
+    const auto &selection = planner->lastSelection();
+    std::printf("%s %s by %s%s\n", problem.id.c_str(), status.asString().c_str(),
+                selection.ranking.front().c_str(),
+                selection.fallbackReason.empty() ? " (predicted)" : " (fallback)");
+    return status == ompl::base::PlannerStatus::EXACT_SOLUTION && selection.fallbackReason.empty() ? 0 : 1;
 }
