@@ -72,6 +72,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/eval/HeldOutMetrics.cpp
   src/ompl_portfolio/baselines/ProblemFeatures.cpp
   src/ompl_portfolio/baselines/TreeModel.cpp
+  src/ompl_portfolio/benchmark/BenchmarkConfig.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC

@@ -56,6 +56,9 @@ endif()
 ompl_portfolio_add_test(test_baselines
   SOURCES baselines/TreeModelTest.cpp)
 
+ompl_portfolio_add_test(test_benchmark
+  SOURCES benchmark/BenchmarkConfigTest.cpp)
+
 # Counts heap allocations with a replaced operator new, so it is its own executable; sanitizers
 # replace the allocator themselves.
 if(NOT OMPL_PORTFOLIO_SANITIZE)

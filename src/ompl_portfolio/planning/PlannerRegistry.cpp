@@ -1,14 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
+#include <ompl/geometric/planners/AnytimePathShortening.h>
+#include <ompl/geometric/planners/cforest/CForest.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -56,6 +67,18 @@ namespace ompl_portfolio
                            registerPlanner<og::STRIDE>(r, "STRIDE");
                            registerPlanner<og::PRM>(r, "PRM");
                            registerPlanner<og::LazyPRM>(r, "LazyPRM");
+                           // The rest of OMPL.app's geometric planners, for .cfg benchmarks.
+                           registerPlanner<og::LBTRRT>(r, "LBTRRT");
+                           registerPlanner<og::ProjEST>(r, "ProjEST");
+                           registerPlanner<og::PRMstar>(r, "PRMstar");
+                           registerPlanner<og::LazyPRMstar>(r, "LazyPRMstar");
+                           registerPlanner<og::SPARS>(r, "SPARS");
+                           registerPlanner<og::SPARStwo>(r, "SPARStwo");
+                           registerPlanner<og::PDST>(r, "PDST");
+                           registerPlanner<og::FMT>(r, "FMT");
+                           registerPlanner<og::BFMT>(r, "BFMT");
+                           registerPlanner<og::AnytimePathShortening>(r, "AnytimePathShortening");
+                           registerPlanner<og::CForest>(r, "CForest");
                        });
         return registry;
     }
