@@ -91,6 +91,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
   src/ompl_portfolio/benchmark/BenchmarkExperiments.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
+  src/ompl_portfolio/benchmark/BenchmarkConfig.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Example plugin: makes more of OMPL's geometric planners available by name, for portfolios,
-// labelling and benchmark configurations (`--plugin build/lib/libompl_portfolio_extra_planners.so`).
+// Example plugin: makes more of OMPL's (asymptotically optimal) geometric planners available by name, for
+// portfolios, labelling and benchmark configurations (`--plugin
+// build/lib/libompl_portfolio_extra_planners.so`).
 #include <ompl_portfolio/core/Plugin.h>
 #include <ompl_portfolio/planning/PlannerRegistry.h>
 
-#include <ompl/geometric/planners/est/ProjEST.h>
-#include <ompl/geometric/planners/pdst/PDST.h>
-#include <ompl/geometric/planners/prm/SPARS.h>
-#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/sst/SST.h>
 
 namespace
 {
@@ -21,8 +22,8 @@ namespace
 
 OMPL_PORTFOLIO_PLUGIN
 {
-    add<ompl::geometric::PDST>("PDST");
-    add<ompl::geometric::ProjEST>("ProjEST");
-    add<ompl::geometric::LBTRRT>("LBTRRT");
-    add<ompl::geometric::SPARS>("SPARS");
+    add<ompl::geometric::BITstar>("BITstar");
+    add<ompl::geometric::InformedRRTstar>("InformedRRTstar");
+    add<ompl::geometric::RRTsharp>("RRTsharp");
+    add<ompl::geometric::SST>("SST");
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "support/Problems.h"
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
@@ -36,7 +37,7 @@ namespace
         std::vector<BenchmarkExperiment> experiments{nav2dExperiment(test::easyProblem("easy-1")),
                                                      nav2dExperiment(test::easyProblem("easy-2"))};
         std::vector<PlannerInstance> planners{
-            {kPortfolioPlannerType, "", {}, "bench.cfg:8"},
+            {kPortfolioPlannerName, "", {}, "bench.cfg:8"},
             {"RRTConnect", "", {}, "bench.cfg:9"},
             {"RRT", "RRT-short", {{"range", "0.2", "bench.cfg:11"}}, "bench.cfg:10"}};
         BenchmarkLimits limits{2.0, 4096.0, 2, false};

@@ -145,6 +145,7 @@ TEST_F(PortfolioPlannerTest, ParametersAreDeclaredTheOmplWay)
     EXPECT_EQ(planner.getChildren(), "RRTConnect,RRT");
     EXPECT_THROW(planner.setChildren("RRTConnect,RRTConect"), Error);
     EXPECT_THROW(planner.setChildren("RRT,RRT"), Error);
+    EXPECT_THROW(planner.setChildren("RRT,Portfolio"), Error);
     EXPECT_THROW(planner.setFallback("Dijkstra"), Error);
     EXPECT_THROW(planner.setScheduleFactor(-1.0), Error);
 }

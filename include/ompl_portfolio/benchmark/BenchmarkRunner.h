@@ -22,7 +22,7 @@ namespace ompl_portfolio
         std::string where;
     };
 
-    /// A planner to benchmark: a type from planners() or kPortfolioPlannerType, an optional
+    /// A planner to benchmark: a type from planners() (kPortfolioPlannerName included), an optional
     /// display name (empty: the planner's own), and parameters set through its ParamSet.
     struct PlannerInstance
     {
@@ -31,9 +31,6 @@ namespace ompl_portfolio
         std::vector<PlannerParameter> parameters;
         std::string where;
     };
-
-    /// The planner type of the PortfolioPlanner in benchmark configurations.
-    inline constexpr const char *kPortfolioPlannerType = "Portfolio";
 
     /// One experiment: a problem ready for OMPL (SimpleSetup with space, validity checker, start
     /// and goal), its scene for the PortfolioPlanner, and a validity-check counter.

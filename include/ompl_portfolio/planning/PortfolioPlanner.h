@@ -13,6 +13,9 @@
 
 namespace ompl_portfolio
 {
+    /// The PortfolioPlanner's name in planners() and benchmark logs.
+    inline constexpr const char *kPortfolioPlannerName = "Portfolio";
+
     /// A meta-planner: predicts which child planner will solve the problem fastest and lets it
     /// solve. The workspace scene comes from a scene provider (see sceneProviders()), the
     /// prediction from a RuntimePredictor (by default the model compiled into the library).

@@ -104,7 +104,7 @@ namespace ompl_portfolio
         ompl::base::PlannerPtr planner;
         try
         {
-            if (instance.type == kPortfolioPlannerType)
+            if (instance.type == kPortfolioPlannerName)
             {
                 auto portfolio = std::make_shared<PortfolioPlanner>(si);
                 portfolio->setSceneProvider(scene);

@@ -55,7 +55,7 @@ namespace ompl_portfolio
 
     PortfolioPlanner::PortfolioPlanner(const ompl::base::SpaceInformationPtr &si,
                                        std::shared_ptr<const RuntimePredictor> predictor)
-        : ompl::base::Planner(si, "Portfolio"), explicitPredictor_(std::move(predictor))
+        : ompl::base::Planner(si, kPortfolioPlannerName), explicitPredictor_(std::move(predictor))
     {
         specs_.approximateSolutions = true; // children may report approximate solutions
         specs_.multithreaded = false;
@@ -98,6 +98,8 @@ namespace ompl_portfolio
         for (std::size_t i = 0; i < parsed.size(); ++i)
         {
             planners().get(parsed[i]); // throws for an unknown name, listing the known ones
+            if (parsed[i] == kPortfolioPlannerName)
+                throw Error("a portfolio cannot be its own child");
             if (indexOf(parsed, parsed[i]) != i)
                 throw Error("child planner '" + parsed[i] + "' is listed twice");
         }
