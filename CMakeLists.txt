@@ -112,6 +112,7 @@ add_executable(ompl_portfolio_cli
   src/cli/InfoCommand.cpp
   src/cli/TrainCommand.cpp
   src/cli/PredictCommand.cpp
+  src/cli/BenchmarkCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

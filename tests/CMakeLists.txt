@@ -33,7 +33,7 @@ ompl_portfolio_add_test(test_label
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 ompl_portfolio_add_test(test_cli
-  SOURCES cli/Subprocess.cpp cli/CliTest.cpp cli/KillResumeTest.cpp
+  SOURCES cli/Subprocess.cpp cli/CliTest.cpp cli/KillResumeTest.cpp cli/BenchmarkCommandTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>")
 add_dependencies(test_cli ompl_portfolio_cli)

@@ -21,6 +21,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addInfoCommand(app);
     ompl_portfolio::cli::addTrainCommand(app);
     ompl_portfolio::cli::addPredictCommand(app);
+    ompl_portfolio::cli::addBenchmarkCommand(app);
     try
     {
         app.parse(argc, argv);

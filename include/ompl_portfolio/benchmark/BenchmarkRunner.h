@@ -45,12 +45,21 @@ namespace ompl_portfolio
         std::map<std::string, std::string> properties;
     };
 
+    /// Which solution paths a benchmark writes (OMPL.app's save_paths).
+    enum class SavedPaths
+    {
+        None,
+        All,     ///< every exact solution: <out>/<experiment>.paths/<planner>-<run>.path
+        Shortest ///< per planner the shortest exact solution: <planner>-shortest.path
+    };
+
     struct BenchmarkLimits
     {
         double timeLimitSeconds{5.0};
         double memoryLimitMb{4096.0};
         unsigned runCount{10};
         bool simplify{true};
+        SavedPaths savedPaths{SavedPaths::None};
     };
 
     /// Per planner, over every run of every experiment.

@@ -1,11 +1,108 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
 
+#include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
+
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+
+#include <map>
 
 namespace ompl_portfolio
 {
+    namespace
+    {
+        std::string at(const BenchmarkConfig &config, std::size_t line)
+        {
+            return config.origin + ":" + std::to_string(line) + ": ";
+        }
+
+        std::vector<Nav2dProblem> selectedProblems(const BenchmarkConfig &config, const CfgProblemsFile &file)
+        {
+            std::vector<ProblemRecord> records;
+            try
+            {
+                records = readProblemFile(file.path);
+            }
+            catch (const Error &e)
+            {
+                throw Error(at(config, file.line) + e.what());
+            }
+            std::vector<Nav2dProblem> selected;
+            if (!file.ids.empty())
+            {
+                std::map<std::string, const Nav2dProblem *> byId;
+                for (const ProblemRecord &record : records)
+                    byId[record.problem.id] = &record.problem;
+                for (const std::string &id : file.ids)
+                {
+                    auto it = byId.find(id);
+                    if (it == byId.end())
+                        throw Error(at(config, file.idsLine) + "problem '" + id + "' is not in " + file.path);
+                    selected.push_back(*it->second);
+                }
+                return selected;
+            }
+            if (file.first >= records.size())
+                throw Error(at(config, file.line) + file.path + " has " + std::to_string(records.size()) +
+                            " problems; the selection starts at index " + std::to_string(file.first));
+            const std::size_t end =
+                file.count ? std::min(records.size(), file.first + *file.count) : records.size();
+            for (std::size_t i = file.first; i < end; ++i)
+                selected.push_back(records[i].problem);
+            return selected;
+        }
+
+        void applyProblemSettings(const BenchmarkConfig &config, BenchmarkExperiment &experiment)
+        {
+            const ompl::base::SpaceInformationPtr &si = experiment.setup->getSpaceInformation();
+            for (const CfgSetting &setting : config.problem.contextParameters)
+            {
+                if (!si->params().hasParam(setting.key))
+                {
+                    std::vector<std::string> known;
+                    si->params().getParamNames(known);
+                    std::string list;
+                    for (const std::string &name : known)
+                        list += (list.empty() ? "" : ", ") + name;
+                    throw Error(at(config, setting.line) + "unknown problem setting '" + setting.key +
+                                "' (known: " + list + ")");
+                }
+                bool accepted = false;
+                try
+                {
+                    accepted = si->params().setParam(setting.key, setting.value);
+                }
+                catch (const std::exception &)
+                {
+                }
+                if (!accepted)
+                    throw Error(at(config, setting.line) + "invalid value '" + setting.value + "' for " +
+                                setting.key);
+            }
+            if (auto *region = dynamic_cast<ompl::base::GoalRegion *>(experiment.setup->getGoal().get()))
+                region->setThreshold(config.problem.goalThreshold);
+            if (config.problem.objective)
+            {
+                ompl::base::OptimizationObjectivePtr objective;
+                if (*config.problem.objective == "length")
+                    objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
+                else if (*config.problem.objective == "max_min_clearance")
+                    objective = std::make_shared<ompl::base::MaximizeMinClearanceObjective>(si);
+                else
+                    objective = std::make_shared<ompl::base::MechanicalWorkOptimizationObjective>(si);
+                if (config.problem.objectiveThreshold)
+                    objective->setCostThreshold(ompl::base::Cost(*config.problem.objectiveThreshold));
+                experiment.setup->setOptimizationObjective(objective);
+            }
+        }
+    } // namespace
+
     BenchmarkExperiment nav2dExperiment(const Nav2dProblem &problem)
     {
         const Nav2dPlanningContext context = makePlanningContext(problem);
@@ -25,5 +122,57 @@ namespace ompl_portfolio
         experiment.properties["problem_id"] = problem.id;
         experiment.properties["family"] = problem.family;
         return experiment;
+    }
+
+    std::vector<BenchmarkExperiment> experimentsOf(const BenchmarkConfig &config)
+    {
+        for (const CfgPlanner &planner : config.planners)
+            if (!planner.contextParameters.empty())
+                throw Error(
+                    at(config, planner.contextParameters.front().line) +
+                    "per-planner problem settings are not supported (all planners of an experiment share "
+                    "one space); set '" +
+                    planner.contextParameters.front().key + "' in [problem]");
+        std::vector<BenchmarkExperiment> experiments;
+        if (config.problem.problems)
+        {
+            for (const Nav2dProblem &problem : selectedProblems(config, *config.problem.problems))
+                experiments.push_back(nav2dExperiment(problem));
+        }
+        else
+            throw Error(config.origin + ": mesh problems need the mesh support (world/robot)");
+        for (BenchmarkExperiment &experiment : experiments)
+            applyProblemSettings(config, experiment);
+        return experiments;
+    }
+
+    std::vector<PlannerInstance> plannerInstancesOf(const BenchmarkConfig &config)
+    {
+        std::vector<PlannerInstance> instances;
+        for (const CfgPlanner &planner : config.planners)
+        {
+            PlannerInstance instance;
+            instance.type = planner.type;
+            instance.name = planner.label == planner.type ? "" : planner.label;
+            instance.where = config.origin + ":" + std::to_string(planner.line);
+            for (const CfgSetting &setting : planner.parameters)
+                instance.parameters.push_back(
+                    {setting.key, setting.value, config.origin + ":" + std::to_string(setting.line)});
+            instances.push_back(std::move(instance));
+        }
+        return instances;
+    }
+
+    BenchmarkLimits limitsOf(const BenchmarkConfig &config)
+    {
+        BenchmarkLimits limits;
+        limits.timeLimitSeconds = config.benchmark.timeLimit;
+        limits.memoryLimitMb = config.benchmark.memLimit;
+        limits.runCount = config.benchmark.runCount;
+        limits.simplify = config.benchmark.simplify;
+        limits.savedPaths = config.benchmark.savePaths == CfgSavePaths::All        ? SavedPaths::All
+                            : config.benchmark.savePaths == CfgSavePaths::Shortest ? SavedPaths::Shortest
+                                                                                   : SavedPaths::None;
+        return limits;
     }
 } // namespace ompl_portfolio

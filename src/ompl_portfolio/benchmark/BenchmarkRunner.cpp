@@ -2,11 +2,13 @@
 #include "ompl_portfolio/benchmark/BenchmarkRunner.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 
 #include "../core/SqliteStatement.h"
 
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include <algorithm>
@@ -192,13 +194,37 @@ namespace ompl_portfolio
                 benchmark.addPlanner(planner);
             }
             if (experiment.takeValidityChecks)
-            {
                 benchmark.setPreRunEvent([&](const ompl::base::PlannerPtr &)
                                          { experiment.takeValidityChecks(); });
-                benchmark.setPostRunEvent(
-                    [&](const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &run)
-                    { run["validity checks INTEGER"] = std::to_string(experiment.takeValidityChecks()); });
-            }
+            const fs::path pathsDirectory = fs::path(outputDirectory) / (fileName + ".paths");
+            std::map<std::string, int> runIndex;
+            std::map<std::string, double> shortest;
+            benchmark.setPostRunEvent(
+                [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+                {
+                    if (experiment.takeValidityChecks)
+                        run["validity checks INTEGER"] = std::to_string(experiment.takeValidityChecks());
+                    const int index = runIndex[planner->getName()]++;
+                    const auto pdef = planner->getProblemDefinition();
+                    if (limits.savedPaths == SavedPaths::None || !pdef->hasExactSolution())
+                        return;
+                    const auto &path =
+                        static_cast<const ompl::geometric::PathGeometric &>(*pdef->getSolutionPath());
+                    const double length = path.length();
+                    std::string name = planner->getName() + "-" + std::to_string(index) + ".path";
+                    if (limits.savedPaths == SavedPaths::Shortest)
+                    {
+                        auto best = shortest.find(planner->getName());
+                        if (best != shortest.end() && best->second <= length)
+                            return;
+                        shortest[planner->getName()] = length;
+                        name = planner->getName() + "-shortest.path";
+                    }
+                    std::ostringstream text;
+                    path.printAsMatrix(text);
+                    fs::create_directories(pathsDirectory);
+                    writeFileAtomically((pathsDirectory / name).string(), text.str(), "solution path");
+                });
             const ompl::tools::Benchmark::Request request(limits.timeLimitSeconds, limits.memoryLimitMb,
                                                           limits.runCount, 0.05, false, false,
                                                           limits.simplify);

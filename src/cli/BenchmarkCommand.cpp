@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands.h"
+
+#include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace ompl_portfolio::cli
+{
+    void addBenchmarkCommand(CLI::App &app)
+    {
+        struct Options
+        {
+            std::string config, out;
+            long long seed{-1};
+            bool verbose{false};
+        };
+        auto o = std::make_shared<Options>();
+        CLI::App *cmd = app.add_subcommand(
+            "benchmark",
+            "Run an OMPL.app-style .cfg benchmark with ompl::tools::Benchmark; writes OMPL logs, the "
+            "ompl_benchmark_statistics database (for Planner Arena) and prints a summary");
+        cmd->add_option("config", o->config, "Benchmark configuration (.cfg)")->required();
+        cmd->add_option(
+            "--out", o->out,
+            "Output directory (default: the config's `output`, else <config dir>/<config name>.results); "
+            "experiments whose log is already there are kept, so a stopped run resumes");
+        cmd->add_option("--seed", o->seed, "Seed of OMPL's random number generators (default: OMPL's own)");
+        cmd->add_flag("--verbose", o->verbose, "Show OMPL's informational messages");
+        cmd->callback(
+            [o]
+            {
+                // Must come before any OMPL object draws a random number.
+                if (o->seed >= 0)
+                    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o->seed));
+                ompl::msg::setLogLevel(o->verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+
+                const BenchmarkConfig config = loadBenchmarkConfig(o->config);
+                std::string out = o->out;
+                if (out.empty())
+                {
+                    const std::filesystem::path cfg(o->config);
+                    out = config.benchmark.output != config.directory && !config.benchmark.output.empty()
+                              ? config.benchmark.output
+                              : (cfg.parent_path() / (cfg.stem().string() + ".results")).string();
+                }
+                const std::vector<BenchmarkExperiment> experiments = experimentsOf(config);
+                const std::vector<PlannerInstance> planners = plannerInstancesOf(config);
+                const BenchmarkLimits limits = limitsOf(config);
+                std::printf("benchmark %s: %zu experiments x %zu planners x %u runs, %.3g s limit -> %s\n",
+                            o->config.c_str(), experiments.size(), planners.size(), limits.runCount,
+                            limits.timeLimitSeconds, out.c_str());
+                std::fflush(stdout);
+                const std::vector<std::string> logs = runBenchmarks(experiments, planners, limits, out,
+                                                                    [](const std::string &message)
+                                                                    {
+                                                                        std::printf("%s\n", message.c_str());
+                                                                        std::fflush(stdout);
+                                                                    });
+                const std::string database = (std::filesystem::path(out) / "benchmark.db").string();
+                writeStatisticsDatabase(logs, database);
+                std::printf("\n%s\ndatabase: %s (open it in Planner Arena: scripts/plannerarena %s)\n",
+                            summaryTable(summarizeStatisticsDatabase(database)).c_str(), database.c_str(),
+                            database.c_str());
+            });
+    }
+} // namespace ompl_portfolio::cli
