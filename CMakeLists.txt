@@ -51,6 +51,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/FileIO.cpp
   src/ompl_portfolio/scene/Scene.cpp
   src/ompl_portfolio/scene/SceneProvider.cpp
+  src/ompl_portfolio/scene/OccupancyGrid.cpp
   src/ompl_portfolio/geometry/OrientedBox2D.cpp
   src/ompl_portfolio/problems/Nav2dProblem.cpp
   src/ompl_portfolio/problems/Nav2dGenerator.cpp
@@ -65,13 +66,19 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
   src/ompl_portfolio/nn/GnnModel.cpp
+  src/ompl_portfolio/nn/FcNetwork.cpp
+  src/ompl_portfolio/nn/FcModel.cpp
+  src/ompl_portfolio/nn/ModelDocument.cpp
   src/ompl_portfolio/nn/RuntimePredictor.cpp
   src/ompl_portfolio/nn/RuntimeDataset.cpp
+  src/ompl_portfolio/nn/train/TrainingLoop.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
+  src/ompl_portfolio/nn/train/FcTrainer.cpp
   src/ompl_portfolio/eval/SelectionMetrics.cpp
   src/ompl_portfolio/eval/HeldOutMetrics.cpp
   src/ompl_portfolio/baselines/ProblemFeatures.cpp
   src/ompl_portfolio/baselines/TreeModel.cpp
+  src/ompl_portfolio/baselines/SimpleBaselines.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC

@@ -38,11 +38,15 @@ ompl_portfolio_add_test(test_cli
 target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>")
 add_dependencies(test_cli ompl_portfolio_cli)
 
+ompl_portfolio_add_test(test_scene
+  SOURCES scene/OccupancyGridTest.cpp)
+
 ompl_portfolio_add_test(test_graph
   SOURCES graph/WorkspaceGraphTest.cpp)
 
 ompl_portfolio_add_test(test_nn
-  SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/GnnTrainerTest.cpp)
+  SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/GnnTrainerTest.cpp nn/FcNetworkTest.cpp
+          nn/FcModelTest.cpp)
 
 # The installed CMake package works for a downstream project (find_package + link + run).
 # Not in sanitizer builds: a consumer without the sanitizer runtime cannot load that library.
@@ -54,7 +58,7 @@ if(NOT OMPL_PORTFOLIO_SANITIZE)
 endif()
 
 ompl_portfolio_add_test(test_baselines
-  SOURCES baselines/TreeModelTest.cpp)
+  SOURCES baselines/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp)
 
 # Counts heap allocations with a replaced operator new, so it is its own executable; sanitizers
 # replace the allocator themselves.

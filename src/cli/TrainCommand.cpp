@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/baselines/TreeModel.h"
+#include "ompl_portfolio/nn/train/FcTrainer.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 
 #include <cstdio>
@@ -53,14 +54,16 @@ namespace ompl_portfolio::cli
             std::string db, out, model{"gnn"}, task{"regress"}, edgeConv{"64,64/32,32"}, head{"64"};
             std::vector<std::string> planners;
             TrainOptions train;
+            FcTrainOptions fc; ///< only its grid settings are read from the command line
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand("train", "Train a runtime predictor on a label database");
         cmd->add_option("--db", o->db, "Label database")->required();
         cmd->add_option("--out", o->out, "Model file to write")->required();
         cmd->add_option("--model", o->model,
-                        "Model kind: gnn, or trees (gradient-boosted trees on hand-made features)")
-            ->check(CLI::IsMember({"gnn", "trees"}))
+                        "Model kind: gnn, trees (gradient-boosted trees on hand-made features), or fc "
+                        "(the paper's fully-connected occupancy-grid baseline)")
+            ->check(CLI::IsMember({"gnn", "trees", "fc"}))
             ->capture_default_str();
         cmd->add_option("--task", o->task,
                         "classify (which planner is fastest) or regress (log time per planner)")
@@ -71,6 +74,10 @@ namespace ompl_portfolio::cli
                         "EdgeConv MLP widths, layers separated by '/' (paper: 512,512/256,256)")
             ->capture_default_str();
         cmd->add_option("--head", o->head, "Hidden widths of the head (paper: 512)")->capture_default_str();
+        cmd->add_option("--grid", o->fc.grid.resolution, "fc: occupancy grid cells per side")
+            ->capture_default_str();
+        cmd->add_option("--grid-samples", o->fc.grid.samples, "fc: sample points per grid cell and axis")
+            ->capture_default_str();
         cmd->add_option("--k", o->train.graph.k, "Neighbours per node")->capture_default_str();
         cmd->add_option("--epochs", o->train.epochs, "Maximum epochs")->capture_default_str();
         cmd->add_option("--batch", o->train.batchSize, "Graphs per mini-batch")->capture_default_str();
@@ -115,6 +122,22 @@ namespace ompl_portfolio::cli
                     std::printf("trained gradient-boosted trees on %zu problems; wrote %s\n",
                                 dataset.problems.size(), o->out.c_str());
                     std::printf("held-out metrics: %s\n", model.metricsJson.c_str());
+                    return;
+                }
+                if (o->model == "fc")
+                {
+                    FcTrainOptions fc = o->fc;
+                    static_cast<FitOptions &>(fc) = options;
+                    const FcTrainResult result = trainFc(dataset, fc);
+                    result.model.save(o->out);
+                    std::printf("trained the fully-connected baseline (%d x %d grid, %d x %d samples per "
+                                "cell) on %zu problems (%zu "
+                                "validation, %zu test) in %.1f s, %.0f examples/s; wrote %s\n",
+                                fc.grid.resolution, fc.grid.resolution, fc.grid.samples, fc.grid.samples,
+                                result.split.train.size(), result.split.validation.size(),
+                                result.split.test.size(), result.seconds, result.examplesPerSecond,
+                                o->out.c_str());
+                    std::printf("held-out metrics: %s\n", result.model.metricsJson.c_str());
                     return;
                 }
                 const TrainResult result = trainGnn(dataset, options);

@@ -36,6 +36,17 @@ namespace
         EXPECT_NEAR(b.axis().y(), 1.0, 1e-15);
     }
 
+    TEST(OrientedBox2D, ContainsPointsInsideAndOnTheEdgeOnly)
+    {
+        // Half sizes 0.2 x 0.1, turned by 90 degrees: covers x in [0.9, 1.1], y in [1.8, 2.2].
+        const OrientedBox2D b = box(1.0, 2.0, M_PI / 2, 0.2, 0.1);
+        EXPECT_TRUE(b.contains(Eigen::Vector2d(1.0, 2.0)));
+        EXPECT_TRUE(b.contains(Eigen::Vector2d(1.05, 2.15)));
+        EXPECT_TRUE(b.contains(Eigen::Vector2d(1.0, 2.2 - 1e-12)));
+        EXPECT_FALSE(b.contains(Eigen::Vector2d(1.15, 2.0))); // inside only if not turned
+        EXPECT_FALSE(b.contains(Eigen::Vector2d(1.0, 2.25)));
+    }
+
     TEST(OrientedBox2D, SeparateAxisAlignedBoxesDoNotIntersect)
     {
         expectIntersects(box(0, 0, 0, 0.5, 0.5), box(1.5, 0, 0, 0.5, 0.5), false);

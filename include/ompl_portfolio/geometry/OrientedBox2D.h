@@ -21,6 +21,8 @@ namespace ompl_portfolio
         /// Exact overlap test by the separating axis theorem (4 candidate axes). Boxes are closed
         /// sets: boxes that only touch intersect.
         bool intersects(const OrientedBox2D &other) const;
+        /// True if the point lies inside the box or on its boundary.
+        bool contains(const Eigen::Vector2d &point) const;
 
     private:
         /// Half the length of this box's projection onto a unit direction.

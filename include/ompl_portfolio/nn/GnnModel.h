@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/graph/WorkspaceGraph.h"
 #include "ompl_portfolio/nn/GnnNetwork.h"
+#include "ompl_portfolio/nn/PredictionTask.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <Eigen/Core>
@@ -12,15 +13,6 @@
 
 namespace ompl_portfolio
 {
-    /// What the network's outputs mean.
-    enum class PredictionTask
-    {
-        Classify, ///< softmax over planners: which is fastest
-        Regress   ///< per planner, log of the mean time in seconds
-    };
-    const char *toString(PredictionTask task);
-    PredictionTask predictionTaskFromString(const std::string &name);
-
     /// A trained EdgeConv runtime predictor: network, graph construction, feature and output
     /// normalisation, planner names, and how it was trained. Saved as one self-describing,
     /// versioned file (docs/formats.md).

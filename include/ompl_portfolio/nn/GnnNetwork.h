@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/graph/WorkspaceGraph.h"
+#include "ompl_portfolio/nn/DenseLayer.h"
 
 #include <Eigen/Core>
 
@@ -83,15 +84,8 @@ namespace ompl_portfolio
                  const std::function<Eigen::MatrixXf(const Eigen::MatrixXf &)> &outputGradient,
                  std::vector<float> &gradient) const;
 
-        struct Block ///< a weight matrix (rows x cols) or bias (rows x 1) in parameters()
-        {
-            std::size_t offset;
-            int rows, cols;
-        };
-        struct Dense
-        {
-            Block weight, bias;
-        };
+        using Block = ParameterBlock;
+        using Dense = DenseLayer;
         struct EdgeConvLayer
         {
             Block weightSelf, weightNeighbour, bias;
@@ -115,8 +109,4 @@ namespace ompl_portfolio
         std::vector<float> parameters_;
         int readoutWidth_{0};
     };
-
-    /// SELU (Klambauer et al. 2017) and its derivative.
-    inline constexpr float kSeluLambda = 1.0507009873554805f;
-    inline constexpr float kSeluAlpha = 1.6732632423543772f;
 } // namespace ompl_portfolio

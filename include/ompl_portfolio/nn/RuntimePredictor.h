@@ -31,6 +31,6 @@ namespace ompl_portfolio
     /// Indices of `scores` from lowest (fastest) to highest; ties keep planner order.
     std::vector<std::size_t> rankingOf(const std::vector<double> &scores);
 
-    /// Load any model file (`kind` gnn or trees); throws Error naming the file.
+    /// Load any model file (`kind` gnn, trees or fc); throws Error naming the file.
     std::unique_ptr<RuntimePredictor> loadPredictor(const std::string &path);
 } // namespace ompl_portfolio

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,4 +77,10 @@ namespace ompl_portfolio
 
         std::size_t count(ObjectKind kind) const;
     };
+
+    /// Content fingerprint of a scene (FNV-1a over the dimension, bounds and every object's
+    /// kind, pose, extents and shape kind, in order; names and FCL geometry are not hashed).
+    /// Equal scenes hash equally on every platform; it identifies a problem to label-keyed
+    /// predictors such as the oracle.
+    std::uint64_t sceneFingerprint(const Scene &scene);
 } // namespace ompl_portfolio

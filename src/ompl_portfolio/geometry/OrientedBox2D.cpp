@@ -27,4 +27,11 @@ namespace ompl_portfolio
                 return false;
         return true;
     }
+
+    bool OrientedBox2D::contains(const Eigen::Vector2d &point) const
+    {
+        const Eigen::Vector2d d = point - center_;
+        const Eigen::Vector2d normal(-axis_.y(), axis_.x());
+        return std::abs(d.dot(axis_)) <= half_.x() && std::abs(d.dot(normal)) <= half_.y();
+    }
 } // namespace ompl_portfolio

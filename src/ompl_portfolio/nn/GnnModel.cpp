@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ModelDocument.h"
+#include "Softmax.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,20 +16,6 @@
 namespace ompl_portfolio
 {
     using nlohmann::ordered_json;
-
-    const char *toString(PredictionTask task)
-    {
-        return task == PredictionTask::Classify ? "classify" : "regress";
-    }
-
-    PredictionTask predictionTaskFromString(const std::string &name)
-    {
-        if (name == "classify")
-            return PredictionTask::Classify;
-        if (name == "regress")
-            return PredictionTask::Regress;
-        throw Error("unknown task '" + name + "' (known: classify, regress)");
-    }
 
     GnnModel::GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
                        std::vector<std::string> planners)
@@ -72,13 +59,7 @@ namespace ompl_portfolio
                             outputOffset[p];
             return;
         }
-        // -log softmax, computed stably.
-        const float top = *std::max_element(outputs.begin(), outputs.begin() + a.outputs);
-        double sum = 0.0;
-        for (int p = 0; p < a.outputs; ++p)
-            sum += std::exp(static_cast<double>(outputs[static_cast<std::size_t>(p)] - top));
-        for (int p = 0; p < a.outputs; ++p)
-            scores[p] = -(static_cast<double>(outputs[static_cast<std::size_t>(p)] - top) - std::log(sum));
+        negativeLogSoftmax(outputs.data(), a.outputs, scores);
     }
 
     std::vector<double> GnnModel::predict(const Scene &scene) const
@@ -87,91 +68,6 @@ namespace ompl_portfolio
         predictGraph(buildGraph(scene, graph_), scores.data());
         return scores;
     }
-
-    namespace
-    {
-        ordered_json vectorToJson(const Eigen::VectorXf &v)
-        {
-            ordered_json a = ordered_json::array();
-            for (int i = 0; i < v.size(); ++i)
-                a.push_back(v[i]);
-            return a;
-        }
-
-        /// Checked access into the model document; errors name the field.
-        class Reader
-        {
-        public:
-            explicit Reader(std::string origin) : origin_(std::move(origin)) {}
-
-            [[noreturn]] void fail(const std::string &what) const
-            {
-                throw Error("model '" + origin_ + "': " + what);
-            }
-
-            const ordered_json &at(const ordered_json &j, const char *key, const std::string &path = "") const
-            {
-                if (!j.is_object() || !j.contains(key))
-                    fail("missing field '" + path + key + "'");
-                return j.at(key);
-            }
-
-            std::string string(const ordered_json &j, const char *key, const std::string &path = "") const
-            {
-                const ordered_json &v = at(j, key, path);
-                if (!v.is_string())
-                    fail("field '" + path + key + "' must be a string");
-                return v.get<std::string>();
-            }
-
-            int integer(const ordered_json &j, const char *key, int lo, int hi,
-                        const std::string &path = "") const
-            {
-                const ordered_json &v = at(j, key, path);
-                if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
-                    fail("field '" + path + key + "' must be an integer in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "]");
-                return v.get<int>();
-            }
-
-            std::vector<int> widths(const ordered_json &v, const std::string &path) const
-            {
-                if (!v.is_array())
-                    fail("field '" + path + "' must be an array of layer widths");
-                std::vector<int> result;
-                for (const auto &w : v)
-                {
-                    if (!w.is_number_integer() || w.get<long long>() < 1 || w.get<long long>() > 65536)
-                        fail("field '" + path + "' must hold widths in [1, 65536]");
-                    result.push_back(w.get<int>());
-                }
-                return result;
-            }
-
-            Eigen::VectorXf vector(const ordered_json &j, const char *key, int size, bool positive,
-                                   const std::string &path) const
-            {
-                const ordered_json &v = at(j, key, path);
-                if (!v.is_array() || static_cast<int>(v.size()) != size)
-                    fail("field '" + path + key + "' must be an array of " + std::to_string(size) +
-                         " numbers");
-                Eigen::VectorXf result(size);
-                for (int i = 0; i < size; ++i)
-                {
-                    const ordered_json &x = v[static_cast<std::size_t>(i)];
-                    if (!x.is_number() || !std::isfinite(x.get<double>()) ||
-                        (positive && !(x.get<double>() > 0)))
-                        fail("field '" + path + key + "' must hold finite" + (positive ? " positive" : "") +
-                             " numbers");
-                    result[i] = x.get<float>();
-                }
-                return result;
-            }
-
-        private:
-            std::string origin_;
-        };
-    } // namespace
 
     std::string GnnModel::toText() const
     {
@@ -199,25 +95,8 @@ namespace ompl_portfolio
 
     GnnModel GnnModel::fromText(const std::string &text, const std::string &origin)
     {
-        const Reader r(origin);
-        ordered_json j;
-        try
-        {
-            j = ordered_json::parse(text);
-        }
-        catch (const nlohmann::json::exception &e)
-        {
-            r.fail(std::string("not valid JSON, the file may be truncated or corrupted (") + e.what() + ")");
-        }
-        if (!j.is_object())
-            r.fail("not a model file (expected a JSON object)");
-        const std::string format = r.string(j, "format");
-        if (format != kFormat)
-            r.fail("format '" + format + "', this program reads '" + kFormat + "'");
-        if (r.string(j, "fnv1a64") != modelDocumentChecksum(j))
-            r.fail("checksum mismatch: the file is corrupted or was edited");
-        if (r.string(j, "kind") != "gnn")
-            r.fail("field 'kind' must be \"gnn\"");
+        const ModelReader r(origin);
+        const ordered_json j = r.document(text, kFormat, "gnn");
         PredictionTask task;
         try
         {
@@ -227,16 +106,7 @@ namespace ompl_portfolio
         {
             r.fail(e.what());
         }
-        const ordered_json &plannerList = r.at(j, "planners");
-        if (!plannerList.is_array() || plannerList.empty())
-            r.fail("field 'planners' must be a non-empty array of names");
-        std::vector<std::string> planners;
-        for (const auto &p : plannerList)
-        {
-            if (!p.is_string() || p.get<std::string>().empty())
-                r.fail("field 'planners' must hold non-empty names");
-            planners.push_back(p.get<std::string>());
-        }
+        const std::vector<std::string> planners = r.planners(j);
 
         const ordered_json &g = r.at(j, "graph");
         GraphOptions graph;
@@ -283,11 +153,8 @@ namespace ompl_portfolio
         model->featureScale = r.vector(n, "feature_scale", a.nodeFeatures, true, "normalisation.");
         model->outputOffset = r.vector(n, "output_offset", a.outputs, false, "normalisation.");
         model->outputScale = r.vector(n, "output_scale", a.outputs, true, "normalisation.");
-        const ordered_json &training = r.at(j, "training"), &metrics = r.at(j, "metrics");
-        if (!training.is_object() || !metrics.is_object())
-            r.fail("fields 'training' and 'metrics' must be objects");
-        model->trainingJson = training.dump();
-        model->metricsJson = metrics.dump();
+        model->trainingJson = r.object(j, "training");
+        model->metricsJson = r.object(j, "metrics");
 
         const ordered_json &p = r.at(j, "parameters");
         std::vector<float> &values = model->network_.parameters();

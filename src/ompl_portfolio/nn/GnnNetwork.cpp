@@ -3,34 +3,16 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
+#include "Dense.h"
 
 #include <cmath>
 
 namespace ompl_portfolio
 {
-    namespace
-    {
-        using MatrixMap = Eigen::Map<Eigen::MatrixXf>;
-        using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXf>;
-
-        float selu(float x)
-        {
-            return x > 0.0f ? kSeluLambda * x : kSeluLambda * kSeluAlpha * (std::exp(x) - 1.0f);
-        }
-
-        float seluDerivative(float x)
-        {
-            return x > 0.0f ? kSeluLambda : kSeluLambda * kSeluAlpha * std::exp(x);
-        }
-
-        /// Y = X W^T + 1 b^T
-        template <typename Out, typename In>
-        void affine(Out &&y, const In &x, const ConstMatrixMap &w, const ConstMatrixMap &b)
-        {
-            y.noalias() = x * w.transpose();
-            y.rowwise() += b.col(0).transpose();
-        }
-    } // namespace
+    using dense::affine;
+    using dense::ConstMatrixMap;
+    using dense::MatrixMap;
+    using dense::selu;
 
     /// A matrix inside the arena.
     struct View
@@ -137,46 +119,28 @@ namespace ompl_portfolio
 
     GnnNetwork::Block GnnNetwork::allocate(int rows, int cols)
     {
-        Block block{parameters_.size(), rows, cols};
-        parameters_.resize(
-            parameters_.size() + static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), 0.0f);
-        return block;
+        return dense::allocate(parameters_, rows, cols);
     }
 
     void GnnNetwork::initialize(std::uint64_t seed)
     {
         SplitMix64 rng(seed);
-        auto fill = [&](const Block &b, double fanIn)
-        {
-            const double sigma = 1.0 / std::sqrt(fanIn);
-            for (std::size_t i = 0; i < static_cast<std::size_t>(b.rows) * static_cast<std::size_t>(b.cols);
-                 ++i)
-                parameters_[b.offset + i] = static_cast<float>(sigma * rng.normal());
-        };
-        auto zero = [&](const Block &b)
-        { std::fill_n(parameters_.begin() + static_cast<long>(b.offset), b.rows * b.cols, 0.0f); };
         for (const EdgeConvLayer &layer : layers_)
         {
             // theta's first map acts on [h_v; h_u - h_v] with fan-in 2d: draw W1, W2 and store
             // W_self = W1 - W2, W_nbr = W2, so the function's initial distribution is the paper's.
-            fill(layer.weightSelf, 2.0 * layer.inputs);
-            fill(layer.weightNeighbour, 2.0 * layer.inputs);
+            dense::fillLeCunNormal(parameters_, layer.weightSelf, 2.0 * layer.inputs, rng);
+            dense::fillLeCunNormal(parameters_, layer.weightNeighbour, 2.0 * layer.inputs, rng);
             for (std::size_t i = 0;
                  i < static_cast<std::size_t>(layer.weightSelf.rows * layer.weightSelf.cols); ++i)
                 parameters_[layer.weightSelf.offset + i] -= parameters_[layer.weightNeighbour.offset + i];
-            zero(layer.bias);
+            dense::zero(parameters_, layer.bias);
             for (const Dense &d : layer.rest)
-            {
-                fill(d.weight, d.weight.cols);
-                zero(d.bias);
-            }
+                dense::initializeDense(parameters_, d, rng);
         }
-        for (const auto *dense : {&globalBranch_, &head_})
-            for (const Dense &d : *dense)
-            {
-                fill(d.weight, d.weight.cols);
-                zero(d.bias);
-            }
+        for (const auto *stack : {&globalBranch_, &head_})
+            for (const Dense &d : *stack)
+                dense::initializeDense(parameters_, d, rng);
     }
 
     std::size_t GnnNetwork::traceSize(int n, int e, int g) const
@@ -364,13 +328,9 @@ namespace ompl_portfolio
         { return MatrixMap(gradient.data() + b.offset, b.rows, b.cols); };
         // dY -> (accumulate dW, db), return dX, for Y = X W^T + b.
         auto affineBackward = [&](const Eigen::MatrixXf &dy, const Eigen::MatrixXf &x, const Dense &d)
-        {
-            grad(d.weight).noalias() += dy.transpose() * x;
-            grad(d.bias).col(0) += dy.colwise().sum().transpose();
-            return Eigen::MatrixXf(dy * param(d.weight));
-        };
+        { return dense::affineBackward(dy, x, param(d.weight), grad(d.weight), grad(d.bias)); };
         auto throughSelu = [](const Eigen::MatrixXf &dy, const MatrixMap &pre)
-        { return Eigen::MatrixXf(dy.cwiseProduct(pre.unaryExpr(&seluDerivative))); };
+        { return dense::throughSelu(dy, pre); };
 
         // Head.
         Eigen::MatrixXf dx = outputGradient(output);

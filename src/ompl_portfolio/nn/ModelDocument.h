@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+// The model file's shared document code (private to the library): checksum, checked field
+// access whose errors name the file and field, and the parts every model kind writes alike.
+
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/nn/RuntimeDataset.h"
 
 #include <nlohmann/json.hpp>
+#include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace ompl_portfolio
 {
@@ -34,4 +39,43 @@ namespace ompl_portfolio
         training["validation_problems"] = split.validation.size();
         return training;
     }
+
+    nlohmann::ordered_json vectorToJson(const Eigen::VectorXf &v);
+
+    /// Floats as base64 (RFC 4648, with padding) of their little-endian IEEE-754 binary32 bytes:
+    /// exact and about a third of the size of decimal JSON numbers.
+    std::string floatsToBase64(const std::vector<float> &values);
+
+    /// Checked access into a model document; every error is "model 'ORIGIN': what".
+    class ModelReader
+    {
+    public:
+        explicit ModelReader(std::string origin) : origin_(std::move(origin)) {}
+
+        [[noreturn]] void fail(const std::string &what) const;
+
+        /// Parses `text` and checks, in order: valid JSON object, `format`, checksum, `kind`.
+        nlohmann::ordered_json document(const std::string &text, const std::string &format,
+                                        const std::string &kind) const;
+
+        const nlohmann::ordered_json &at(const nlohmann::ordered_json &j, const char *key,
+                                         const std::string &path = "") const;
+        std::string string(const nlohmann::ordered_json &j, const char *key,
+                           const std::string &path = "") const;
+        int integer(const nlohmann::ordered_json &j, const char *key, int lo, int hi,
+                    const std::string &path = "") const;
+        std::vector<int> widths(const nlohmann::ordered_json &v, const std::string &path) const;
+        Eigen::VectorXf vector(const nlohmann::ordered_json &j, const char *key, int size, bool positive,
+                               const std::string &path) const;
+        /// Field `planners`: a non-empty array of non-empty names.
+        std::vector<std::string> planners(const nlohmann::ordered_json &j) const;
+        /// Field `key` as a JSON object, dumped compactly.
+        std::string object(const nlohmann::ordered_json &j, const char *key) const;
+        /// `count` finite floats from base64 text (floatsToBase64's inverse) in field `path`.
+        std::vector<float> base64Floats(const nlohmann::ordered_json &j, const char *key, std::size_t count,
+                                        const std::string &path) const;
+
+    private:
+        std::string origin_;
+    };
 } // namespace ompl_portfolio

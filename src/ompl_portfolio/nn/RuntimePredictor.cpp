@@ -4,7 +4,9 @@
 #include "ompl_portfolio/baselines/TreeModel.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/nn/FcModel.h"
 #include "ompl_portfolio/nn/GnnModel.h"
+#include "ompl_portfolio/nn/PredictionTask.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,20 @@
 
 namespace ompl_portfolio
 {
+    const char *toString(PredictionTask task)
+    {
+        return task == PredictionTask::Classify ? "classify" : "regress";
+    }
+
+    PredictionTask predictionTaskFromString(const std::string &name)
+    {
+        if (name == "classify")
+            return PredictionTask::Classify;
+        if (name == "regress")
+            return PredictionTask::Regress;
+        throw Error("unknown task '" + name + "' (known: classify, regress)");
+    }
+
     std::vector<std::size_t> rankingOf(const std::vector<double> &scores)
     {
         std::vector<std::size_t> order(scores.size());
@@ -43,6 +59,8 @@ namespace ompl_portfolio
         }
         if (kind == "trees")
             return std::make_unique<TreeModel>(TreeModel::fromText(text, path));
+        if (kind == "fc")
+            return std::make_unique<FcModel>(FcModel::fromText(text, path));
         return std::make_unique<GnnModel>(GnnModel::fromText(text, path));
     }
 } // namespace ompl_portfolio

@@ -2,9 +2,12 @@
 #include "ompl_portfolio/scene/Scene.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Hash.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string_view>
 
 namespace ompl_portfolio
 {
@@ -62,5 +65,38 @@ namespace ompl_portfolio
     {
         return static_cast<std::size_t>(std::count_if(
             objects.begin(), objects.end(), [kind](const WorkspaceObject &o) { return o.kind == kind; }));
+    }
+
+    std::uint64_t sceneFingerprint(const Scene &scene)
+    {
+        std::uint64_t h = fnv1a64("ompl_portfolio.scene");
+        auto add = [&h](double value)
+        {
+            if (value == 0.0)
+                value = 0.0; // -0.0 and 0.0 are the same scene
+            char bytes[sizeof value];
+            std::memcpy(bytes, &value, sizeof value);
+            h = fnv1a64(std::string_view(bytes, sizeof value), h);
+        };
+        add(scene.dimension);
+        for (int i = 0; i < 3; ++i)
+        {
+            add(scene.bounds.min()[i]);
+            add(scene.bounds.max()[i]);
+        }
+        for (const WorkspaceObject &o : scene.objects)
+        {
+            add(static_cast<double>(o.kind));
+            add(static_cast<double>(o.shape));
+            for (int i = 0; i < 3; ++i)
+            {
+                add(o.pose.position[i]);
+                add(o.extents[i]);
+            }
+            for (double q : {o.pose.orientation.w(), o.pose.orientation.x(), o.pose.orientation.y(),
+                             o.pose.orientation.z()})
+                add(q);
+        }
+        return h;
     }
 } // namespace ompl_portfolio

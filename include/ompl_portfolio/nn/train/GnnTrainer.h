@@ -3,47 +3,19 @@
 
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/nn/train/FitOptions.h"
 
-#include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace ompl_portfolio
 {
-    /// One line of training progress.
-    struct EpochReport
+    /// How to train an EdgeConv model (defaults: the compact regression model; the paper's sizes
+    /// are {{512, 512}, {256, 256}} with a head of {512}).
+    struct TrainOptions : FitOptions
     {
-        int epoch{0};
-        double trainLoss{0.0};
-        double validationLoss{0.0};
-        /// Sum over validation problems of the true mean time of the planner the model picks.
-        double validationSelectedSeconds{0.0};
-        double validationAccuracy{0.0};
-        double seconds{0.0}; ///< wall time of the epoch
-        bool improved{false};
-    };
-
-    /// How to train (defaults: the compact regression model; the paper's sizes are
-    /// {{512, 512}, {256, 256}} with a head of {512}).
-    struct TrainOptions
-    {
-        PredictionTask task{PredictionTask::Regress};
         GraphOptions graph{};
         std::vector<std::vector<int>> edgeConv{{64, 64}, {32, 32}};
         std::vector<int> head{64};
-        int epochs{300};
-        int batchSize{32};
-        double learningRate{1e-3};
-        /// Regression only: weight of a loss on log-time residuals centred per problem (how the
-        /// planners of one problem compare). 0: plain mean squared error of log times. The default
-        /// 4 was chosen on held-out gap closed over 6 seeds (README), to be redone on validation.
-        double relativeWeight{4.0};
-        int patience{40}; ///< stop after this many epochs without a better validation loss
-        std::uint64_t seed{1};
-        std::uint64_t splitSeed{1};
-        double testFraction{0.2};
-        double validationFraction{0.1};
-        std::function<void(const EpochReport &)> onEpoch;
     };
 
     struct TrainResult
@@ -59,7 +31,4 @@ namespace ompl_portfolio
     /// best validation loss, and store the held-out (test split) metrics in the model.
     /// Deterministic given the options (single-threaded Eigen, seeded shuffling and init).
     TrainResult trainGnn(const RuntimeDataset &dataset, const TrainOptions &options);
-
-    /// Regression targets: log of the mean time, floored so that 0-time labels stay finite.
-    double logTimeTarget(double meanSeconds);
 } // namespace ompl_portfolio
