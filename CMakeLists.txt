@@ -29,6 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED) # headers only; OMPL's headers use Boost
 find_package(fcl 0.7 REQUIRED)
 find_package(octomap REQUIRED)
+find_package(assimp 5 REQUIRED) # imported target assimp::assimp
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -51,13 +52,19 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/FileIO.cpp
   src/ompl_portfolio/scene/Scene.cpp
   src/ompl_portfolio/scene/SceneProvider.cpp
+  src/ompl_portfolio/scene/TriangleMesh.cpp
+  src/ompl_portfolio/scene/MeshLoader.cpp
+  src/ompl_portfolio/scene/MeshWriter.cpp
   src/ompl_portfolio/geometry/OrientedBox2D.cpp
   src/ompl_portfolio/problems/Nav2dProblem.cpp
   src/ompl_portfolio/problems/Nav2dGenerator.cpp
   src/ompl_portfolio/problems/ProblemFamily.cpp
   src/ompl_portfolio/problems/ProblemFile.cpp
+  src/ompl_portfolio/problems/RigidBodyProblem.cpp
+  src/ompl_portfolio/problems/MeshExport.cpp
   src/ompl_portfolio/planning/PlannerRegistry.cpp
   src/ompl_portfolio/planning/Nav2dSetup.cpp
+  src/ompl_portfolio/planning/RigidBodySetup.cpp
   src/ompl_portfolio/label/LabelDatabase.cpp
   src/ompl_portfolio/label/DatasetSummary.cpp
   src/ompl_portfolio/label/RuntimeLabeller.cpp
@@ -80,7 +87,7 @@ target_include_directories(ompl_portfolio PUBLIC
 target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
   PUBLIC ompl::ompl Eigen3::Eigen fcl
-  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api)
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp)
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- command-line program -------------------------------------------------
@@ -92,6 +99,7 @@ add_executable(ompl_portfolio_cli
   src/cli/InfoCommand.cpp
   src/cli/TrainCommand.cpp
   src/cli/PredictCommand.cpp
+  src/cli/ExportMeshesCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

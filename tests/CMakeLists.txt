@@ -62,3 +62,10 @@ if(NOT OMPL_PORTFOLIO_SANITIZE)
   ompl_portfolio_add_test(test_inference_allocation
     SOURCES nn/InferenceAllocationTest.cpp)
 endif()
+
+ompl_portfolio_add_test(test_mesh
+  SOURCES scene/MeshLoaderTest.cpp scene/MeshWriterTest.cpp problems/MeshExportTest.cpp
+          planning/RigidBodySetupTest.cpp
+  LIBRARIES fcl Threads::Threads)
+# Compares the committed benchmark_configs/meshes with a fresh export.
+target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -12,4 +12,5 @@ namespace ompl_portfolio::cli
     void addInfoCommand(CLI::App &app);
     void addTrainCommand(CLI::App &app);
     void addPredictCommand(CLI::App &app);
+    void addExportMeshesCommand(CLI::App &app);
 } // namespace ompl_portfolio::cli

@@ -15,6 +15,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addInfoCommand(app);
     ompl_portfolio::cli::addTrainCommand(app);
     ompl_portfolio::cli::addPredictCommand(app);
+    ompl_portfolio::cli::addExportMeshesCommand(app);
     try
     {
         app.parse(argc, argv);

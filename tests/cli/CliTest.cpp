@@ -377,4 +377,24 @@ namespace
         expectOneLineError(runCli({"info", dir.file("absent.db")}), {dir.file("absent.db")});
         EXPECT_FALSE(test::fileExists(dir.file("absent.db")));
     }
+
+    TEST(Cli, ExportMeshesWritesAProblemsMeshesAndNamesAnUnknownId)
+    {
+        TempDirectory dir;
+        const std::string problems = dir.file("p.jsonl");
+        generate(problems, 2);
+        const std::string id = readProblemFile(problems).at(1).problem.id;
+        expectSuccess(
+            runCli({"export-meshes", "--problems", problems, "--id", id, "--out", dir.file("nav2d")}));
+        for (const char *file : {"world.obj", "robot.obj", "problem.cfg"})
+            EXPECT_TRUE(test::fileExists(dir.file(std::string("nav2d/") + file))) << file;
+        EXPECT_TRUE(contains(test::readBytes(dir.file("nav2d/problem.cfg")), "name = " + id + "\n"));
+
+        expectOneLineError(
+            runCli({"export-meshes", "--problems", problems, "--id", "no-such-id", "--out", dir.file("x")}),
+            {"no-such-id", problems});
+        expectOneLineError(runCli({"export-meshes", "--out", dir.file("x")}), {"--window-room"});
+        expectSuccess(runCli({"export-meshes", "--window-room", "--out", dir.file("room")}));
+        EXPECT_TRUE(test::fileExists(dir.file("room/world.obj")));
+    }
 } // namespace

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/planning/RigidBodySetup.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/scene/MeshLoader.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include <cmath>
+
+namespace ompl_portfolio
+{
+    namespace
+    {
+        bool isSe3(const ompl::base::StateSpacePtr &space, const std::string &who)
+        {
+            if (dynamic_cast<const ompl::base::SE3StateSpace *>(space.get()) != nullptr)
+                return true;
+            if (dynamic_cast<const ompl::base::SE2StateSpace *>(space.get()) != nullptr)
+                return false;
+            throw Error(who + ": expected an SE2StateSpace or SE3StateSpace, found '" + space->getName() +
+                        "'");
+        }
+
+        /// The robot frame's pose for a state of an SE(2) or SE(3) space (an fcl::Transform3d).
+        Eigen::Isometry3d robotPose(const ompl::base::State *state, bool se3)
+        {
+            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+            if (se3)
+            {
+                const auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
+                const auto &r = s->rotation();
+                pose.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+                pose.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
+            }
+            else
+            {
+                const auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
+                pose.linear() = Eigen::AngleAxisd(s->getYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+                pose.translation() = Eigen::Vector3d(s->getX(), s->getY(), 0.0);
+            }
+            return pose;
+        }
+
+        void setState(ompl::base::ScopedState<> &state, const RigidBodyPose &pose, bool se3)
+        {
+            if (se3)
+            {
+                auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
+                s->setXYZ(pose.position.x(), pose.position.y(), pose.position.z());
+                const Eigen::Quaterniond q = pose.orientation();
+                s->rotation().w = q.w();
+                s->rotation().x = q.x();
+                s->rotation().y = q.y();
+                s->rotation().z = q.z();
+            }
+            else
+            {
+                auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
+                s->setXY(pose.position.x(), pose.position.y());
+                s->setYaw(pose.theta);
+            }
+        }
+
+        void checkProblem(const RigidBodyProblem &problem)
+        {
+            const int axes = problem.se3 ? 3 : 2;
+            for (int a = 0; a < axes; ++a)
+                if (!(problem.volume.min()[a] < problem.volume.max()[a]))
+                    throw Error("rigid body problem: volume.min." + std::string(1, "xyz"[a]) +
+                                " must be less than volume.max." + std::string(1, "xyz"[a]));
+            if (problem.se3 && (problem.start.axis.norm() == 0.0 || problem.goal.axis.norm() == 0.0))
+                throw Error("rigid body problem: a rotation axis (start.axis / goal.axis) is zero");
+            if (problem.longestValidSegmentFraction &&
+                !(*problem.longestValidSegmentFraction > 0.0 && *problem.longestValidSegmentFraction <= 1.0))
+                throw Error("rigid body problem: longest_valid_segment_fraction must be in (0, 1]");
+        }
+    } // namespace
+
+    MeshValidityChecker::MeshValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                             std::shared_ptr<const MeshBvh> robot,
+                                             std::shared_ptr<const MeshBvh> world)
+        : ompl::base::StateValidityChecker(si), robot_(std::move(robot)), world_(std::move(world)),
+          se3_(isSe3(si->getStateSpace(), "mesh validity checker"))
+    {
+        if (!robot_ || !world_)
+            throw Error("mesh validity checker: robot and world meshes are required");
+    }
+
+    bool MeshValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        checks_.fetch_add(1, std::memory_order_relaxed);
+        if (!si_->satisfiesBounds(state))
+            return false;
+        const fcl::CollisionRequestd request; // first contact only, no contact details
+        fcl::CollisionResultd result;
+        fcl::collide(robot_.get(), robotPose(state, se3_), world_.get(), fcl::Transform3d::Identity(),
+                     request, result);
+        return !result.isCollision();
+    }
+
+    RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem)
+    {
+        checkProblem(problem);
+        const auto robot = loadMesh(problem.robotMesh);
+        const auto world = loadMesh(problem.worldMesh);
+
+        ompl::base::StateSpacePtr space;
+        const int axes = problem.se3 ? 3 : 2;
+        ompl::base::RealVectorBounds bounds(static_cast<unsigned>(axes));
+        for (int a = 0; a < axes; ++a)
+        {
+            bounds.setLow(static_cast<unsigned>(a), problem.volume.min()[a]);
+            bounds.setHigh(static_cast<unsigned>(a), problem.volume.max()[a]);
+        }
+        if (problem.se3)
+        {
+            auto se3 = std::make_shared<ompl::base::SE3StateSpace>();
+            se3->setBounds(bounds);
+            space = se3;
+        }
+        else
+        {
+            auto se2 = std::make_shared<ompl::base::SE2StateSpace>();
+            se2->setBounds(bounds);
+            space = se2;
+        }
+
+        RigidBodyPlanningContext context;
+        context.si = std::make_shared<ompl::base::SpaceInformation>(space);
+        context.checker = std::make_shared<MeshValidityChecker>(context.si, robot, world);
+        context.si->setStateValidityChecker(context.checker);
+        if (problem.longestValidSegmentFraction)
+            context.si->setStateValidityCheckingResolution(*problem.longestValidSegmentFraction);
+        context.si->setup();
+
+        ompl::base::ScopedState<> start(space), goal(space);
+        setState(start, problem.start, problem.se3);
+        setState(goal, problem.goal, problem.se3);
+        context.pdef = std::make_shared<ompl::base::ProblemDefinition>(context.si);
+        context.pdef->setStartAndGoalStates(start, goal);
+        return context;
+    }
+
+    MeshSceneProvider::MeshSceneProvider(const RigidBodyProblem &problem)
+        : se3_(problem.se3), volume_(problem.volume),
+          world_(loadMeshObjects(problem.worldMesh, ObjectKind::Obstacle))
+    {
+        const TriangleMesh robot = readTriangleMesh(problem.robotMesh);
+        const Eigen::AlignedBox3d box = robot.bounds();
+        robot_.name = "robot";
+        robot_.pose.position = box.center();
+        robot_.extents = box.sizes();
+        robot_.shape = ShapeKind::Mesh;
+        robot_.geometry = toBvh(robot.transformed(Eigen::Affine3d(Eigen::Translation3d(-box.center()))));
+        if (!se3_)
+        {
+            // Planar scenes live in z = 0 with zero thickness (Scene.h).
+            volume_.min().z() = volume_.max().z() = 0.0;
+            for (WorkspaceObject &object : world_)
+            {
+                object.pose.position.z() = 0.0;
+                object.extents.z() = 0.0;
+            }
+        }
+    }
+
+    WorkspaceObject MeshSceneProvider::robotAt(const ompl::base::State *state, std::string name,
+                                               ObjectKind kind) const
+    {
+        WorkspaceObject object = robot_;
+        object.name = std::move(name);
+        object.kind = kind;
+        const Eigen::Isometry3d frame = robotPose(state, se3_) * robot_.pose.isometry();
+        if (se3_)
+        {
+            object.pose.position = frame.translation();
+            object.pose.orientation = Eigen::Quaterniond(frame.linear());
+        }
+        else
+        {
+            object.pose = Pose::planar(frame.translation().x(), frame.translation().y(),
+                                       state->as<ompl::base::SE2StateSpace::StateType>()->getYaw());
+            object.extents.z() = 0.0;
+        }
+        return object;
+    }
+
+    Scene MeshSceneProvider::sceneFor(const ompl::base::ProblemDefinition &pdef) const
+    {
+        const char *who = "mesh scene provider";
+        if (isSe3(pdef.getSpaceInformation()->getStateSpace(), who) != se3_)
+            throw Error(std::string(who) + ": the problem is " + (se3_ ? "SE(3)" : "SE(2)") +
+                        " but the problem definition's space is '" +
+                        pdef.getSpaceInformation()->getStateSpace()->getName() + "'");
+        if (pdef.getStartStateCount() == 0)
+            throw Error(std::string(who) + ": the problem definition has no start state");
+        const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef.getGoal().get());
+        if (goal == nullptr)
+            throw Error(std::string(who) + ": the goal must be an ompl::base::GoalState");
+
+        Scene scene;
+        scene.dimension = se3_ ? 3 : 2;
+        scene.bounds = volume_;
+        const unsigned starts = pdef.getStartStateCount();
+        for (unsigned i = 0; i < starts; ++i)
+            scene.objects.push_back(robotAt(pdef.getStartState(i),
+                                            starts == 1 ? "start" : "start" + std::to_string(i),
+                                            ObjectKind::StartPose));
+        scene.objects.insert(scene.objects.end(), world_.begin(), world_.end());
+        scene.objects.push_back(robotAt(goal->getState(), "goal", ObjectKind::GoalPose));
+        return scene;
+    }
+} // namespace ompl_portfolio
