@@ -10,6 +10,7 @@
 #include "support/Problems.h"
 #include "support/TempDirectory.h"
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalSpace.h>
@@ -199,6 +200,28 @@ namespace
             EXPECT_NEAR(a.pose.yaw(), b.pose.yaw(), 1e-9) << i;
             EXPECT_NEAR((a.extents - b.extents).norm(), 0.0, 1e-6) << i;
         }
+    }
+
+    TEST(MeshSceneProvider, RobotObjectIsItsBoundingBoxPlacedByTheState)
+    {
+        TempDirectory dir;
+        RigidBodyProblem problem = wallProblem(dir);
+        // A robot mesh whose box centre is 0.1 ahead of the robot frame's origin.
+        writeObj(dir.file("offset.obj"),
+                 {{Eigen::Vector3d(0.1, 0.0, 0.0), Eigen::Vector3d(0.1, 0.03, 0.2), 0.0}});
+        problem.robotMesh = dir.file("offset.obj");
+        problem.start = RigidBodyPose::planar(0.2, 0.3, M_PI / 2);
+        const Scene scene = MeshSceneProvider(problem).sceneFor(*makeRigidBodyContext(problem).pdef);
+        ASSERT_EQ(scene.objects.size(), 3U);
+        const WorkspaceObject &start = scene.objects.front();
+        expectNear(start.pose.position, Eigen::Vector3d(0.2, 0.4, 0.0));
+        EXPECT_NEAR(start.pose.yaw(), M_PI / 2, 1e-12);
+        expectNear(start.extents, Eigen::Vector3d(0.1, 0.03, 0.0));
+        EXPECT_EQ(scene.objects[1].name, "box0/0");
+        expectNear(scene.objects[1].extents, Eigen::Vector3d(0.04, 1.2, 0.0)); // planar: no thickness
+        const auto *geometry = dynamic_cast<const MeshBvh *>(start.geometry.get());
+        ASSERT_NE(geometry, nullptr);
+        expectNear(geometry->aabb_local.center(), Eigen::Vector3d::Zero());
     }
 
     TEST(MeshSceneProvider, WrongSpaceOrGoalTypeIsAnError)

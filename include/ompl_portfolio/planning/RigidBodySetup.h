@@ -70,6 +70,12 @@ namespace ompl_portfolio
         /// Loads both meshes; throws Error like loadMeshObjects.
         explicit MeshSceneProvider(const RigidBodyProblem &problem);
 
+        /// From objects already loaded: `world` as loadMeshObjects gives it, `robotBody` the
+        /// robot's bounding box in the robot frame (pose = box centre, extents, geometry centred on
+        /// it), `volume` the bounds of the robot frame's origin.
+        MeshSceneProvider(std::vector<WorkspaceObject> world, WorkspaceObject robotBody,
+                          const Eigen::AlignedBox3d &volume, bool se3);
+
         /// Throws Error if the space is not the problem's SE(2) / SE(3) space, there is no start
         /// state, or the goal is not an ompl::base::GoalState.
         Scene sceneFor(const ompl::base::ProblemDefinition &pdef) const override;

@@ -147,17 +147,32 @@ namespace ompl_portfolio
         return context;
     }
 
-    MeshSceneProvider::MeshSceneProvider(const RigidBodyProblem &problem)
-        : se3_(problem.se3), volume_(problem.volume),
-          world_(loadMeshObjects(problem.worldMesh, ObjectKind::Obstacle))
+    namespace
     {
-        const TriangleMesh robot = readTriangleMesh(problem.robotMesh);
-        const Eigen::AlignedBox3d box = robot.bounds();
-        robot_.name = "robot";
-        robot_.pose.position = box.center();
-        robot_.extents = box.sizes();
-        robot_.shape = ShapeKind::Mesh;
-        robot_.geometry = toBvh(robot.transformed(Eigen::Affine3d(Eigen::Translation3d(-box.center()))));
+        /// The robot mesh's bounding box in the robot frame, its geometry centred on the box.
+        WorkspaceObject robotBodyOf(const TriangleMesh &robot)
+        {
+            const Eigen::AlignedBox3d box = robot.bounds();
+            WorkspaceObject body;
+            body.name = "robot";
+            body.pose.position = box.center();
+            body.extents = box.sizes();
+            body.shape = ShapeKind::Mesh;
+            body.geometry = toBvh(robot.transformed(Eigen::Affine3d(Eigen::Translation3d(-box.center()))));
+            return body;
+        }
+    } // namespace
+
+    MeshSceneProvider::MeshSceneProvider(const RigidBodyProblem &problem)
+        : MeshSceneProvider(loadMeshObjects(problem.worldMesh, ObjectKind::Obstacle),
+                            robotBodyOf(readTriangleMesh(problem.robotMesh)), problem.volume, problem.se3)
+    {
+    }
+
+    MeshSceneProvider::MeshSceneProvider(std::vector<WorkspaceObject> world, WorkspaceObject robotBody,
+                                         const Eigen::AlignedBox3d &volume, bool se3)
+        : se3_(se3), volume_(volume), world_(std::move(world)), robot_(std::move(robotBody))
+    {
         if (!se3_)
         {
             // Planar scenes live in z = 0 with zero thickness (Scene.h).
