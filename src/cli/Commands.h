@@ -13,4 +13,5 @@ namespace ompl_portfolio::cli
     void addTrainCommand(CLI::App &app);
     void addPredictCommand(CLI::App &app);
     void addBenchmarkCommand(CLI::App &app);
+    void addExportMeshesCommand(CLI::App &app);
 } // namespace ompl_portfolio::cli

@@ -22,6 +22,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addTrainCommand(app);
     ompl_portfolio::cli::addPredictCommand(app);
     ompl_portfolio::cli::addBenchmarkCommand(app);
+    ompl_portfolio::cli::addExportMeshesCommand(app);
     try
     {
         app.parse(argc, argv);

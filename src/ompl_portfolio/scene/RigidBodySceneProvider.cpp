@@ -9,75 +9,98 @@
 
 namespace ompl_portfolio
 {
-    namespace
+    Eigen::Isometry3d rigidBodyPose(const ompl::base::State *state, bool se3)
     {
-        Pose poseOf(const ompl::base::StateSpace &space, const ompl::base::State *state, int dimension)
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        if (se3)
         {
-            if (dimension == 2)
-            {
-                if (dynamic_cast<const ompl::base::SE2StateSpace *>(&space) == nullptr)
-                    throw Error("a planar scene needs an SE(2) state space, not '" + space.getName() + "'");
-                const auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
-                return Pose::planar(s->getX(), s->getY(), s->getYaw());
-            }
-            if (dynamic_cast<const ompl::base::SE3StateSpace *>(&space) == nullptr)
-                throw Error("a spatial scene needs an SE(3) state space, not '" + space.getName() + "'");
             const auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
-            const auto &q = s->rotation();
-            Pose pose;
-            pose.position = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
-            pose.orientation = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
-            return pose;
+            const auto &r = s->rotation();
+            pose.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+            pose.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
         }
-    } // namespace
+        else
+        {
+            const auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
+            pose.linear() = Eigen::AngleAxisd(s->getYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            pose.translation() = Eigen::Vector3d(s->getX(), s->getY(), 0.0);
+        }
+        return pose;
+    }
 
-    RigidBodySceneProvider::RigidBodySceneProvider(Scene world, const Eigen::Vector3d &bodyExtents)
-        : world_(std::move(world)), bodyExtents_(bodyExtents)
+    RigidBodySceneProvider::RigidBodySceneProvider(bool se3, const Eigen::AlignedBox3d &bounds,
+                                                   std::vector<WorkspaceObject> world, WorkspaceObject body)
+        : se3_(se3), bounds_(bounds), world_(std::move(world)), body_(std::move(body))
     {
-        if (world_.dimension != 2 && world_.dimension != 3)
-            throw Error("scene dimension must be 2 or 3, not " + std::to_string(world_.dimension));
+        if (se3_)
+            return;
+        // Planar scenes live in z = 0 with zero thickness (Scene.h).
+        bounds_.min().z() = bounds_.max().z() = 0.0;
+        for (WorkspaceObject &object : world_)
+        {
+            object.pose.position.z() = 0.0;
+            object.extents.z() = 0.0;
+        }
+        body_.extents.z() = 0.0;
     }
 
     std::shared_ptr<RigidBodySceneProvider> RigidBodySceneProvider::forProblem(const Nav2dProblem &problem)
     {
-        Scene world = problem.scene();
+        Scene scene = problem.scene();
         std::vector<WorkspaceObject> obstacles;
-        for (WorkspaceObject &object : world.objects)
+        for (WorkspaceObject &object : scene.objects)
             if (object.kind == ObjectKind::Obstacle)
                 obstacles.push_back(std::move(object));
-        world.objects = std::move(obstacles);
-        return std::make_shared<RigidBodySceneProvider>(
-            std::move(world), Eigen::Vector3d(problem.robotWidth, problem.robotHeight, 0.0));
+        WorkspaceObject block;
+        block.extents = Eigen::Vector3d(problem.robotWidth, problem.robotHeight, 0.0);
+        return std::make_shared<RigidBodySceneProvider>(false, scene.bounds, std::move(obstacles),
+                                                        std::move(block));
+    }
+
+    WorkspaceObject RigidBodySceneProvider::bodyAt(const ompl::base::State *state, std::string name,
+                                                   ObjectKind kind) const
+    {
+        WorkspaceObject object = body_;
+        object.name = std::move(name);
+        object.kind = kind;
+        const Eigen::Isometry3d frame = rigidBodyPose(state, se3_) * body_.pose.isometry();
+        if (se3_)
+        {
+            object.pose.position = frame.translation();
+            object.pose.orientation = Eigen::Quaterniond(frame.linear());
+        }
+        else
+            object.pose =
+                Pose::planar(frame.translation().x(), frame.translation().y(),
+                             state->as<ompl::base::SE2StateSpace::StateType>()->getYaw() + body_.pose.yaw());
+        return object;
     }
 
     Scene RigidBodySceneProvider::sceneFor(const ompl::base::ProblemDefinition &pdef) const
     {
+        const ompl::base::StateSpace &space = *pdef.getSpaceInformation()->getStateSpace();
+        const bool fits = se3_ ? dynamic_cast<const ompl::base::SE3StateSpace *>(&space) != nullptr
+                               : dynamic_cast<const ompl::base::SE2StateSpace *>(&space) != nullptr;
+        if (!fits)
+            throw Error(std::string("the scene needs an ") + (se3_ ? "SE3StateSpace" : "SE2StateSpace") +
+                        ", not '" + space.getName() + "'");
         if (pdef.getStartStateCount() == 0)
             throw Error("the problem has no start state");
         const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef.getGoal().get());
         if (goal == nullptr || goal->getState() == nullptr)
             throw Error("the problem's goal is not a single state (ompl::base::GoalState)");
-        const ompl::base::StateSpace &space = *pdef.getSpaceInformation()->getStateSpace();
-
-        auto body = [&](const char *name, ObjectKind kind, const ompl::base::State *state)
-        {
-            WorkspaceObject object;
-            object.name = name;
-            object.kind = kind;
-            object.pose = poseOf(space, state, world_.dimension);
-            object.extents = bodyExtents_;
-            object.shape = ShapeKind::Box;
-            return object;
-        };
 
         // Same order as Nav2dProblem::scene(): start, obstacles, goal.
         Scene scene;
-        scene.dimension = world_.dimension;
-        scene.bounds = world_.bounds;
-        scene.objects.reserve(world_.objects.size() + 2);
-        scene.objects.push_back(body("start", ObjectKind::StartPose, pdef.getStartState(0)));
-        scene.objects.insert(scene.objects.end(), world_.objects.begin(), world_.objects.end());
-        scene.objects.push_back(body("goal", ObjectKind::GoalPose, goal->getState()));
+        scene.dimension = se3_ ? 3 : 2;
+        scene.bounds = bounds_;
+        const unsigned starts = pdef.getStartStateCount();
+        for (unsigned i = 0; i < starts; ++i)
+            scene.objects.push_back(bodyAt(pdef.getStartState(i),
+                                           starts == 1 ? "start" : "start" + std::to_string(i),
+                                           ObjectKind::StartPose));
+        scene.objects.insert(scene.objects.end(), world_.begin(), world_.end());
+        scene.objects.push_back(bodyAt(goal->getState(), "goal", ObjectKind::GoalPose));
         return scene;
     }
 } // namespace ompl_portfolio
