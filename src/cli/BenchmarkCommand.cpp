@@ -17,6 +17,8 @@ namespace ompl_portfolio::cli
         {
             std::string config, out;
             long long seed{-1};
+            unsigned runCount{0};
+            double timeLimit{0.0};
             bool verbose{false};
         };
         auto o = std::make_shared<Options>();
@@ -30,6 +32,10 @@ namespace ompl_portfolio::cli
             "Output directory (default: the config's `output`, else <config dir>/<config name>.results); "
             "experiments whose log is already there are kept, so a stopped run resumes");
         cmd->add_option("--seed", o->seed, "Seed of OMPL's random number generators (default: OMPL's own)");
+        cmd->add_option("--run-count", o->runCount, "Override the config's run_count")
+            ->check(CLI::PositiveNumber);
+        cmd->add_option("--time-limit", o->timeLimit, "Override the config's time_limit (seconds)")
+            ->check(CLI::PositiveNumber);
         cmd->add_flag("--verbose", o->verbose, "Show OMPL's informational messages");
         cmd->callback(
             [o]
@@ -50,7 +56,11 @@ namespace ompl_portfolio::cli
                 }
                 const std::vector<BenchmarkExperiment> experiments = experimentsOf(config);
                 const std::vector<PlannerInstance> planners = plannerInstancesOf(config);
-                const BenchmarkLimits limits = limitsOf(config);
+                BenchmarkLimits limits = limitsOf(config);
+                if (o->runCount > 0)
+                    limits.runCount = o->runCount;
+                if (o->timeLimit > 0.0)
+                    limits.timeLimitSeconds = o->timeLimit;
                 std::printf("benchmark %s: %zu experiments x %zu planners x %u runs, %.3g s limit -> %s\n",
                             o->config.c_str(), experiments.size(), planners.size(), limits.runCount,
                             limits.timeLimitSeconds, out.c_str());

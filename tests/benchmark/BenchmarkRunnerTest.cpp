@@ -6,6 +6,9 @@
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
 
+#include "ompl_portfolio/problems/ProblemFile.h"
+
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/util/Console.h>
 
 #include <gtest/gtest.h>
@@ -148,4 +151,20 @@ TEST_F(BenchmarkRunnerTest, ACorruptLogLeavesTheDatabaseAlone)
             .find("ompl_benchmark_statistics failed"),
         std::string::npos);
     EXPECT_EQ(test::readBytes(dir.file("out/benchmark.db")), good);
+}
+
+TEST(BenchmarkExperiments, ProblemSettingsTakeEffect)
+{
+    test::TempDirectory dir;
+    writeProblemFile(dir.file("p.jsonl"), {test::easyProblem("easy")});
+    const BenchmarkConfig config = parseBenchmarkConfig(
+        "[problem]\nname = n\nproblems = p.jsonl\nlongest_valid_segment_fraction = 0.001\nthreshold = 0.01\n"
+        "[planner]\nrrt =\n",
+        dir.file("bench.cfg"));
+    const auto experiments = experimentsOf(config);
+    ASSERT_EQ(experiments.size(), 1u);
+    const auto &space = experiments[0].setup->getSpaceInformation()->getStateSpace();
+    // Applied after the space was set up: only a second setup makes the segment length follow.
+    EXPECT_NEAR(space->getLongestValidSegmentLength(), 0.001 * space->getMaximumExtent(), 1e-12);
+    EXPECT_DOUBLE_EQ(experiments[0].setup->getGoal()->as<ompl::base::GoalRegion>()->getThreshold(), 0.01);
 }

@@ -3,6 +3,8 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/planning/RigidBodySetup.h"
+#include "ompl_portfolio/scene/MeshLoader.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 
@@ -11,6 +13,7 @@
 #include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
+#include <filesystem>
 #include <map>
 
 namespace ompl_portfolio
@@ -58,6 +61,61 @@ namespace ompl_portfolio
             return selected;
         }
 
+        RigidBodyPose poseOf(const CfgPose &pose, bool se3)
+        {
+            if (!se3)
+                return RigidBodyPose::planar(pose.x, pose.y, pose.theta);
+            RigidBodyPose result;
+            result.position = Eigen::Vector3d(pose.x, pose.y, pose.z);
+            result.theta = pose.theta;
+            result.axis = Eigen::Vector3d(pose.axis[0], pose.axis[1], pose.axis[2]);
+            return result;
+        }
+
+        /// The config's [problem] as a mesh problem, as OMPL.app plans it.
+        BenchmarkExperiment meshExperiment(const BenchmarkConfig &config)
+        {
+            const CfgProblem &cfg = config.problem;
+            RigidBodyProblem problem;
+            problem.worldMesh = cfg.world;
+            problem.robotMesh = cfg.robot;
+            problem.se3 = cfg.space == CfgSpace::SE3;
+            problem.start = poseOf(cfg.start, problem.se3);
+            problem.goal = poseOf(cfg.goal, problem.se3);
+            if (cfg.world.empty())
+                throw Error(config.origin +
+                            ": a mesh problem needs a world mesh (an empty workspace has no scene)");
+            try
+            {
+                if (cfg.volume)
+                    problem.volume = Eigen::AlignedBox3d(
+                        Eigen::Vector3d(cfg.volume->min[0], cfg.volume->min[1], cfg.volume->min[2]),
+                        Eigen::Vector3d(cfg.volume->max[0], cfg.volume->max[1], cfg.volume->max[2]));
+                else
+                    problem.volume = readTriangleMesh(cfg.world).bounds(); // as OMPL.app: the world's box
+                const RigidBodyPlanningContext context = makeRigidBodyContext(problem);
+                BenchmarkExperiment experiment;
+                experiment.name = cfg.name;
+                experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
+                experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
+                experiment.setup->setGoal(context.pdef->getGoal());
+                experiment.scene = makeMeshSceneProvider(problem);
+                experiment.takeValidityChecks = [checker = context.checker]
+                {
+                    const std::uint64_t checks = checker->checks();
+                    checker->resetChecks();
+                    return checks;
+                };
+                experiment.properties["world"] = std::filesystem::path(cfg.world).filename().string();
+                experiment.properties["robot"] = std::filesystem::path(cfg.robot).filename().string();
+                return experiment;
+            }
+            catch (const Error &e)
+            {
+                throw Error(config.origin + ": " + e.what());
+            }
+        }
+
         void applyProblemSettings(const BenchmarkConfig &config, BenchmarkExperiment &experiment)
         {
             const ompl::base::SpaceInformationPtr &si = experiment.setup->getSpaceInformation();
@@ -85,6 +143,10 @@ namespace ompl_portfolio
                     throw Error(at(config, setting.line) + "invalid value '" + setting.value + "' for " +
                                 setting.key);
             }
+            // The space derives its longest valid segment (and more) from these settings in
+            // setup(), which has run already: run it again or they would have no effect.
+            if (!config.problem.contextParameters.empty())
+                si->setup();
             if (auto *region = dynamic_cast<ompl::base::GoalRegion *>(experiment.setup->getGoal().get()))
                 region->setThreshold(config.problem.goalThreshold);
             if (config.problem.objective)
@@ -140,7 +202,7 @@ namespace ompl_portfolio
                 experiments.push_back(nav2dExperiment(problem));
         }
         else
-            throw Error(config.origin + ": mesh problems need the mesh support (world/robot)");
+            experiments.push_back(meshExperiment(config));
         for (BenchmarkExperiment &experiment : experiments)
             applyProblemSettings(config, experiment);
         return experiments;
