@@ -140,6 +140,8 @@ install(TARGETS ompl_portfolio EXPORT ompl_portfolioTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ompl_portfolio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ompl_portfolio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The default model is compiled into the library; the file is installed for reference and retraining.
+install(FILES ${OMPL_PORTFOLIO_DEFAULT_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_portfolio/models)
 install(FILES cmake/FindOMPLTarget.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)
 install(EXPORT ompl_portfolioTargets NAMESPACE ompl_portfolio::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)

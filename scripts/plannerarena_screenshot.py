@@ -67,6 +67,8 @@ def main():
     parser.add_argument("--settle", type=float, default=3, help="seconds the plot must stay unchanged")
     parser.add_argument("--size", default="1280,960", help="window size W,H in pixels")
     parser.add_argument("--log", help="file for chromedriver's and the page's console log")
+    parser.add_argument("--expect", action="append", default=[],
+                        help="planner that must be shown on the plotted page (repeatable); fail otherwise")
     args = parser.parse_args()
 
     options = webdriver.ChromeOptions()
@@ -134,6 +136,10 @@ def main():
         if not driver.save_screenshot(args.out):
             fail(f"chromium could not write the screenshot {args.out}")
         planners = [p["value"] for p in state["planners"] if p["checked"]]
+        page_text = driver.find_element("tag name", "body").text
+        for name in args.expect:
+            if name not in planners or name not in page_text:
+                fail(f"planner '{name}' is not on the page (plotted: {', '.join(planners)}); screenshot: {args.out}")
         print(f"{ME}: '{args.attribute}' for {', '.join(planners)} -> {args.out}", file=sys.stderr)
     except WebDriverException as e:
         fail(f"browser session at {args.url} failed: {e.msg or e}")

@@ -1,5 +1,5 @@
 # ctest -P script: install the built project into a temporary prefix, then configure, build and
-# run tests/package/consumer against it. Arguments: BUILD_DIR, SOURCE_DIR, WORK_DIR.
+# run examples/drop_in against it. Arguments: BUILD_DIR, SOURCE_DIR, WORK_DIR.
 file(REMOVE_RECURSE "${WORK_DIR}")
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -9,10 +9,10 @@ function(run)
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
-run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/package/consumer" -B "${WORK_DIR}/build"
+run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/drop_in" -B "${WORK_DIR}/build"
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
-run("${WORK_DIR}/build/consumer")
+run("${WORK_DIR}/build/drop_in")
 message(STATUS "consumer: ${last_output}")
 if(NOT last_output MATCHES "nav2d-s1-000000 Exact solution by [A-Za-z]+ \\(predicted\\)")
   message(FATAL_ERROR "unexpected consumer output: ${last_output}")

@@ -12,6 +12,7 @@
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
 
 #include <gtest/gtest.h>
 
@@ -279,4 +280,54 @@ TEST_F(PortfolioPlannerTest, ScheduleHandsOverToTheNextChildWhenTheFirstOverruns
     blockedContext.pdef->clearSolutionPaths();
     EXPECT_NE(planner.solve(0.2), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner.lastSelection().ran, std::vector<std::string>{"RRTConnect"});
+}
+
+TEST_F(PortfolioPlannerTest, AnAlreadyTerminatedConditionReturnsAtOnce)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setProblemDefinition(context.pdef);
+    const auto status = planner.solve(ompl::base::plannerAlwaysTerminatingCondition());
+    EXPECT_EQ(status, ompl::base::PlannerStatus::TIMEOUT);
+    EXPECT_TRUE(planner.lastSelection().ran.empty()); // no child was started
+    EXPECT_FALSE(context.pdef->hasSolution());
+}
+
+TEST_F(PortfolioPlannerTest, AShortLimitIsHonouredAndOnlyExactSolutionsCount)
+{
+    const Nav2dProblem blocked = test::infeasibleProblem("blocked");
+    Nav2dPlanningContext blockedContext = makePlanningContext(blocked);
+    PortfolioPlanner planner(blockedContext.si);
+    planner.setSceneProvider(RigidBodySceneProvider::forProblem(blocked));
+    planner.setProblemDefinition(blockedContext.pdef);
+    const ompl::time::point start = ompl::time::now();
+    const auto status = planner.solve(0.1);
+    // Generous bound: only a planner ignoring the condition would take seconds.
+    EXPECT_LT(ompl::time::seconds(ompl::time::now() - start), 2.0);
+    EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(blockedContext.pdef->hasExactSolution());
+}
+
+TEST_F(PortfolioPlannerTest, ClearBetweenRunsStartsAFreshChild)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setProblemDefinition(context.pdef);
+    for (int run = 0; run < 3; ++run)
+    {
+        planner.clear();
+        context.pdef->clearSolutionPaths();
+        ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << run;
+        ompl::base::PlannerData data(context.si);
+        planner.getPlannerData(data);
+        EXPECT_GT(data.numVertices(), 0u);
+        EXPECT_EQ(planner.lastSelection().ran.size(), 1u);
+    }
+    planner.clear();
+    for (const auto &child : planner.children())
+    {
+        ompl::base::PlannerData data(context.si);
+        child->getPlannerData(data);
+        EXPECT_EQ(data.numVertices(), 0u) << child->getName(); // every child's tree was dropped
+    }
 }

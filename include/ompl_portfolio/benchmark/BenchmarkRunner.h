@@ -77,6 +77,8 @@ namespace ompl_portfolio
         /// PortfolioPlanner only: how often each child was chosen, and the mean selection time.
         std::map<std::string, int> chosen;
         double meanSelectionMicros{0.0};
+        /// Mean number of children that ran per solve (above 1 only in schedule mode).
+        double meanChildrenRun{0.0};
     };
 
     /// Build a planner instance for a problem: the type from planners() (or a PortfolioPlanner

@@ -282,7 +282,8 @@ namespace ompl_portfolio
         const bool portfolioColumns = hasColumn(db, database, "runs", "chosen_planner");
         SqliteStatement runs(db,
                              std::string("SELECT p.name, r.time, r.solved, e.timelimit, ") +
-                                 (portfolioColumns ? "r.chosen_planner, r.selection_time_us" : "NULL, NULL") +
+                                 (portfolioColumns ? "r.chosen_planner, r.selection_time_us, r.children_run"
+                                                   : "NULL, NULL, NULL") +
                                  " FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id"
                                  " JOIN experiments e ON r.experimentid = e.id ORDER BY p.id, r.id",
                              database);
@@ -315,6 +316,7 @@ namespace ompl_portfolio
             {
                 summary.chosen[chosen] += 1;
                 summary.meanSelectionMicros += runs.real(5);
+                summary.meanChildrenRun += runs.real(6);
                 selections[planner] += 1;
             }
         }
@@ -326,7 +328,10 @@ namespace ompl_portfolio
             const std::size_t n = t.size();
             summary.medianSeconds = n % 2 == 1 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
             if (selections[summary.planner] > 0)
+            {
                 summary.meanSelectionMicros /= selections[summary.planner];
+                summary.meanChildrenRun /= selections[summary.planner];
+            }
         }
         return summaries;
     }
@@ -334,13 +339,16 @@ namespace ompl_portfolio
     std::string summaryTable(const std::vector<PlannerSummary> &summaries)
     {
         std::ostringstream out;
-        char line[256];
-        std::snprintf(line, sizeof line, "%-24s %6s %8s %11s %10s %10s %11s\n", "planner", "runs", "solved",
-                      "total s", "mean s", "median s", "PAR10 s");
+        int width = 8;
+        for (const PlannerSummary &s : summaries)
+            width = std::max(width, static_cast<int>(s.planner.size()));
+        char line[512];
+        std::snprintf(line, sizeof line, "%-*s %6s %8s %11s %10s %10s %11s\n", width, "planner", "runs",
+                      "solved", "total s", "mean s", "median s", "PAR10 s");
         out << line;
         for (const PlannerSummary &s : summaries)
         {
-            std::snprintf(line, sizeof line, "%-24s %6d %7.1f%% %11.3f %10.4f %10.4f %11.3f\n",
+            std::snprintf(line, sizeof line, "%-*s %6d %7.1f%% %11.3f %10.4f %10.4f %11.3f\n", width,
                           s.planner.c_str(), s.runs, s.runs ? 100.0 * s.solved / s.runs : 0.0, s.totalSeconds,
                           s.meanSeconds, s.medianSeconds, s.par10Seconds);
             out << line;
@@ -356,7 +364,8 @@ namespace ompl_portfolio
                               100.0 * choice.second / s.runs);
                 out << line;
             }
-            std::snprintf(line, sizeof line, "; mean selection time %.1f us\n", s.meanSelectionMicros);
+            std::snprintf(line, sizeof line, "; mean selection time %.1f us; children run per solve %.2f\n",
+                          s.meanSelectionMicros, s.meanChildrenRun);
             out << line;
         }
         return out.str();

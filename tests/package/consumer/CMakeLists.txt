@@ -1,7 +1,0 @@
-# A downstream project that uses the installed package exactly as a user would.
-cmake_minimum_required(VERSION 3.16)
-project(ompl_portfolio_consumer LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 17)
-find_package(ompl_portfolio REQUIRED)
-add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE ompl_portfolio::ompl_portfolio)
