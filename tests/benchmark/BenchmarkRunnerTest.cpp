@@ -83,9 +83,12 @@ TEST_F(BenchmarkRunnerTest, LogsBecomeAPlannerArenaDatabaseWithThePortfolioDecis
         chosen += choice.second;
     EXPECT_EQ(chosen, 4);
     EXPECT_GT(summaries[0].meanSelectionMicros, 0.0);
+    EXPECT_GT(summaries[0].p99SelectionMicros, 0.0);
+    EXPECT_DOUBLE_EQ(summaries[0].meanChildrenRun, 1.0);
     const std::string table = summaryTable(summaries);
     EXPECT_NE(table.find("geometric_Portfolio chose:"), std::string::npos) << table;
     EXPECT_NE(table.find("RRT-short"), std::string::npos) << table;
+    EXPECT_NE(table.find("x the best single planner"), std::string::npos) << table;
 }
 
 TEST_F(BenchmarkRunnerTest, ASecondRunKeepsFinishedExperiments)

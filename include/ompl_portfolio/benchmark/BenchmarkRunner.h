@@ -77,6 +77,7 @@ namespace ompl_portfolio
         /// PortfolioPlanner only: how often each child was chosen, and the mean selection time.
         std::map<std::string, int> chosen;
         double meanSelectionMicros{0.0};
+        double p99SelectionMicros{0.0};
         /// Mean number of children that ran per solve (above 1 only in schedule mode).
         double meanChildrenRun{0.0};
     };

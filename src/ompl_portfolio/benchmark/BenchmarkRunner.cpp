@@ -290,7 +290,7 @@ namespace ompl_portfolio
 
         std::vector<PlannerSummary> summaries;
         std::map<std::string, std::vector<double>> times;
-        std::map<std::string, int> selections;
+        std::map<std::string, std::vector<double>> selectionTimes;
         while (runs.step())
         {
             const std::string planner = runs.text(0);
@@ -317,7 +317,7 @@ namespace ompl_portfolio
                 summary.chosen[chosen] += 1;
                 summary.meanSelectionMicros += runs.real(5);
                 summary.meanChildrenRun += runs.real(6);
-                selections[planner] += 1;
+                selectionTimes[planner].push_back(runs.real(5));
             }
         }
         for (PlannerSummary &summary : summaries)
@@ -327,10 +327,14 @@ namespace ompl_portfolio
             summary.meanSeconds = summary.totalSeconds / summary.runs;
             const std::size_t n = t.size();
             summary.medianSeconds = n % 2 == 1 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
-            if (selections[summary.planner] > 0)
+            std::vector<double> &selection = selectionTimes[summary.planner];
+            if (!selection.empty())
             {
-                summary.meanSelectionMicros /= selections[summary.planner];
-                summary.meanChildrenRun /= selections[summary.planner];
+                summary.meanSelectionMicros /= static_cast<double>(selection.size());
+                summary.meanChildrenRun /= static_cast<double>(selection.size());
+                std::sort(selection.begin(), selection.end());
+                const std::size_t rank = (99 * selection.size() + 99) / 100; // ceil(0.99 n), 1-based
+                summary.p99SelectionMicros = selection[rank - 1];
             }
         }
         return summaries;
@@ -364,9 +368,23 @@ namespace ompl_portfolio
                               100.0 * choice.second / s.runs);
                 out << line;
             }
-            std::snprintf(line, sizeof line, "; mean selection time %.1f us; children run per solve %.2f\n",
-                          s.meanSelectionMicros, s.meanChildrenRun);
+            std::snprintf(line, sizeof line,
+                          "; selection time mean %.1f us, p99 %.1f us; children run per solve %.2f\n",
+                          s.meanSelectionMicros, s.p99SelectionMicros, s.meanChildrenRun);
             out << line;
+            // Against the fastest planner that is not a portfolio: what a user would otherwise pick.
+            const PlannerSummary *best = nullptr;
+            for (const PlannerSummary &other : summaries)
+                if (other.chosen.empty() && (best == nullptr || other.totalSeconds < best->totalSeconds))
+                    best = &other;
+            if (best != nullptr && best->totalSeconds > 0.0)
+            {
+                std::snprintf(line, sizeof line,
+                              "%s total %.3f s = %.3f x the best single planner (%s, %.3f s)\n",
+                              s.planner.c_str(), s.totalSeconds, s.totalSeconds / best->totalSeconds,
+                              best->planner.c_str(), best->totalSeconds);
+                out << line;
+            }
         }
         return out.str();
     }
