@@ -20,6 +20,7 @@ namespace ompl_portfolio::cli
             unsigned runCount{0};
             double timeLimit{0.0};
             bool verbose{false};
+            bool plots{false};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -36,6 +37,9 @@ namespace ompl_portfolio::cli
             ->check(CLI::PositiveNumber);
         cmd->add_option("--time-limit", o->timeLimit, "Override the config's time_limit (seconds)")
             ->check(CLI::PositiveNumber);
+        cmd->add_flag(
+            "--plots", o->plots,
+            "Also draw box plots of every run attribute into benchmark.pdf (ompl_benchmark_statistics -p)");
         cmd->add_flag("--verbose", o->verbose, "Show OMPL's informational messages");
         cmd->callback(
             [o]
@@ -73,6 +77,8 @@ namespace ompl_portfolio::cli
                                                                     });
                 const std::string database = (std::filesystem::path(out) / "benchmark.db").string();
                 writeStatisticsDatabase(logs, database);
+                if (o->plots)
+                    std::printf("plots: %s\n", writeStatisticsPlots(database).c_str());
                 std::printf("\n%s\ndatabase: %s (open it in Planner Arena: scripts/plannerarena %s)\n",
                             summaryTable(summarizeStatisticsDatabase(database)).c_str(), database.c_str(),
                             database.c_str());

@@ -89,6 +89,10 @@ TEST_F(BenchmarkRunnerTest, LogsBecomeAPlannerArenaDatabaseWithThePortfolioDecis
     EXPECT_NE(table.find("geometric_Portfolio chose:"), std::string::npos) << table;
     EXPECT_NE(table.find("RRT-short"), std::string::npos) << table;
     EXPECT_NE(table.find("x the best single planner"), std::string::npos) << table;
+
+    const std::string pdf = writeStatisticsPlots(dir.file("out/benchmark.db"));
+    EXPECT_EQ(pdf, dir.file("out/benchmark.pdf"));
+    EXPECT_EQ(test::readBytes(pdf).substr(0, 5), "%PDF-");
 }
 
 TEST_F(BenchmarkRunnerTest, ASecondRunKeepsFinishedExperiments)

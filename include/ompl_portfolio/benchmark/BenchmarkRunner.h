@@ -102,6 +102,11 @@ namespace ompl_portfolio
     /// ompl_benchmark_statistics (package ompl-demos). Replaces `database` atomically.
     void writeStatisticsDatabase(const std::vector<std::string> &logFiles, const std::string &database);
 
+    /// Box plots of every numeric run attribute per planner, as a PDF beside the database
+    /// (`benchmark.db` -> `benchmark.pdf`), drawn by ompl_benchmark_statistics -p (matplotlib).
+    /// Returns the PDF's path; throws Error if it could not be drawn.
+    std::string writeStatisticsPlots(const std::string &database);
+
     /// Per-planner summary read back from such a database.
     std::vector<PlannerSummary> summarizeStatisticsDatabase(const std::string &database);
 

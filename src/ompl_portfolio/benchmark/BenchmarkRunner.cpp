@@ -269,6 +269,21 @@ namespace ompl_portfolio
             throw Error(database + ": " + ec.message());
     }
 
+    std::string writeStatisticsPlots(const std::string &database)
+    {
+        const std::string pdf = fs::path(database).replace_extension(".pdf").string();
+        const std::string errors = database + ".errors";
+        std::error_code ec;
+        fs::remove(pdf, ec);
+        const int status = runProgram({"ompl_benchmark_statistics", "-d", database, "-p"}, errors);
+        const std::string lastError = lastLineOf(errors);
+        fs::remove(errors, ec);
+        if (status != 0 || !fs::exists(pdf))
+            throw Error("ompl_benchmark_statistics could not plot " + database +
+                        (lastError.empty() ? "" : ": " + lastError) + " (it needs python3-matplotlib)");
+        return pdf;
+    }
+
     std::vector<PlannerSummary> summarizeStatisticsDatabase(const std::string &database)
     {
         sqlite3 *db = nullptr;
