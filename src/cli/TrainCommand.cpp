@@ -51,7 +51,8 @@ namespace ompl_portfolio::cli
     {
         struct Options
         {
-            std::string db, out, model{"gnn"}, task{"regress"}, edgeConv{"64,64/32,32"}, head{"64"};
+            std::string db, out, model{"gnn"}, task{"regress"}, edgeConv{"64,64/32,32"}, head{"64"},
+                aggregation{"mean"}, readout{"mean"};
             std::vector<std::string> planners;
             TrainOptions train;
             FcTrainOptions fc; ///< only its grid settings are read from the command line
@@ -74,6 +75,16 @@ namespace ompl_portfolio::cli
                         "EdgeConv MLP widths, layers separated by '/' (paper: 512,512/256,256)")
             ->capture_default_str();
         cmd->add_option("--head", o->head, "Hidden widths of the head (paper: 512)")->capture_default_str();
+        cmd->add_option("--aggregation", o->aggregation,
+                        "EdgeConv: sum (the paper's) or mean of the messages arriving at a node (mean trains "
+                        "the paper-size network; sum is how models/nav2d_gnn_regress.json was trained)")
+            ->check(CLI::IsMember({"sum", "mean"}))
+            ->capture_default_str();
+        cmd->add_option("--readout", o->readout,
+                        "Per-layer readout over a graph's nodes: sum (the paper's), mean, or sqrt "
+                        "(sum / sqrt(nodes))")
+            ->check(CLI::IsMember({"sum", "mean", "sqrt"}))
+            ->capture_default_str();
         cmd->add_option("--grid", o->fc.grid.resolution, "fc: occupancy grid cells per side")
             ->capture_default_str();
         cmd->add_option("--grid-samples", o->fc.grid.samples, "fc: sample points per grid cell and axis")
@@ -100,6 +111,8 @@ namespace ompl_portfolio::cli
                 if (head.size() != 1)
                     throw Error("--head must be one list of widths, e.g. 64 or 128,64");
                 options.head = head[0];
+                options.aggregation = aggregationFromString(o->aggregation);
+                options.readout = readoutFromString(o->readout);
                 options.onEpoch = [](const EpochReport &r)
                 {
                     std::printf("epoch %3d  train loss %.4f  val loss %.4f  val selected %.3f s  val "

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
@@ -7,6 +8,7 @@
 #include "support/TempDirectory.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstring>
 
@@ -14,13 +16,16 @@ using namespace ompl_portfolio;
 
 namespace
 {
-    GnnModel smallModel(PredictionTask task)
+    GnnModel smallModel(PredictionTask task, Aggregation aggregation = Aggregation::Sum,
+                        Readout readout = Readout::Sum)
     {
         GnnArchitecture a;
         a.nodeFeatures = 8;
         a.edgeConv = {{8, 8}, {4}};
         a.head = {6};
         a.outputs = 4;
+        a.aggregation = aggregation;
+        a.readout = readout;
         GnnModel model(a, GraphOptions{}, task, {"RRT", "RRTConnect", "TRRT", "LazyRRT"});
         model.network().initialize(21);
         for (int i = 0; i < 8; ++i)
@@ -60,6 +65,47 @@ TEST(GnnModel, SavedAndLoadedModelPredictsBitIdentically)
         EXPECT_EQ(loaded.toText(), model.toText());
         EXPECT_EQ(loaded.task(), task);
         EXPECT_EQ(loaded.planners(), model.planners());
+    }
+}
+
+TEST(GnnModel, AggregationAndReadoutAreSavedAndLoaded)
+{
+    test::TempDirectory dir;
+    for (const auto &[aggregation, readout] :
+         {std::pair{Aggregation::Mean, Readout::Mean}, std::pair{Aggregation::Mean, Readout::Sqrt},
+          std::pair{Aggregation::Sum, Readout::Mean}})
+    {
+        const GnnModel model = smallModel(PredictionTask::Regress, aggregation, readout);
+        model.save(dir.file("m.json"));
+        const GnnModel loaded = GnnModel::load(dir.file("m.json"));
+        EXPECT_EQ(loaded.network().architecture(), model.network().architecture());
+        const auto a = scoresOn(model, 10), b = scoresOn(loaded, 10);
+        EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+        // The options change the function: the same weights with sums predict otherwise.
+        EXPECT_NE(a, scoresOn(smallModel(PredictionTask::Regress), 10));
+    }
+}
+
+TEST(GnnModel, UnknownAggregationOrReadoutIsAnError)
+{
+    for (const char *field : {"aggregation", "readout"})
+    {
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(
+            smallModel(PredictionTask::Regress, Aggregation::Mean, Readout::Mean).toText());
+        j["architecture"][field] = "max";
+        // Re-checksum so the value itself, not the checksum, is what the loader rejects.
+        j.erase("fnv1a64");
+        j["fnv1a64"] = toHex(fnv1a64(j.dump()));
+        try
+        {
+            GnnModel::fromText(j.dump(), "max.json");
+            ADD_FAILURE() << field << " 'max' loaded";
+        }
+        catch (const Error &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("max.json"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+        }
     }
 }
 
@@ -157,4 +203,30 @@ TEST(GnnModel, ASceneOfAnotherSchemaIsAnErrorNotAGuess)
     Scene scene = Nav2dGenerator().generate(3, 1).scene();
     scene.objects[1].kind = ObjectKind::InactiveLink;
     EXPECT_THROW(model.predict(scene), Error);
+}
+
+// The shipped compact model predates the architecture's "aggregation" and "readout" fields: it
+// must load as sum aggregation and sum readout and predict exactly what the code that wrote it
+// predicted (these bit patterns were produced by that code, before the fields existed).
+TEST(GnnModel, ShippedModelWithoutAggregationFieldsPredictsAsBefore)
+{
+    const GnnModel model =
+        GnnModel::load(std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/models/nav2d_gnn_regress.json");
+    EXPECT_EQ(model.network().architecture().aggregation, Aggregation::Sum);
+    EXPECT_EQ(model.network().architecture().readout, Readout::Sum);
+    const std::vector<double> scores = scoresOn(model, 6);
+    const std::vector<std::uint64_t> expected = {
+        0xc0124f60360e2d38ULL, 0xc0180cd67250c8ceULL, 0xc01f43944c8a2d50ULL, 0xc014859addcedf80ULL,
+        0xc016504d82a9b350ULL, 0xc01d34d4b0a19810ULL, 0xc01f9027255db310ULL, 0xc01ad0c349205d80ULL,
+        0xbffaccd3316c8980ULL, 0xc00d4d17f413d3a0ULL, 0xc00e9868585b7700ULL, 0xc00dfe0fe93aac00ULL,
+        0x3fbcd522e17b1800ULL, 0xc014d5fa6d0e2f70ULL, 0xc019f8dd43d1e710ULL, 0xc0127b8e2b5ad100ULL,
+        0xc0269fd4ec83e020ULL, 0xc020564f07fbbc48ULL, 0xc023bc309cbb3080ULL, 0xc01d015440a22e80ULL,
+        0xc008d9b62eacf490ULL, 0xc01576a0151371ccULL, 0xc01dddfc6363fa58ULL, 0xc0142e8663ccd100ULL};
+    ASSERT_EQ(scores.size(), expected.size());
+    for (std::size_t i = 0; i < scores.size(); ++i)
+    {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &scores[i], sizeof bits);
+        EXPECT_EQ(bits, expected[i]) << "score " << i << " = " << scores[i] << " bits 0x" << std::hex << bits;
+    }
 }

@@ -85,6 +85,16 @@ TEST(GnnTrainer, IsDeterministicGivenItsSeeds)
     o.seed = 2;
     const TrainResult c = trainGnn(d, o);
     EXPECT_NE(a.model.network().parameters(), c.model.network().parameters());
+    // The defaults are means; the paper's sums are as deterministic, and recorded in the model.
+    EXPECT_EQ(c.model.network().architecture().aggregation, Aggregation::Mean);
+    EXPECT_EQ(c.model.network().architecture().readout, Readout::Mean);
+    o.aggregation = Aggregation::Sum;
+    o.readout = Readout::Sum;
+    const TrainResult m = trainGnn(d, o), n = trainGnn(d, o);
+    EXPECT_EQ(m.model.toText(), n.model.toText());
+    EXPECT_EQ(m.model.network().architecture().aggregation, Aggregation::Sum);
+    EXPECT_EQ(m.model.network().architecture().readout, Readout::Sum);
+    EXPECT_NE(m.model.network().parameters(), c.model.network().parameters());
 }
 
 TEST(GnnTrainer, RecordsSplitDataAndHeldOutMetricsInTheModel)

@@ -33,10 +33,20 @@ void operator delete(void *p, std::size_t) noexcept
     std::free(p);
 }
 
-TEST(Inference, AllocatesNothingAfterWarmUp)
+class Inference : public ::testing::TestWithParam<bool>
+{
+};
+
+TEST_P(Inference, AllocatesNothingAfterWarmUp)
 {
     using namespace ompl_portfolio;
+    const bool means = GetParam();
     GnnArchitecture a;
+    if (means)
+    {
+        a.aggregation = Aggregation::Mean;
+        a.readout = Readout::Mean;
+    }
     a.edgeConv = {{64, 64}, {32, 32}};
     a.head = {64};
     a.outputs = 4;
@@ -62,3 +72,6 @@ TEST(Inference, AllocatesNothingAfterWarmUp)
     EXPECT_GT(extra.nodes(), 0);
     EXPECT_TRUE(std::isfinite(scores[0]));
 }
+
+// Sum aggregation and readout (the paper's), and means (their scale factors live in the scratch).
+INSTANTIATE_TEST_SUITE_P(SumsAndMeans, Inference, ::testing::Values(false, true));

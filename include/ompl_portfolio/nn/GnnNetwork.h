@@ -8,17 +8,41 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace ompl_portfolio
 {
+    /// How an EdgeConv layer combines the messages arriving at a node.
+    enum class Aggregation
+    {
+        Sum,  ///< the paper's: h_v' = sum of the messages
+        Mean, ///< the sum divided by the node's in-degree (k, or fewer in small graphs)
+    };
+
+    /// How the readout combines a graph's nodes (per EdgeConv layer).
+    enum class Readout
+    {
+        Sum,  ///< the paper's: sum over the graph's nodes
+        Mean, ///< the sum divided by the graph's node count
+        Sqrt, ///< the sum divided by the square root of the node count
+    };
+
+    std::string toString(Aggregation aggregation);
+    std::string toString(Readout readout);
+    /// Parse "sum" / "mean" (aggregation), "sum" / "mean" / "sqrt" (readout); throws Error.
+    Aggregation aggregationFromString(const std::string &text);
+    Readout readoutFromString(const std::string &text);
+
     /// Shape of the runtime-prediction network (the paper's model, sizes configurable).
     ///
-    /// EdgeConv layer l: h_v' = sum over edges (u -> v) of theta_l(h_v, h_u - h_v), theta_l an MLP
+    /// EdgeConv layer l: h_v' = sum (or mean, `aggregation`) over edges (u -> v) of
+    /// theta_l(h_v, h_u - h_v), theta_l an MLP
     /// with SELU after every layer. Its first linear map W [h_v; h_u - h_v] + b is evaluated as
     /// (W_self h_v + b) + W_nbr h_u with W_self = W_1 - W_2 and W_nbr = W_2 (the same function,
     /// parametrised so the per-node part is computed once per node instead of once per edge).
-    /// Readout: the sum over nodes of every EdgeConv layer's output, concatenated, plus an
+    /// Readout: the sum (or mean, or sum / sqrt(nodes): `readout`) over nodes of every EdgeConv
+    /// layer's output, concatenated, plus an
     /// optional fully-connected branch for per-graph inputs (e.g. start/goal joint vectors),
     /// then a fully-connected head (SELU between layers, linear output).
     ///
@@ -37,6 +61,13 @@ namespace ompl_portfolio
         /// Hidden widths of the head; the output layer comes after them.
         std::vector<int> head{64};
         int outputs{4};
+        /// Sums are the paper's choice; summing k messages per node and every node of a graph
+        /// multiplies the activations' scale by up to k per layer and by the node count, which
+        /// SELU's self-normalisation (it assumes unit-variance inputs) does not undo: with sums
+        /// the paper-size network does not train (README). Model files without these fields
+        /// are sums; trainGnn() defaults to means.
+        Aggregation aggregation{Aggregation::Sum};
+        Readout readout{Readout::Sum};
 
         bool operator==(const GnnArchitecture &other) const;
     };

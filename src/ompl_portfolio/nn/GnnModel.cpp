@@ -83,9 +83,14 @@ namespace ompl_portfolio
         j["task"] = toString(task_);
         j["planners"] = planners_;
         j["graph"] = {{"schema", toString(graph_.schema)}, {"k", graph_.k}};
-        j["architecture"] = {
-            {"node_features", a.nodeFeatures}, {"edge_conv", a.edgeConv}, {"global_inputs", a.globalInputs},
-            {"global_branch", a.globalBranch}, {"head", a.head},          {"outputs", a.outputs}};
+        j["architecture"] = {{"node_features", a.nodeFeatures},
+                             {"edge_conv", a.edgeConv},
+                             {"global_inputs", a.globalInputs},
+                             {"global_branch", a.globalBranch},
+                             {"head", a.head},
+                             {"outputs", a.outputs},
+                             {"aggregation", toString(a.aggregation)},
+                             {"readout", toString(a.readout)}};
         j["normalisation"] = {{"feature_mean", vectorToJson(featureMean)},
                               {"feature_scale", vectorToJson(featureScale)},
                               {"output_offset", vectorToJson(outputOffset)},
@@ -142,6 +147,31 @@ namespace ompl_portfolio
         a.globalBranch = r.widths(r.at(aj, "global_branch", "architecture."), "architecture.global_branch");
         a.head = r.widths(r.at(aj, "head", "architecture."), "architecture.head");
         a.outputs = r.integer(aj, "outputs", 1, 1024, "architecture.");
+        // Files written before these fields existed hold sum aggregation and sum readout.
+        if (aj.contains("aggregation"))
+        {
+            const std::string text = r.string(aj, "aggregation", "architecture.");
+            try
+            {
+                a.aggregation = aggregationFromString(text);
+            }
+            catch (const Error &e)
+            {
+                r.fail(std::string("field 'architecture.aggregation': ") + e.what());
+            }
+        }
+        if (aj.contains("readout"))
+        {
+            const std::string text = r.string(aj, "readout", "architecture.");
+            try
+            {
+                a.readout = readoutFromString(text);
+            }
+            catch (const Error &e)
+            {
+                r.fail(std::string("field 'architecture.readout': ") + e.what());
+            }
+        }
 
         std::optional<GnnModel> model;
         try

@@ -35,15 +35,57 @@ namespace ompl_portfolio
         std::vector<Layer> layers;
         std::vector<View> globalPre, globalPost;
         View readout;
+        View inverseDegree; ///< per node, mean aggregation only: 1 / in-degree (0 if none)
+        View nodeWeight;    ///< per node, mean / sqrt readout only: its weight in the readout
         std::vector<View> headPre, headPost; // hidden layers
         View output;
         int nodes{0}, edges{0}, graphs{0};
     };
 
+    std::string toString(Aggregation aggregation)
+    {
+        return aggregation == Aggregation::Mean ? "mean" : "sum";
+    }
+
+    std::string toString(Readout readout)
+    {
+        switch (readout)
+        {
+        case Readout::Mean:
+            return "mean";
+        case Readout::Sqrt:
+            return "sqrt";
+        case Readout::Sum:
+            break;
+        }
+        return "sum";
+    }
+
+    Aggregation aggregationFromString(const std::string &text)
+    {
+        if (text == "sum")
+            return Aggregation::Sum;
+        if (text == "mean")
+            return Aggregation::Mean;
+        throw Error("unknown aggregation '" + text + "' (sum or mean)");
+    }
+
+    Readout readoutFromString(const std::string &text)
+    {
+        if (text == "sum")
+            return Readout::Sum;
+        if (text == "mean")
+            return Readout::Mean;
+        if (text == "sqrt")
+            return Readout::Sqrt;
+        throw Error("unknown readout '" + text + "' (sum, mean or sqrt)");
+    }
+
     bool GnnArchitecture::operator==(const GnnArchitecture &o) const
     {
         return nodeFeatures == o.nodeFeatures && edgeConv == o.edgeConv && globalInputs == o.globalInputs &&
-               globalBranch == o.globalBranch && head == o.head && outputs == o.outputs;
+               globalBranch == o.globalBranch && head == o.head && outputs == o.outputs &&
+               aggregation == o.aggregation && readout == o.readout;
     }
 
     void GraphBatch::add(const WorkspaceGraph &graph, const Eigen::VectorXf &globalInputs)
@@ -145,7 +187,8 @@ namespace ompl_portfolio
 
     std::size_t GnnNetwork::traceSize(int n, int e, int g) const
     {
-        std::size_t size = 0;
+        // Per-node scale factors (in-degree, readout weight) and per-graph node counts.
+        std::size_t size = 2 * static_cast<std::size_t>(n) + static_cast<std::size_t>(g);
         for (const auto &mlp : architecture_.edgeConv)
         {
             size += 2 * static_cast<std::size_t>(n) * static_cast<std::size_t>(mlp[0]);
@@ -186,6 +229,34 @@ namespace ompl_portfolio
         t.readout = carve(g, readoutWidth_ + branchWidth);
         MatrixMap readout = t.readout.map();
         readout.setZero();
+        // Scale factors of the mean aggregation and the mean / sqrt readout. With sums none are
+        // computed and the sums below run unscaled, exactly as before the options existed.
+        t.inverseDegree = {};
+        t.nodeWeight = {};
+        if (architecture_.aggregation == Aggregation::Mean)
+        {
+            t.inverseDegree = carve(n, 1);
+            float *inverse = t.inverseDegree.data;
+            std::fill_n(inverse, n, 0.0f);
+            for (int i = 0; i < e; ++i)
+                inverse[target[i]] += 1.0f;
+            for (int v = 0; v < n; ++v)
+                inverse[v] = inverse[v] > 0.0f ? 1.0f / inverse[v] : 0.0f;
+        }
+        if (architecture_.readout != Readout::Sum)
+        {
+            t.nodeWeight = carve(n, 1);
+            float *counts = carve(g, 1).data;
+            std::fill_n(counts, g, 0.0f);
+            for (int v = 0; v < n; ++v)
+                counts[nodeGraph[v]] += 1.0f;
+            const bool mean = architecture_.readout == Readout::Mean;
+            for (int v = 0; v < n; ++v)
+            {
+                const float c = counts[nodeGraph[v]];
+                t.nodeWeight.data[v] = mean ? 1.0f / c : 1.0f / std::sqrt(c);
+            }
+        }
 
         const float *input = features;
         int inputWidth = architecture_.nodeFeatures;
@@ -227,8 +298,16 @@ namespace ompl_portfolio
             const MatrixMap messages = tl.post[depth - 1].map();
             for (int i = 0; i < e; ++i)
                 out.row(target[i]) += messages.row(i);
-            for (int v = 0; v < n; ++v)
-                readout.row(nodeGraph[v]).segment(readoutOffset, layer.outputs) += out.row(v);
+            if (t.inverseDegree.data)
+                for (int v = 0; v < n; ++v)
+                    out.row(v) *= t.inverseDegree.data[v];
+            if (t.nodeWeight.data)
+                for (int v = 0; v < n; ++v)
+                    readout.row(nodeGraph[v]).segment(readoutOffset, layer.outputs) +=
+                        t.nodeWeight.data[v] * out.row(v);
+            else
+                for (int v = 0; v < n; ++v)
+                    readout.row(nodeGraph[v]).segment(readoutOffset, layer.outputs) += out.row(v);
             readoutOffset += layer.outputs;
             input = tl.output.data;
             inputWidth = layer.outputs;
@@ -367,8 +446,18 @@ namespace ompl_portfolio
             readoutOffset -= layer.outputs;
             Eigen::MatrixXf dOut = dNext.size() ? dNext : Eigen::MatrixXf::Zero(n, layer.outputs);
             for (int v = 0; v < n; ++v)
-                dOut.row(v) += dReadout.row(batch.nodeGraph[static_cast<std::size_t>(v)])
-                                   .segment(readoutOffset, layer.outputs);
+            {
+                const auto dRow = dReadout.row(batch.nodeGraph[static_cast<std::size_t>(v)])
+                                      .segment(readoutOffset, layer.outputs);
+                if (t.nodeWeight.data)
+                    dOut.row(v) += t.nodeWeight.data[v] * dRow;
+                else
+                    dOut.row(v) += dRow;
+            }
+            // Through the mean: each message reaches its target's output scaled by 1 / in-degree.
+            if (t.inverseDegree.data)
+                for (int v = 0; v < n; ++v)
+                    dOut.row(v) *= t.inverseDegree.data[v];
             Eigen::MatrixXf ds(e, layer.outputs);
             for (int i = 0; i < e; ++i)
                 ds.row(i) = dOut.row(batch.target[static_cast<std::size_t>(i)]);

@@ -9,13 +9,18 @@
 
 namespace ompl_portfolio
 {
-    /// How to train an EdgeConv model (defaults: the compact regression model; the paper's sizes
-    /// are {{512, 512}, {256, 256}} with a head of {512}).
+    /// How to train an EdgeConv model (defaults: the compact regression model with mean
+    /// aggregation and readout; the paper's sizes are {{512, 512}, {256, 256}} with a head of {512}).
     struct TrainOptions : FitOptions
     {
         GraphOptions graph{};
         std::vector<std::vector<int>> edgeConv{{64, 64}, {32, 32}};
         std::vector<int> head{64};
+        /// Means, not the paper's sums: the sums' activations grow with k, the node count and
+        /// the width, and the paper-size network does not train with them (README). Means gave
+        /// the lower validation loss at both sizes.
+        Aggregation aggregation{Aggregation::Mean};
+        Readout readout{Readout::Mean};
     };
 
     struct TrainResult

@@ -23,6 +23,8 @@ namespace ompl_portfolio
         architecture.nodeFeatures = featureCount(options.graph.schema);
         architecture.edgeConv = options.edgeConv;
         architecture.head = options.head;
+        architecture.aggregation = options.aggregation;
+        architecture.readout = options.readout;
         architecture.outputs = planners;
         TrainResult result{
             GnnModel(architecture, options.graph, options.task, dataset.planners), {}, {}, 0.0, 0.0};
