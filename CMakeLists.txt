@@ -96,6 +96,8 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/nn/train/FcTrainer.cpp
   src/ompl_portfolio/eval/SelectionMetrics.cpp
   src/ompl_portfolio/eval/HeldOutMetrics.cpp
+  src/ompl_portfolio/eval/Bootstrap.cpp
+  src/ompl_portfolio/eval/PortfolioEvaluation.cpp
   src/ompl_portfolio/baselines/ProblemFeatures.cpp
   src/ompl_portfolio/baselines/TreeModel.cpp
   src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
@@ -128,6 +130,7 @@ add_executable(ompl_portfolio_cli
   src/cli/PredictCommand.cpp
   src/cli/BenchmarkCommand.cpp
   src/cli/ExportMeshesCommand.cpp
+  src/cli/EvaluateCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

@@ -34,8 +34,10 @@ ompl_portfolio_add_test(test_label
 
 ompl_portfolio_add_test(test_cli
   SOURCES cli/Subprocess.cpp cli/CliTest.cpp cli/KillResumeTest.cpp cli/BenchmarkCommandTest.cpp
+          cli/EvaluateCommandTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
-target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>")
+target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>"
+  OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_cli ompl_portfolio_cli)
 
 ompl_portfolio_add_test(test_scene
@@ -90,3 +92,7 @@ ompl_portfolio_add_test(test_mesh
   LIBRARIES fcl Threads::Threads)
 # Compares the committed benchmark_configs/meshes with a fresh export.
 target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+ompl_portfolio_add_test(test_eval
+  SOURCES eval/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)

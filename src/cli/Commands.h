@@ -14,4 +14,5 @@ namespace ompl_portfolio::cli
     void addPredictCommand(CLI::App &app);
     void addBenchmarkCommand(CLI::App &app);
     void addExportMeshesCommand(CLI::App &app);
+    void addEvaluateCommand(CLI::App &app);
 } // namespace ompl_portfolio::cli

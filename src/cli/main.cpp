@@ -23,6 +23,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addPredictCommand(app);
     ompl_portfolio::cli::addBenchmarkCommand(app);
     ompl_portfolio::cli::addExportMeshesCommand(app);
+    ompl_portfolio::cli::addEvaluateCommand(app);
     try
     {
         app.parse(argc, argv);

@@ -199,6 +199,9 @@ namespace ompl_portfolio
             const std::string bytes = booster.get<std::string>();
             if (XGBoosterLoadModelFromBuffer(handle, bytes.data(), bytes.size()) != 0)
                 throw fail(std::string("a booster does not load: ") + XGBGetLastError());
+            // One thread per prediction, like the GNN: XGBoost's default OpenMP team costs tens of
+            // milliseconds per call on a loaded machine, which is more than the selection saves.
+            check(XGBoosterSetParam(handle, "nthread", "1"), "parameter");
             model.boosterJson_.push_back(bytes);
             model.boosters_.push_back(std::move(owned));
         }

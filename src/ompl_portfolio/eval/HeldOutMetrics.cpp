@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/eval/HeldOutMetrics.h"
 
+#include "ompl_portfolio/baselines/SimpleBaselines.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/eval/SelectionMetrics.h"
 
 #include <nlohmann/json.hpp>
-
-#include <algorithm>
 
 namespace ompl_portfolio
 {
@@ -29,20 +28,15 @@ namespace ompl_portfolio
         metrics["test_oracle_s"] = quality.bestSeconds;
 
         // Single best solver: the planner with the lowest total on the training split.
-        std::vector<double> trainTotals(planners, 0.0);
-        for (std::size_t i : split.train)
-            for (std::size_t p = 0; p < planners; ++p)
-                trainTotals[p] += dataset.problems[i].meanSeconds[p];
-        const auto sbs = static_cast<std::size_t>(std::min_element(trainTotals.begin(), trainTotals.end()) -
-                                                  trainTotals.begin());
+        const std::size_t sbs =
+            SingleBestPredictor::fromTraining(dataset, split.train).fixedRanking().front();
         double sbsSeconds = 0.0;
         for (const auto &t : times)
             sbsSeconds += t[sbs];
         metrics["sbs"] = dataset.planners[sbs];
         metrics["test_sbs_s"] = sbsSeconds;
-        if (sbsSeconds > quality.bestSeconds)
-            metrics["test_gap_closed"] =
-                (sbsSeconds - quality.selectedSeconds) / (sbsSeconds - quality.bestSeconds);
+        if (const auto gap = gapClosed(sbsSeconds, quality.bestSeconds, quality.selectedSeconds))
+            metrics["test_gap_closed"] = *gap;
         if (scoresAreTimes)
         {
             nlohmann::ordered_json rho;

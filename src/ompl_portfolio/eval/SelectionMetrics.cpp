@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 namespace ompl_portfolio
 {
@@ -72,5 +73,67 @@ namespace ompl_portfolio
         }
         q.accuracy = scores.empty() ? 0.0 : static_cast<double>(hits) / static_cast<double>(scores.size());
         return q;
+    }
+
+    std::optional<double> gapClosed(double sbsSeconds, double vbsSeconds, double selectorSeconds)
+    {
+        if (!(sbsSeconds > vbsSeconds))
+            return std::nullopt;
+        return (sbsSeconds - selectorSeconds) / (sbsSeconds - vbsSeconds);
+    }
+
+    double par10Seconds(double meanSeconds, int solvedRuns, int runs, double timeoutSeconds)
+    {
+        if (runs <= 0 || solvedRuns < 0 || solvedRuns > runs || !(timeoutSeconds > 0))
+            throw Error("par10: need 0 <= solved runs <= runs, runs > 0 and a positive timeout (got " +
+                        std::to_string(solvedRuns) + " of " + std::to_string(runs) + " runs, timeout " +
+                        std::to_string(timeoutSeconds) + " s)");
+        const double unsolved = static_cast<double>(runs - solvedRuns) / static_cast<double>(runs);
+        return meanSeconds + 9.0 * timeoutSeconds * unsolved;
+    }
+
+    std::size_t argminRandomTies(const std::vector<double> &v, SplitMix64 &rng)
+    {
+        if (v.empty())
+            throw Error("argmin of an empty score vector");
+        const std::size_t first = argmin(v);
+        std::vector<std::size_t> tied;
+        for (std::size_t i = first; i < v.size(); ++i)
+            if (v[i] == v[first])
+                tied.push_back(i);
+        if (tied.size() == 1)
+            return first;
+        return tied[static_cast<std::size_t>(rng.next() % tied.size())];
+    }
+
+    SelectionTotals selectionTotals(const std::vector<std::size_t> &picks,
+                                    const std::vector<std::vector<double>> &times,
+                                    const std::vector<std::vector<double>> &par10)
+    {
+        if (picks.size() != times.size() || picks.size() != par10.size())
+            throw Error("selectionTotals: picks, times and PAR10 times cover different problems");
+        SelectionTotals t;
+        if (picks.empty())
+            return t;
+        std::size_t hits = 0;
+        for (std::size_t i = 0; i < picks.size(); ++i)
+        {
+            if (picks[i] >= times[i].size() || times[i].size() != par10[i].size())
+                throw Error("selectionTotals: problem " + std::to_string(i) + " has pick " +
+                            std::to_string(picks[i]) + " for " + std::to_string(times[i].size()) +
+                            " planners");
+            const double best = times[i][argmin(times[i])];
+            const double chosen = times[i][picks[i]];
+            t.totalSeconds += chosen;
+            t.vbsSeconds += best;
+            t.par10Seconds += par10[i][picks[i]];
+            t.mcpSeconds += chosen - best;
+            hits += chosen == best ? 1 : 0;
+        }
+        const double n = static_cast<double>(picks.size());
+        t.par10Seconds /= n;
+        t.mcpSeconds /= n;
+        t.accuracy = static_cast<double>(hits) / n;
+        return t;
     }
 } // namespace ompl_portfolio

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/eval/Bootstrap.h"
+#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// What a model file says about itself that an evaluation needs: its kind and task and the
+    /// split it was trained on (its "training" record; see docs/formats.md).
+    struct ModelRecord
+    {
+        std::string path;
+        std::string kind, task;
+        std::uint64_t splitSeed{0};
+        double testFraction{0.0}, validationFraction{0.0};
+        std::string dataFingerprint;
+        std::vector<std::string> planners;
+    };
+
+    /// Read `path`'s record; throws Error naming the file and the missing or malformed field.
+    ModelRecord readModelRecord(const std::string &path);
+
+    /// Throws Error (one line naming both files and both values) unless every record has the split
+    /// of the first: same split seed, test fraction and validation fraction.
+    void requireSameSplit(const std::vector<ModelRecord> &records);
+
+    /// One selection method's opinion on every held-out problem, the input of every table.
+    /// Scores follow RuntimePredictor's rule (lower = faster), in the dataset's planner order.
+    struct MethodScores
+    {
+        std::string name;   ///< row label, e.g. "Perfect (VBS)" or a model file's stem
+        std::string kind;   ///< "oracle", "sbs", "random", "least-obstacles" or a model's kind
+        std::string task;   ///< a model's task ("regress", "classify"); empty for baselines
+        std::string source; ///< the model file, empty for baselines
+        /// True if scores of different problems are comparable (predicted times, obstacle counts,
+        /// random numbers), so the method can pick the easiest of several problems (Table II).
+        bool ranksProblems{false};
+        /// Why the method is left out of Table II when ranksProblems is false.
+        std::string table2Note;
+        std::vector<std::vector<double>> scores; ///< [test problem][planner]
+        std::vector<double> overheadSeconds;     ///< [test problem]: the selector's own time
+    };
+
+    /// Scores of a predictor on `problems` (dataset indices), mapped to the dataset's planner
+    /// order. The overhead of a problem is the median wall time of `repetitions` predict() calls
+    /// on its scene (the scene is built once, outside the timing: a planner has it anyway).
+    /// Throws Error naming `origin` if the predictor's planners are not exactly the dataset's.
+    MethodScores scoreWithPredictor(const RuntimePredictor &predictor, const std::string &origin,
+                                    const RuntimeDataset &dataset, const std::vector<std::size_t> &problems,
+                                    int repetitions);
+
+    /// The oracle: true mean times as scores, no overhead.
+    MethodScores perfectScores(const RuntimeDataset &dataset, const std::vector<std::size_t> &problems);
+
+    /// A value with its bootstrap percentile interval (NaN value: undefined, e.g. no gap).
+    struct Estimate
+    {
+        double value{std::numeric_limits<double>::quiet_NaN()};
+        Interval interval;
+    };
+
+    /// Table I row: per-problem planner selection on the solvable held-out problems.
+    struct SelectionRow
+    {
+        std::string method, kind, task;
+        double totalSeconds{0.0};             ///< sum of the picks' true mean times
+        double overheadSeconds{0.0};          ///< sum of the selector's own time
+        double totalWithOverheadSeconds{0.0}; ///< totalSeconds + overheadSeconds
+        Estimate gapClosed;                   ///< (SBS - total) / (SBS - VBS)
+        Estimate gapClosedWithOverhead;       ///< (SBS - total with overhead) / (SBS - VBS)
+        double par10Seconds{0.0};             ///< mean PAR10 time of the picks
+        double mcpSeconds{0.0};               ///< mean (pick's time - best time)
+        Estimate accuracy;                    ///< fraction of problems whose pick is a fastest planner
+    };
+
+    /// Table I: one row per method, over the held-out problems some planner solves.
+    struct SelectionTable
+    {
+        std::vector<SelectionRow> rows;
+        std::string sbsPlanner;            ///< lowest total on the *training* split
+        double sbsSeconds{0.0};            ///< its total on the solvable held-out problems
+        double vbsSeconds{0.0};            ///< per-problem best, same problems
+        std::size_t solvableProblems{0};   ///< problems the table covers
+        std::vector<std::string> unsolved; ///< ids of held-out problems no planner solved (excluded)
+    };
+
+    /// Table II: for each planner, the sum over iterations of the true time of the problem each
+    /// method picks as easiest among 2-10 random held-out problems.
+    struct EasiestProblemTable
+    {
+        std::vector<std::string> planners;
+        std::vector<std::string> methods;        ///< the methods with ranksProblems
+        std::vector<std::vector<double>> totals; ///< [planner][method] seconds
+        std::vector<std::string> skipped;        ///< "method: reason" for methods left out
+        std::size_t iterations{0};
+        std::size_t minProblems{0}, maxProblems{0}; ///< after capping at the number of problems
+    };
+
+    /// Seeds and sizes of an evaluation. Every random choice is derived from `seed`.
+    struct EvaluationOptions
+    {
+        std::uint64_t seed{1};
+        std::size_t bootstrapResamples{1000};
+        double confidence{0.95};
+        std::size_t table2Iterations{1000};
+        std::size_t table2MinProblems{2};
+        std::size_t table2MaxProblems{10};
+    };
+
+    /// Table I over `split.test` (problems no planner solves are listed, not scored). The SBS is
+    /// SingleBestPredictor::fromTraining on `split.train`. Ties in a method's scores are broken at
+    /// random (seeded per method name). Bootstrap intervals resample the solvable problems, the
+    /// same resamples for every method. Throws Error if a method does not cover split.test or no
+    /// held-out problem is solvable.
+    SelectionTable selectionTable(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                  const std::vector<MethodScores> &methods, const EvaluationOptions &options);
+
+    /// Table II over `test` (all of them: an unsolvable problem is a legitimate hard candidate).
+    /// Each iteration draws n uniform in [min, max] (capped at the number of problems) distinct
+    /// problems, the same draws for every method; ties broken at random (seeded per method).
+    EasiestProblemTable easiestProblemTable(const RuntimeDataset &dataset,
+                                            const std::vector<std::size_t> &test,
+                                            const std::vector<MethodScores> &methods,
+                                            const EvaluationOptions &options);
+
+    /// Where the evaluation came from, reported verbatim.
+    struct EvaluationSetup
+    {
+        std::string command;  ///< the command line that regenerates the report
+        std::string database; ///< path
+        std::string dataFingerprint;
+        std::vector<std::string> planners;
+        double timeoutSeconds{0.0};
+        std::uint64_t splitSeed{0};
+        double testFraction{0.0}, validationFraction{0.0};
+        std::size_t trainProblems{0}, validationProblems{0}, testProblems{0};
+        int timingRepetitions{0};
+        std::vector<std::string> notes; ///< caveats, e.g. a model trained on other data
+    };
+
+    /// Everything `ompl_portfolio evaluate` reports. Later parts (Table III, TAMP triples; real
+    /// execution of the portfolio, its children and a parallel race) are added here as members
+    /// beside table1 and table2 and written by evaluationJson / evaluationMarkdown.
+    struct EvaluationReport
+    {
+        EvaluationSetup setup;
+        EvaluationOptions options;
+        std::vector<MethodScores> methods; ///< kept for the per-method overhead statistics
+        SelectionTable table1;
+        EasiestProblemTable table2;
+    };
+
+    /// Tables I and II for these methods.
+    EvaluationReport evaluatePortfolio(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                       std::vector<MethodScores> methods, EvaluationSetup setup,
+                                       const EvaluationOptions &options);
+
+    /// One JSON object: setup, seeds, "table1" {method: {total_s, total_with_overhead_s,
+    /// gap_closed, par10, mcp, accuracy, ...}} and "table2" {planner: {method: {total_s,
+    /// ratio_to_perfect}}}. NaN values are written as null. Documented in docs/formats.md.
+    std::string evaluationJson(const EvaluationReport &report);
+
+    /// The Markdown report: command, seeds, split sizes, SBS/VBS ratio, unsolved problems, Tables
+    /// I and II, and how each number is computed.
+    std::string evaluationMarkdown(const EvaluationReport &report);
+} // namespace ompl_portfolio

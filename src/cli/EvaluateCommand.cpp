@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands.h"
+
+#include "ompl_portfolio/baselines/SimpleBaselines.h"
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/eval/PortfolioEvaluation.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+namespace ompl_portfolio::cli
+{
+    namespace
+    {
+        std::string joined(const std::vector<std::string> &names, const char *separator)
+        {
+            std::string text;
+            for (const std::string &name : names)
+                text += (text.empty() ? "" : separator) + name;
+            return text;
+        }
+
+        /// A row label for a model file: its stem, made unique.
+        std::string uniqueName(const std::string &path, const std::vector<MethodScores> &methods)
+        {
+            const std::string stem = std::filesystem::path(path).stem().string();
+            std::string name = stem;
+            for (int n = 2;; ++n)
+            {
+                const bool taken = std::any_of(methods.begin(), methods.end(),
+                                               [&](const MethodScores &m) { return m.name == name; });
+                if (!taken)
+                    return name;
+                name = stem + " #" + std::to_string(n);
+            }
+        }
+    } // namespace
+
+    void addEvaluateCommand(CLI::App &app)
+    {
+        struct Options
+        {
+            std::string db, out;
+            std::vector<std::string> models;
+            bool json{false};
+            std::uint64_t seed{1};
+            std::optional<std::uint64_t> splitSeed;
+            int repetitions{5};
+            std::size_t resamples{1000};
+        };
+        auto o = std::make_shared<Options>();
+        CLI::App *cmd = app.add_subcommand(
+            "evaluate", "Tables I and II: per-problem planner selection and easiest-problem selection on the "
+                        "held-out split, against Perfect (VBS), SBS, random and least obstacles");
+        cmd->add_option("--db", o->db, "Label database")->required();
+        cmd->add_option("--models", o->models, "Model files, comma-separated (all trained on one split)")
+            ->required()
+            ->delimiter(',');
+        cmd->add_option("--out", o->out, "Directory for report.md and evaluation.json")->required();
+        cmd->add_flag("--json", o->json, "Print the evaluation as one JSON object on stdout");
+        cmd->add_option("--seed", o->seed,
+                        "Seed of the bootstrap, random baseline, tie-breaks and Table II draws")
+            ->capture_default_str();
+        cmd->add_option("--split-seed", o->splitSeed,
+                        "Split seed (default: the one recorded in the first model)");
+        cmd->add_option("--timing-repetitions", o->repetitions,
+                        "predict() calls per problem; the median is the selection overhead")
+            ->check(CLI::Range(1, 1000))
+            ->capture_default_str();
+        cmd->add_option("--resamples", o->resamples, "Bootstrap resamples over problems")
+            ->check(CLI::Range(1, 100000))
+            ->capture_default_str();
+        cmd->callback(
+            [o]
+            {
+                std::vector<ModelRecord> records;
+                for (const std::string &path : o->models)
+                    records.push_back(readModelRecord(path));
+                requireSameSplit(records);
+                std::vector<std::unique_ptr<RuntimePredictor>> predictors;
+                for (const std::string &path : o->models)
+                    predictors.push_back(loadPredictor(path));
+
+                const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
+                const RuntimeDataset everything = loadDataset(db);
+                for (const ModelRecord &r : records)
+                    for (const std::string &planner : r.planners)
+                        if (std::find(everything.planners.begin(), everything.planners.end(), planner) ==
+                            everything.planners.end())
+                            throw Error("model '" + r.path + "' predicts planner '" + planner +
+                                        "', which has no runs in database '" + o->db +
+                                        "' (it has: " + joined(everything.planners, ", ") + ")");
+                const RuntimeDataset dataset = loadDataset(db, records.front().planners);
+
+                EvaluationSetup setup;
+                setup.database = o->db;
+                setup.dataFingerprint = dataset.fingerprint;
+                setup.planners = dataset.planners;
+                setup.timeoutSeconds = dataset.timeoutSeconds;
+                setup.splitSeed = o->splitSeed.value_or(records.front().splitSeed);
+                setup.testFraction = records.front().testFraction;
+                setup.validationFraction = records.front().validationFraction;
+                setup.timingRepetitions = o->repetitions;
+                const DatasetSplit split =
+                    splitByProblem(dataset, setup.splitSeed, setup.testFraction, setup.validationFraction);
+                if (split.test.empty())
+                    throw Error("database '" + o->db + "' has no held-out (test) problems for split seed " +
+                                std::to_string(setup.splitSeed) + " (" +
+                                std::to_string(dataset.problems.size()) + " problems, test fraction " +
+                                std::to_string(setup.testFraction) + ")");
+                setup.trainProblems = split.train.size();
+                setup.validationProblems = split.validation.size();
+                setup.testProblems = split.test.size();
+                if (setup.splitSeed != records.front().splitSeed)
+                    setup.notes.push_back("split seed " + std::to_string(setup.splitSeed) +
+                                          " differs from the models' " +
+                                          std::to_string(records.front().splitSeed) +
+                                          ": held-out problems may be training problems of the models");
+                for (const ModelRecord &r : records)
+                    if (!r.dataFingerprint.empty() && r.dataFingerprint != dataset.fingerprint)
+                        setup.notes.push_back("model '" + r.path + "' was trained on data " +
+                                              r.dataFingerprint + ", not this database's " +
+                                              dataset.fingerprint);
+                setup.command = "ompl_portfolio evaluate --db " + o->db + " --models " +
+                                joined(o->models, ",") + " --out " + o->out + " --seed " +
+                                std::to_string(o->seed) + " --split-seed " + std::to_string(setup.splitSeed) +
+                                " --timing-repetitions " + std::to_string(o->repetitions) + " --resamples " +
+                                std::to_string(o->resamples);
+
+                EvaluationOptions options;
+                options.seed = o->seed;
+                options.bootstrapResamples = o->resamples;
+
+                std::vector<MethodScores> methods;
+                methods.push_back(perfectScores(dataset, split.test));
+                const SingleBestPredictor sbs = SingleBestPredictor::fromTraining(dataset, split.train);
+                MethodScores single = scoreWithPredictor(sbs, "", dataset, split.test, o->repetitions);
+                single.name = "SBS (" + dataset.planners[sbs.fixedRanking().front()] + ")";
+                single.kind = "sbs";
+                single.source.clear();
+                single.table2Note = "one fixed planner, no opinion on problems";
+                methods.push_back(std::move(single));
+                for (std::size_t m = 0; m < predictors.size(); ++m)
+                {
+                    MethodScores scores = scoreWithPredictor(*predictors[m], records[m].path, dataset,
+                                                             split.test, o->repetitions);
+                    scores.name = uniqueName(records[m].path, methods);
+                    scores.kind = records[m].kind;
+                    scores.task = records[m].task;
+                    if (!scores.ranksProblems)
+                        scores.table2Note =
+                            "a classifier: its scores (-log P(fastest)) rank planners within a "
+                            "problem, not problems";
+                    methods.push_back(std::move(scores));
+                }
+                const LeastObstaclesPredictor fewest(dataset.planners);
+                MethodScores least = scoreWithPredictor(fewest, "", dataset, split.test, o->repetitions);
+                least.name = "Least obstacles";
+                least.kind = "least-obstacles";
+                least.ranksProblems = true;
+                methods.push_back(std::move(least));
+                const RandomPredictor random(dataset.planners, o->seed);
+                MethodScores chance = scoreWithPredictor(random, "", dataset, split.test, o->repetitions);
+                chance.name = "Random";
+                chance.kind = "random";
+                chance.ranksProblems = true;
+                methods.push_back(std::move(chance));
+
+                const EvaluationReport report =
+                    evaluatePortfolio(dataset, split, std::move(methods), std::move(setup), options);
+                std::error_code ec;
+                std::filesystem::create_directories(o->out, ec);
+                if (ec)
+                    throw Error("cannot create output directory '" + o->out + "': " + ec.message());
+                const std::string json = evaluationJson(report);
+                writeFileAtomically((std::filesystem::path(o->out) / "evaluation.json").string(), json + "\n",
+                                    "evaluation");
+                writeFileAtomically((std::filesystem::path(o->out) / "report.md").string(),
+                                    evaluationMarkdown(report), "report");
+                if (o->json)
+                {
+                    std::printf("%s\n", json.c_str());
+                    return;
+                }
+                for (const SelectionRow &r : report.table1.rows)
+                    std::printf(
+                        "%-24s total %8.3f s  with overhead %8.3f s  gap closed %6.3f  accuracy %.3f\n",
+                        r.method.c_str(), r.totalSeconds, r.totalWithOverheadSeconds, r.gapClosed.value,
+                        r.accuracy.value);
+                std::printf("wrote %s/report.md and %s/evaluation.json\n", o->out.c_str(), o->out.c_str());
+            });
+    }
+} // namespace ompl_portfolio::cli

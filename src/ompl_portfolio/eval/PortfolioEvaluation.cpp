@@ -1,0 +1,582 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/eval/PortfolioEvaluation.h"
+
+#include "ompl_portfolio/baselines/SimpleBaselines.h"
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/core/SplitMix64.h"
+#include "ompl_portfolio/eval/SelectionMetrics.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace ompl_portfolio
+{
+    namespace
+    {
+        std::string joined(const std::vector<std::string> &names)
+        {
+            std::string text;
+            for (const std::string &name : names)
+                text += (text.empty() ? "" : ", ") + name;
+            return text;
+        }
+
+        /// Independent tie-breaking stream of one method in one table.
+        SplitMix64 tieStream(std::uint64_t seed, const std::string &table, const std::string &method)
+        {
+            return SplitMix64(mix64(seed ^ fnv1a64(table + "/" + method)));
+        }
+
+        double nanIfNone(const std::optional<double> &value)
+        {
+            return value ? *value : std::numeric_limits<double>::quiet_NaN();
+        }
+
+        double median(std::vector<double> values)
+        {
+            if (values.empty())
+                return 0.0;
+            std::sort(values.begin(), values.end());
+            const std::size_t mid = values.size() / 2;
+            return values.size() % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+        }
+
+        void checkCoverage(const MethodScores &m, std::size_t problems, std::size_t planners)
+        {
+            if (m.scores.size() != problems || m.overheadSeconds.size() != problems)
+                throw Error("evaluation: method '" + m.name + "' has scores for " +
+                            std::to_string(m.scores.size()) + " problems, expected " +
+                            std::to_string(problems));
+            for (const auto &s : m.scores)
+                if (s.size() != planners)
+                    throw Error("evaluation: method '" + m.name + "' has " + std::to_string(s.size()) +
+                                " scores per problem, expected " + std::to_string(planners));
+        }
+    } // namespace
+
+    ModelRecord readModelRecord(const std::string &path)
+    {
+        const auto j = nlohmann::json::parse(readFile(path, "model"), nullptr, false);
+        const auto fail = [&](const std::string &what) -> void
+        { throw Error("model '" + path + "': " + what); };
+        if (!j.is_object())
+            fail("not a JSON object");
+        ModelRecord r;
+        r.path = path;
+        for (const char *key : {"kind", "task"})
+            if (!j.contains(key) || !j[key].is_string())
+                fail(std::string("field '") + key + "' missing or not a string");
+        r.kind = j["kind"].get<std::string>();
+        r.task = j["task"].get<std::string>();
+        if (!j.contains("planners") || !j["planners"].is_array())
+            fail("field 'planners' missing or not an array");
+        for (const auto &name : j["planners"])
+        {
+            if (!name.is_string())
+                fail("field 'planners' holds a non-string");
+            r.planners.push_back(name.get<std::string>());
+        }
+        if (!j.contains("training") || !j["training"].is_object())
+            fail("field 'training' missing or not an object");
+        const auto &t = j["training"];
+        if (!t.contains("split_seed") || !t["split_seed"].is_number_unsigned())
+            fail("field 'training.split_seed' missing or not a non-negative integer");
+        for (const char *key : {"test_fraction", "validation_fraction"})
+            if (!t.contains(key) || !t[key].is_number())
+                fail(std::string("field 'training.") + key + "' missing or not a number");
+        r.splitSeed = t["split_seed"].get<std::uint64_t>();
+        r.testFraction = t["test_fraction"].get<double>();
+        r.validationFraction = t["validation_fraction"].get<double>();
+        if (t.contains("data_fingerprint") && t["data_fingerprint"].is_string())
+            r.dataFingerprint = t["data_fingerprint"].get<std::string>();
+        return r;
+    }
+
+    void requireSameSplit(const std::vector<ModelRecord> &records)
+    {
+        for (const ModelRecord &r : records)
+        {
+            const ModelRecord &first = records.front();
+            const auto describe = [](const ModelRecord &m)
+            {
+                char buffer[160];
+                std::snprintf(
+                    buffer, sizeof buffer, "split seed %llu, test fraction %g, validation fraction %g",
+                    static_cast<unsigned long long>(m.splitSeed), m.testFraction, m.validationFraction);
+                return std::string(buffer);
+            };
+            if (r.splitSeed != first.splitSeed || r.testFraction != first.testFraction ||
+                r.validationFraction != first.validationFraction)
+                throw Error("models were trained on different splits: '" + first.path + "' (" +
+                            describe(first) + ") and '" + r.path + "' (" + describe(r) + ")");
+        }
+    }
+
+    MethodScores scoreWithPredictor(const RuntimePredictor &predictor, const std::string &origin,
+                                    const RuntimeDataset &dataset, const std::vector<std::size_t> &problems,
+                                    int repetitions)
+    {
+        if (repetitions < 1)
+            throw Error("evaluation: timing repetitions must be at least 1, got " +
+                        std::to_string(repetitions));
+        const std::vector<std::string> &own = predictor.planners();
+        std::vector<std::size_t> column; // dataset planner d -> predictor score index
+        for (const std::string &name : dataset.planners)
+        {
+            const auto it = std::find(own.begin(), own.end(), name);
+            if (it == own.end() || own.size() != dataset.planners.size())
+                throw Error("model '" + origin + "' predicts planners {" + joined(own) +
+                            "} but the evaluation uses {" + joined(dataset.planners) + "}");
+            column.push_back(static_cast<std::size_t>(it - own.begin()));
+        }
+        MethodScores m;
+        m.source = origin;
+        m.ranksProblems = predictor.predictsTime();
+        std::vector<double> times(static_cast<std::size_t>(repetitions));
+        for (std::size_t i : problems)
+        {
+            const Scene scene = dataset.problems.at(i).problem.scene();
+            std::vector<double> raw;
+            for (double &t : times)
+            {
+                const auto start = std::chrono::steady_clock::now();
+                raw = predictor.predict(scene);
+                t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            }
+            std::vector<double> scores(column.size());
+            for (std::size_t d = 0; d < column.size(); ++d)
+                scores[d] = raw.at(column[d]);
+            m.scores.push_back(std::move(scores));
+            m.overheadSeconds.push_back(median(times));
+        }
+        return m;
+    }
+
+    MethodScores perfectScores(const RuntimeDataset &dataset, const std::vector<std::size_t> &problems)
+    {
+        MethodScores m;
+        m.name = "Perfect (VBS)";
+        m.kind = "oracle";
+        m.ranksProblems = true;
+        for (std::size_t i : problems)
+        {
+            m.scores.push_back(dataset.problems.at(i).meanSeconds);
+            m.overheadSeconds.push_back(0.0);
+        }
+        return m;
+    }
+
+    SelectionTable selectionTable(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                  const std::vector<MethodScores> &methods, const EvaluationOptions &options)
+    {
+        const std::size_t planners = dataset.planners.size();
+        SelectionTable table;
+        std::vector<std::size_t> solvable; // positions in split.test
+        for (std::size_t k = 0; k < split.test.size(); ++k)
+        {
+            const LabelledProblem &lp = dataset.problems.at(split.test[k]);
+            if (lp.anySolved())
+                solvable.push_back(k);
+            else
+                table.unsolved.push_back(lp.problem.id);
+        }
+        if (solvable.empty())
+            throw Error("evaluation: no held-out problem is solved by any planner (" +
+                        std::to_string(split.test.size()) + " held-out problems)");
+        table.solvableProblems = solvable.size();
+        const std::size_t sbs =
+            SingleBestPredictor::fromTraining(dataset, split.train).fixedRanking().front();
+        table.sbsPlanner = dataset.planners[sbs];
+
+        std::vector<std::vector<double>> times, par10;
+        std::vector<double> sbsTime, vbsTime;
+        for (std::size_t k : solvable)
+        {
+            const LabelledProblem &lp = dataset.problems[split.test[k]];
+            std::vector<double> p10(planners);
+            for (std::size_t p = 0; p < planners; ++p)
+                p10[p] =
+                    par10Seconds(lp.meanSeconds[p], lp.solvedRuns[p], lp.runs[p], dataset.timeoutSeconds);
+            times.push_back(lp.meanSeconds);
+            par10.push_back(p10);
+            sbsTime.push_back(lp.meanSeconds[sbs]);
+            vbsTime.push_back(*std::min_element(lp.meanSeconds.begin(), lp.meanSeconds.end()));
+        }
+        table.sbsSeconds = std::accumulate(sbsTime.begin(), sbsTime.end(), 0.0);
+        table.vbsSeconds = std::accumulate(vbsTime.begin(), vbsTime.end(), 0.0);
+        const auto resamples = bootstrapResamples(solvable.size(), options.bootstrapResamples, options.seed);
+
+        for (const MethodScores &m : methods)
+        {
+            checkCoverage(m, split.test.size(), planners);
+            SplitMix64 ties = tieStream(options.seed, "table1", m.name);
+            std::vector<std::size_t> picks;
+            std::vector<double> chosen, overhead, hit;
+            for (std::size_t j = 0; j < solvable.size(); ++j)
+            {
+                const std::size_t k = solvable[j];
+                picks.push_back(argminRandomTies(m.scores[k], ties));
+                chosen.push_back(times[j][picks.back()]);
+                overhead.push_back(m.overheadSeconds[k]);
+                hit.push_back(chosen.back() == vbsTime[j] ? 1.0 : 0.0);
+            }
+            const SelectionTotals totals = selectionTotals(picks, times, par10);
+            SelectionRow row;
+            row.method = m.name;
+            row.kind = m.kind;
+            row.task = m.task;
+            row.totalSeconds = totals.totalSeconds;
+            row.overheadSeconds = std::accumulate(overhead.begin(), overhead.end(), 0.0);
+            row.totalWithOverheadSeconds = row.totalSeconds + row.overheadSeconds;
+            row.par10Seconds = totals.par10Seconds;
+            row.mcpSeconds = totals.mcpSeconds;
+            row.gapClosed.value = nanIfNone(gapClosed(table.sbsSeconds, table.vbsSeconds, row.totalSeconds));
+            row.gapClosedWithOverhead.value =
+                nanIfNone(gapClosed(table.sbsSeconds, table.vbsSeconds, row.totalWithOverheadSeconds));
+            row.accuracy.value = totals.accuracy;
+
+            std::vector<double> gaps, gapsWithOverhead, accuracies;
+            for (const auto &resample : resamples)
+            {
+                double s = 0.0, v = 0.0, c = 0.0, o = 0.0, h = 0.0;
+                for (std::size_t j : resample)
+                {
+                    s += sbsTime[j];
+                    v += vbsTime[j];
+                    c += chosen[j];
+                    o += overhead[j];
+                    h += hit[j];
+                }
+                gaps.push_back(nanIfNone(gapClosed(s, v, c)));
+                gapsWithOverhead.push_back(nanIfNone(gapClosed(s, v, c + o)));
+                accuracies.push_back(h / static_cast<double>(resample.size()));
+            }
+            row.gapClosed.interval = percentileInterval(gaps, options.confidence);
+            row.gapClosedWithOverhead.interval = percentileInterval(gapsWithOverhead, options.confidence);
+            row.accuracy.interval = percentileInterval(accuracies, options.confidence);
+            table.rows.push_back(row);
+        }
+        return table;
+    }
+
+    EasiestProblemTable easiestProblemTable(const RuntimeDataset &dataset,
+                                            const std::vector<std::size_t> &test,
+                                            const std::vector<MethodScores> &methods,
+                                            const EvaluationOptions &options)
+    {
+        if (test.empty())
+            throw Error("evaluation: no held-out problems for the easiest-problem table");
+        if (options.table2MinProblems < 1 || options.table2MinProblems > options.table2MaxProblems)
+            throw Error("evaluation: easiest-problem draws need 1 <= min <= max problems");
+        EasiestProblemTable table;
+        table.planners = dataset.planners;
+        table.iterations = options.table2Iterations;
+        table.maxProblems = std::min(options.table2MaxProblems, test.size());
+        table.minProblems = std::min(options.table2MinProblems, table.maxProblems);
+        std::vector<const MethodScores *> used;
+        for (const MethodScores &m : methods)
+        {
+            checkCoverage(m, test.size(), dataset.planners.size());
+            if (m.ranksProblems)
+            {
+                used.push_back(&m);
+                table.methods.push_back(m.name);
+            }
+            else
+                table.skipped.push_back(
+                    m.name + ": " +
+                    (m.table2Note.empty() ? "scores are not comparable across problems" : m.table2Note));
+        }
+        table.totals.assign(table.planners.size(), std::vector<double>(used.size(), 0.0));
+        std::vector<std::size_t> positions(test.size());
+        std::vector<double> candidates;
+        for (std::size_t p = 0; p < table.planners.size(); ++p)
+        {
+            std::iota(positions.begin(), positions.end(), 0);
+            SplitMix64 draws = tieStream(options.seed, "table2/draws", table.planners[p]);
+            std::vector<SplitMix64> ties;
+            for (const MethodScores *m : used)
+                ties.push_back(tieStream(options.seed, "table2/" + table.planners[p], m->name));
+            const std::size_t span = table.maxProblems - table.minProblems + 1;
+            for (std::size_t iteration = 0; iteration < table.iterations; ++iteration)
+            {
+                const std::size_t n = table.minProblems + static_cast<std::size_t>(draws.next() % span);
+                // Partial Fisher-Yates: the first n positions become a uniform draw without replacement.
+                for (std::size_t a = 0; a < n; ++a)
+                {
+                    const std::size_t b = a + static_cast<std::size_t>(draws.next() % (positions.size() - a));
+                    std::swap(positions[a], positions[b]);
+                }
+                for (std::size_t m = 0; m < used.size(); ++m)
+                {
+                    candidates.clear();
+                    for (std::size_t a = 0; a < n; ++a)
+                        candidates.push_back(used[m]->scores[positions[a]][p]);
+                    const std::size_t pick = positions[argminRandomTies(candidates, ties[m])];
+                    table.totals[p][m] += dataset.problems.at(test[pick]).meanSeconds[p];
+                }
+            }
+        }
+        return table;
+    }
+
+    EvaluationReport evaluatePortfolio(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                       std::vector<MethodScores> methods, EvaluationSetup setup,
+                                       const EvaluationOptions &options)
+    {
+        std::set<std::string> names;
+        for (const MethodScores &m : methods)
+            if (!names.insert(m.name).second)
+                throw Error("evaluation: two methods are named '" + m.name + "'");
+        EvaluationReport report;
+        report.table1 = selectionTable(dataset, split, methods, options);
+        report.table2 = easiestProblemTable(dataset, split.test, methods, options);
+        report.setup = std::move(setup);
+        report.options = options;
+        report.methods = std::move(methods);
+        return report;
+    }
+
+    namespace
+    {
+        nlohmann::ordered_json number(double v)
+        {
+            return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+        }
+
+        nlohmann::ordered_json interval(const Interval &i)
+        {
+            return nlohmann::ordered_json::array({number(i.low), number(i.high)});
+        }
+
+        /// Index of the oracle among Table II's methods, if it is there.
+        std::optional<std::size_t> perfectColumn(const EvaluationReport &report)
+        {
+            for (std::size_t m = 0; m < report.table2.methods.size(); ++m)
+                for (const MethodScores &method : report.methods)
+                    if (method.name == report.table2.methods[m] && method.kind == "oracle")
+                        return m;
+            return std::nullopt;
+        }
+
+        double ratio(double a, double b)
+        {
+            return b > 0 ? a / b : std::numeric_limits<double>::quiet_NaN();
+        }
+
+        double medianOverheadMs(const EvaluationReport &report, const std::string &name)
+        {
+            for (const MethodScores &m : report.methods)
+                if (m.name == name)
+                    return 1e3 * median(m.overheadSeconds);
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+
+        std::string fixed(double v, int digits)
+        {
+            if (!std::isfinite(v))
+                return "n/a";
+            if (std::fabs(v) < 0.5 * std::pow(10.0, -digits))
+                v = 0.0; // no "-0.000"
+            char buffer[64];
+            std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+            return buffer;
+        }
+
+        std::string withInterval(const Estimate &e, int digits)
+        {
+            if (!std::isfinite(e.value))
+                return "n/a";
+            return fixed(e.value, digits) + " [" + fixed(e.interval.low, digits) + ", " +
+                   fixed(e.interval.high, digits) + "]";
+        }
+    } // namespace
+
+    std::string evaluationJson(const EvaluationReport &report)
+    {
+        const EvaluationSetup &s = report.setup;
+        const EvaluationOptions &o = report.options;
+        const SelectionTable &t1 = report.table1;
+        nlohmann::ordered_json j;
+        j["format"] = "ompl_portfolio.evaluation/1";
+        j["command"] = s.command;
+        j["database"] = s.database;
+        j["data_fingerprint"] = s.dataFingerprint;
+        j["planners"] = s.planners;
+        j["timeout_s"] = s.timeoutSeconds;
+        j["seed"] = o.seed;
+        j["split"] = {{"seed", s.splitSeed},
+                      {"test_fraction", s.testFraction},
+                      {"validation_fraction", s.validationFraction},
+                      {"train", s.trainProblems},
+                      {"validation", s.validationProblems},
+                      {"test", s.testProblems}};
+        j["bootstrap"] = {{"resamples", o.bootstrapResamples},
+                          {"confidence", o.confidence},
+                          {"method", "percentile"},
+                          {"seed", o.seed}};
+        j["overhead_timing"] = {{"repetitions", s.timingRepetitions},
+                                {"statistic", "median wall time of predict() per problem"}};
+        j["methods"] = nlohmann::ordered_json::array();
+        for (const MethodScores &m : report.methods)
+            j["methods"].push_back(
+                {{"name", m.name}, {"kind", m.kind}, {"task", m.task}, {"source", m.source}});
+        j["sbs"] = {{"planner", t1.sbsPlanner}, {"chosen_on", "train"}, {"total_s", t1.sbsSeconds}};
+        j["vbs_total_s"] = t1.vbsSeconds;
+        j["sbs_vbs_ratio"] = number(ratio(t1.sbsSeconds, t1.vbsSeconds));
+        j["solvable_test_problems"] = t1.solvableProblems;
+        j["unsolved"] = {{"count", t1.unsolved.size()},
+                         {"ids", t1.unsolved},
+                         {"note", "held-out problems no planner solved in any run: excluded from table1, "
+                                  "included in table2"}};
+        nlohmann::ordered_json table1 = nlohmann::ordered_json::object();
+        for (const SelectionRow &r : t1.rows)
+        {
+            nlohmann::ordered_json row;
+            row["kind"] = r.kind;
+            row["task"] = r.task;
+            row["total_s"] = r.totalSeconds;
+            row["overhead_s"] = r.overheadSeconds;
+            row["overhead_median_ms"] = number(medianOverheadMs(report, r.method));
+            row["total_with_overhead_s"] = r.totalWithOverheadSeconds;
+            row["gap_closed"] = number(r.gapClosed.value);
+            row["gap_closed_ci"] = interval(r.gapClosed.interval);
+            row["gap_closed_with_overhead"] = number(r.gapClosedWithOverhead.value);
+            row["gap_closed_with_overhead_ci"] = interval(r.gapClosedWithOverhead.interval);
+            row["par10"] = r.par10Seconds;
+            row["mcp"] = r.mcpSeconds;
+            row["accuracy"] = r.accuracy.value;
+            row["accuracy_ci"] = interval(r.accuracy.interval);
+            table1[r.method] = row;
+        }
+        j["table1"] = table1;
+        const EasiestProblemTable &t2 = report.table2;
+        const auto perfect = perfectColumn(report);
+        nlohmann::ordered_json table2 = nlohmann::ordered_json::object();
+        for (std::size_t p = 0; p < t2.planners.size(); ++p)
+        {
+            nlohmann::ordered_json column = nlohmann::ordered_json::object();
+            for (std::size_t m = 0; m < t2.methods.size(); ++m)
+                column[t2.methods[m]] = {
+                    {"total_s", t2.totals[p][m]},
+                    {"ratio_to_perfect", number(perfect ? ratio(t2.totals[p][m], t2.totals[p][*perfect])
+                                                        : std::numeric_limits<double>::quiet_NaN())}};
+            table2[t2.planners[p]] = column;
+        }
+        j["table2"] = table2;
+        j["table2_setup"] = {{"iterations", t2.iterations},
+                             {"min_problems", t2.minProblems},
+                             {"max_problems", t2.maxProblems},
+                             {"skipped", t2.skipped}};
+        j["notes"] = s.notes;
+        return j.dump(2);
+    }
+
+    std::string evaluationMarkdown(const EvaluationReport &report)
+    {
+        const EvaluationSetup &s = report.setup;
+        const EvaluationOptions &o = report.options;
+        const SelectionTable &t1 = report.table1;
+        const EasiestProblemTable &t2 = report.table2;
+        std::ostringstream md;
+        md << "# Portfolio evaluation (Tables I and II)\n\n";
+        md << "Regenerate with:\n\n```\n" << s.command << "\n```\n\n";
+        md << "## Data and seeds\n\n";
+        md << "- Database: `" << s.database << "` (fingerprint " << s.dataFingerprint << "), planners "
+           << joined(s.planners) << ", timeout " << fixed(s.timeoutSeconds, 2) << " s.\n";
+        md << "- Split by problem, seed " << s.splitSeed << " (test fraction " << fixed(s.testFraction, 2)
+           << ", validation fraction " << fixed(s.validationFraction, 2) << "): " << s.trainProblems
+           << " train, " << s.validationProblems << " validation, " << s.testProblems
+           << " held-out (test).\n";
+        md << "- Evaluation seed " << o.seed << " (bootstrap, random baseline, tie-breaks, Table II draws); "
+           << o.bootstrapResamples << " bootstrap resamples over problems, " << fixed(100 * o.confidence, 0)
+           << "% percentile intervals.\n";
+        md << "- Unsolved by every planner in every run: " << t1.unsolved.size() << " of " << s.testProblems
+           << " held-out problems" << (t1.unsolved.empty() ? "" : " (" + joined(t1.unsolved) + ")")
+           << "; excluded from Table I (each would add the same " << fixed(s.timeoutSeconds, 2)
+           << " s to every method's total), kept in Table II.\n";
+        md << "- SBS (lowest total on the training split): " << t1.sbsPlanner << ". On the "
+           << t1.solvableProblems << " solvable held-out problems SBS " << fixed(t1.sbsSeconds, 3)
+           << " s, VBS " << fixed(t1.vbsSeconds, 3) << " s, SBS/VBS ratio "
+           << fixed(ratio(t1.sbsSeconds, t1.vbsSeconds), 3) << ".\n\n";
+        md << "## Table I: per-problem planner selection (held-out split)\n\n";
+        md << "| method | kind | task | total s | overhead s | total + overhead s | median overhead ms | gap "
+              "closed [95% CI] | gap closed incl. overhead [95% CI] | PAR10 s | MCP s | accuracy [95% CI] "
+              "|\n";
+        md << "|---|---|---|---:|---:|---:|---:|---|---|---:|---:|---|\n";
+        for (const SelectionRow &r : t1.rows)
+            md << "| " << r.method << " | " << r.kind << " | " << (r.task.empty() ? "-" : r.task) << " | "
+               << fixed(r.totalSeconds, 3) << " | " << fixed(r.overheadSeconds, 3) << " | "
+               << fixed(r.totalWithOverheadSeconds, 3) << " | "
+               << fixed(medianOverheadMs(report, r.method), 3) << " | " << withInterval(r.gapClosed, 3)
+               << " | " << withInterval(r.gapClosedWithOverhead, 3) << " | " << fixed(r.par10Seconds, 4)
+               << " | " << fixed(r.mcpSeconds, 4) << " | " << withInterval(r.accuracy, 3) << " |\n";
+        md << "\nTotals are sums of the chosen planner's true mean time (unsolved runs counted as the "
+              "timeout) "
+              "over the solvable held-out problems. Overhead: the selector's own time per problem, the "
+              "median "
+              "wall time of "
+           << s.timingRepetitions
+           << " `predict()` calls on the problem's scene (graph or grid construction and the network), "
+              "summed; "
+              "the oracle has none. Gap closed = (SBS - method) / (SBS - VBS), computed directly. PAR10: "
+              "mean "
+              "expected time with each unsolved run counted as 10 x timeout. MCP: mean (chosen - best) time. "
+              "Accuracy: fraction of problems whose choice is a fastest planner. Ties in a method's scores "
+              "are "
+              "broken at random (seeded): least obstacles has no opinion on planners, so in Table I it is a "
+              "second random selector.\n\n";
+        md << "## Table II: easiest-problem selection, " << t2.iterations << " iterations of "
+           << t2.minProblems << "-" << t2.maxProblems << " random held-out problems\n\n";
+        md << "Sum over iterations of the true mean time of the problem each method predicts easiest for the "
+              "planner (ratio to Perfect in parentheses).\n\n";
+        md << "| method |";
+        for (const std::string &p : t2.planners)
+            md << " " << p << " |";
+        md << "\n|---|";
+        for (std::size_t p = 0; p < t2.planners.size(); ++p)
+            md << "---:|";
+        md << "\n";
+        const auto perfect = perfectColumn(report);
+        for (std::size_t m = 0; m < t2.methods.size(); ++m)
+        {
+            md << "| " << t2.methods[m] << " |";
+            for (std::size_t p = 0; p < t2.planners.size(); ++p)
+            {
+                md << " " << fixed(t2.totals[p][m], 2);
+                if (perfect)
+                    md << " (" << fixed(ratio(t2.totals[p][m], t2.totals[p][*perfect]), 2) << ")";
+                md << " |";
+            }
+            md << "\n";
+        }
+        if (!t2.skipped.empty())
+        {
+            md << "\nNot in Table II:\n\n";
+            for (const std::string &skip : t2.skipped)
+                md << "- " << skip << "\n";
+        }
+        md << "\n## Models\n\n";
+        for (const MethodScores &m : report.methods)
+            if (!m.source.empty())
+                md << "- " << m.name << ": `" << m.source << "` (" << m.kind << ", " << m.task << ")\n";
+        if (!s.notes.empty())
+        {
+            md << "\n## Notes\n\n";
+            for (const std::string &note : s.notes)
+                md << "- " << note << "\n";
+        }
+        md << "\nNot yet reported: Table III (TAMP triples) and real execution (portfolio, children, "
+              "parallel race).\n";
+        return md.str();
+    }
+} // namespace ompl_portfolio

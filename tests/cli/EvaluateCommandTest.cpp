@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `ompl_portfolio evaluate` as a user runs it: the shipped data and models, and every error path.
+#include "cli/Subprocess.h"
+#include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/problems/Nav2dGenerator.h"
+#include "support/Problems.h"
+#include "support/TempDirectory.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace
+{
+    using namespace ompl_portfolio;
+    using test::ProcessResult;
+    using test::runCli;
+    using test::TempDirectory;
+
+    const std::string kSource = OMPL_PORTFOLIO_SOURCE_DIR;
+    const std::string kDb = kSource + "/data/nav2d/labels.db";
+    const std::string kTrees = kSource + "/models/nav2d_trees.json";
+
+    std::string describe(const ProcessResult &r)
+    {
+        return "exit " + std::to_string(r.exitCode) + "\nstdout: " + r.out.substr(0, 2000) +
+               "\nstderr: " + r.err;
+    }
+
+    void expectOneLineError(const ProcessResult &r, const std::vector<std::string> &names)
+    {
+        EXPECT_TRUE(r.exited && r.exitCode == 1) << describe(r);
+        EXPECT_EQ(test::lineCount(r.err), 1U) << describe(r);
+        for (const std::string &name : names)
+            EXPECT_NE(r.err.find(name), std::string::npos)
+                << "stderr does not name '" << name << "': " << r.err;
+    }
+
+    /// A database of `count` generated problems, each planner run once in 0.1 s.
+    void makeDatabase(const std::string &path, int count, const std::vector<std::string> &planners)
+    {
+        LabelDatabase db(path, LabelDatabase::Mode::Create);
+        db.setMeta("timeout_s", std::to_string(1.0));
+        db.setMeta("censor_after", "3");
+        const Nav2dGenerator generator;
+        std::vector<ProblemRecord> problems;
+        for (int i = 0; i < count; ++i)
+            problems.push_back(test::recordOf(generator.generate(5, static_cast<std::uint64_t>(i))));
+        db.addProblems(problems);
+        db.begin();
+        for (const ProblemRecord &record : problems)
+            for (const std::string &planner : planners)
+                db.insertRun(test::runOf(record.problem.id, planner, 0, RunStatus::Exact, 0.1, 1.0));
+        db.commit();
+    }
+
+    /// The shipped trees model with another split seed, its checksum recomputed (a valid file).
+    void writeModelWithSplitSeed(const std::string &path, int splitSeed)
+    {
+        auto j = nlohmann::ordered_json::parse(readFile(kTrees, "model"));
+        j["training"]["split_seed"] = splitSeed;
+        j.erase("fnv1a64");
+        j["fnv1a64"] = toHex(fnv1a64(j.dump()));
+        writeFileAtomically(path, j.dump(), "model");
+    }
+} // namespace
+
+TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneAndTwo)
+{
+    TempDirectory dir;
+    const std::string out = dir.file("report");
+    const ProcessResult r = runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", out, "--json",
+                                    "--resamples", "50", "--timing-repetitions", "1"});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j, nlohmann::json::parse(readFile(out + "/evaluation.json", "evaluation")));
+    EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
+    for (const char *method :
+         {"Perfect (VBS)", "SBS (RRTConnect)", "nav2d_trees", "Least obstacles", "Random"})
+    {
+        ASSERT_TRUE(j["table1"].contains(method)) << method;
+        for (const char *field : {"total_s", "total_with_overhead_s", "gap_closed", "par10", "accuracy"})
+            EXPECT_TRUE(j["table1"][method].contains(field)) << method << " " << field;
+        EXPECT_GE(j["table1"][method]["total_with_overhead_s"].get<double>(),
+                  j["table1"][method]["total_s"].get<double>());
+    }
+    EXPECT_DOUBLE_EQ(j["table1"]["Perfect (VBS)"]["gap_closed"].get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(j["table1"]["SBS (RRTConnect)"]["gap_closed"].get<double>(), 0.0);
+    EXPECT_GT(j["table1"]["nav2d_trees"]["overhead_s"].get<double>(), 0.0);
+    EXPECT_EQ(j["split"]["seed"].get<int>(), 1) << "the split recorded in the model";
+    EXPECT_EQ(j["split"]["test"].get<int>(), 385);
+    for (const char *planner : {"LazyRRT", "RRT", "RRTConnect", "TRRT"})
+    {
+        ASSERT_TRUE(j["table2"].contains(planner)) << planner;
+        const auto &column = j["table2"][planner];
+        EXPECT_FALSE(column.contains("SBS (RRTConnect)"));
+        // No method can beat picking the truly easiest problem of each draw.
+        for (const char *method : {"nav2d_trees", "Least obstacles", "Random"})
+            EXPECT_GE(column[method]["total_s"].get<double>(),
+                      column["Perfect (VBS)"]["total_s"].get<double>());
+    }
+}
+
+TEST(EvaluateCommand, MissingDatabase)
+{
+    TempDirectory dir;
+    const std::string db = dir.file("absent.db");
+    expectOneLineError(runCli({"evaluate", "--db", db, "--models", kTrees, "--out", dir.file("out")}), {db});
+}
+
+TEST(EvaluateCommand, MissingModel)
+{
+    TempDirectory dir;
+    const std::string model = dir.file("absent.json");
+    expectOneLineError(
+        runCli({"evaluate", "--db", kDb, "--models", kTrees + "," + model, "--out", dir.file("o")}), {model});
+}
+
+TEST(EvaluateCommand, ModelsOnDifferentSplits)
+{
+    TempDirectory dir;
+    const std::string other = dir.file("other_split.json");
+    writeModelWithSplitSeed(other, 2);
+    expectOneLineError(
+        runCli({"evaluate", "--db", kDb, "--models", kTrees + "," + other, "--out", dir.file("o")}),
+        {kTrees, other, "split"});
+}
+
+TEST(EvaluateCommand, ModelPlannerNotInDatabase)
+{
+    TempDirectory dir;
+    const std::string db = dir.file("two_planners.db");
+    makeDatabase(db, 3, {"RRTConnect", "RRT"});
+    expectOneLineError(runCli({"evaluate", "--db", db, "--models", kTrees, "--out", dir.file("o")}),
+                       {kTrees, db, "LazyRRT"});
+}
+
+TEST(EvaluateCommand, EmptyTestSplit)
+{
+    TempDirectory dir;
+    const std::string db = dir.file("one_problem.db");
+    makeDatabase(db, 1, {"LazyRRT", "RRT", "RRTConnect", "TRRT"});
+    // A split seed that puts the only problem on the training side.
+    const RuntimeDataset dataset = loadDataset(LabelDatabase(db, LabelDatabase::Mode::ReadOnly));
+    int seed = 0;
+    while (!splitByProblem(dataset, static_cast<std::uint64_t>(seed)).test.empty())
+        ++seed;
+    expectOneLineError(runCli({"evaluate", "--db", db, "--models", kTrees, "--out", dir.file("o"),
+                               "--split-seed", std::to_string(seed)}),
+                       {db, "no held-out"});
+}

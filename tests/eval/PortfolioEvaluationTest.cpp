@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/eval/PortfolioEvaluation.h"
+#include "ompl_portfolio/core/Error.h"
+
+#include "support/Problems.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace ompl_portfolio;
+
+namespace
+{
+    /// Planners A and B, timeout 1 s, 10 runs each. Test problems 0-3, training problems 4-5.
+    ///   p0: A 0.2, B 0.1     p1: A 0.3, B 0.6     p2: A never solved (1.0), B 0.4
+    ///   p3: neither planner ever solves it       p4, p5 (train): A 0.1, B 0.5 -> SBS = A
+    /// Solvable test problems p0-p2: SBS 0.2 + 0.3 + 1.0 = 1.5 s, VBS 0.1 + 0.3 + 0.4 = 0.8 s.
+    RuntimeDataset handDataset()
+    {
+        RuntimeDataset d;
+        d.planners = {"A", "B"};
+        d.timeoutSeconds = 1.0;
+        const std::vector<std::vector<double>> times{{0.2, 0.1}, {0.3, 0.6}, {1.0, 0.4},
+                                                     {1.0, 1.0}, {0.1, 0.5}, {0.1, 0.5}};
+        const std::vector<std::vector<int>> solved{{10, 10}, {10, 10}, {0, 10}, {0, 0}, {10, 10}, {10, 10}};
+        for (std::size_t i = 0; i < times.size(); ++i)
+        {
+            LabelledProblem lp;
+            lp.problem = test::openProblem("p" + std::to_string(i));
+            lp.meanSeconds = times[i];
+            lp.solvedRuns = solved[i];
+            lp.runs = {10, 10};
+            d.problems.push_back(lp);
+        }
+        return d;
+    }
+
+    DatasetSplit handSplit()
+    {
+        DatasetSplit s;
+        s.train = {4, 5};
+        s.test = {0, 1, 2, 3};
+        return s;
+    }
+
+    MethodScores method(const std::string &name, std::vector<std::vector<double>> scores, double overhead,
+                        bool ranksProblems)
+    {
+        MethodScores m;
+        m.name = name;
+        m.kind = "test";
+        m.ranksProblems = ranksProblems;
+        m.overheadSeconds.assign(scores.size(), overhead);
+        m.scores = std::move(scores);
+        return m;
+    }
+
+    /// Picks A on p0 (0.2 s), B on p1 (0.6 s) and B on p2 (0.4 s): 1.2 s.
+    MethodScores handMethod()
+    {
+        return method("M", {{0.0, 1.0}, {1.0, 0.0}, {1.0, 0.0}, {5.0, 5.0}}, 0.05, true);
+    }
+
+    const SelectionRow &row(const SelectionTable &t, const std::string &name)
+    {
+        for (const SelectionRow &r : t.rows)
+            if (r.method == name)
+                return r;
+        throw Error("no row " + name);
+    }
+
+    /// Scores in planner order {B, A}, a fixed value each.
+    class ReversedPredictor : public RuntimePredictor
+    {
+    public:
+        explicit ReversedPredictor(std::vector<std::string> planners) : planners_(std::move(planners)) {}
+        const std::vector<std::string> &planners() const override { return planners_; }
+        bool predictsTime() const override { return true; }
+        std::vector<double> predict(const Scene &) const override { return {2.0, 1.0}; }
+
+    private:
+        std::vector<std::string> planners_;
+    };
+} // namespace
+
+TEST(SelectionTable, HandComputedRow)
+{
+    const RuntimeDataset d = handDataset();
+    const std::vector<MethodScores> methods{perfectScores(d, handSplit().test), handMethod()};
+    const SelectionTable t = selectionTable(d, handSplit(), methods, EvaluationOptions{});
+    EXPECT_EQ(t.sbsPlanner, "A");
+    EXPECT_NEAR(t.sbsSeconds, 1.5, 1e-12);
+    EXPECT_NEAR(t.vbsSeconds, 0.8, 1e-12);
+    EXPECT_EQ(t.solvableProblems, 3U);
+    EXPECT_EQ(t.unsolved, std::vector<std::string>{"p3"});
+
+    const SelectionRow &m = row(t, "M");
+    EXPECT_NEAR(m.totalSeconds, 1.2, 1e-12);
+    EXPECT_NEAR(m.overheadSeconds, 0.15, 1e-12) << "the unsolved problem's overhead is excluded too";
+    EXPECT_NEAR(m.totalWithOverheadSeconds, 1.35, 1e-12);
+    EXPECT_NEAR(m.gapClosed.value, 0.3 / 0.7, 1e-12);
+    EXPECT_NEAR(m.gapClosedWithOverhead.value, 0.15 / 0.7, 1e-12);
+    EXPECT_NEAR(m.mcpSeconds, 0.4 / 3.0, 1e-12);
+    EXPECT_NEAR(m.par10Seconds, 0.4, 1e-12);
+    EXPECT_NEAR(m.accuracy.value, 1.0 / 3.0, 1e-12);
+    EXPECT_LE(m.gapClosed.interval.low, m.gapClosed.interval.high);
+    EXPECT_GE(m.accuracy.interval.low, 0.0);
+    EXPECT_LE(m.accuracy.interval.high, 1.0);
+
+    const SelectionRow &perfect = row(t, "Perfect (VBS)");
+    EXPECT_NEAR(perfect.totalSeconds, 0.8, 1e-12);
+    EXPECT_DOUBLE_EQ(perfect.gapClosed.value, 1.0);
+    EXPECT_DOUBLE_EQ(perfect.gapClosed.interval.low, 1.0);
+    EXPECT_DOUBLE_EQ(perfect.gapClosed.interval.high, 1.0);
+    EXPECT_DOUBLE_EQ(perfect.accuracy.value, 1.0);
+}
+
+TEST(SelectionTable, SingleBestClosesNothingAndPaysPar10ForItsTimeouts)
+{
+    const RuntimeDataset d = handDataset();
+    const std::vector<MethodScores> methods{
+        method("always A", std::vector<std::vector<double>>(4, {0.0, 1.0}), 0.0, false)};
+    const SelectionRow r = selectionTable(d, handSplit(), methods, EvaluationOptions{}).rows.front();
+    EXPECT_DOUBLE_EQ(r.gapClosed.value, 0.0);
+    EXPECT_DOUBLE_EQ(r.gapClosed.interval.low, 0.0);
+    EXPECT_DOUBLE_EQ(r.gapClosed.interval.high, 0.0);
+    EXPECT_NEAR(r.par10Seconds, (0.2 + 0.3 + 10.0) / 3.0, 1e-12);
+}
+
+TEST(SelectionTable, RejectsIncompleteMethodsAndAllUnsolved)
+{
+    const RuntimeDataset d = handDataset();
+    const std::vector<MethodScores> short_{method("short", {{0.0, 1.0}}, 0.0, true)};
+    EXPECT_THROW(selectionTable(d, handSplit(), short_, EvaluationOptions{}), Error);
+    DatasetSplit onlyUnsolved = handSplit();
+    onlyUnsolved.test = {3};
+    EXPECT_THROW(selectionTable(d, onlyUnsolved, {}, EvaluationOptions{}), Error);
+}
+
+TEST(EasiestProblemTable, HandComputedTotalsAndRandomTies)
+{
+    const RuntimeDataset d = handDataset();
+    const std::vector<std::size_t> test = handSplit().test;
+    EvaluationOptions options;
+    options.table2Iterations = 100;
+    options.table2MinProblems = 10; // capped at the 4 held-out problems: every draw is all of them
+    options.table2MaxProblems = 10;
+    const std::vector<MethodScores> methods{
+        perfectScores(d, test), handMethod(),
+        method("classifier", std::vector<std::vector<double>>(4, {0.0, 1.0}), 0.0, false)};
+    const EasiestProblemTable t = easiestProblemTable(d, test, methods, options);
+    EXPECT_EQ(t.minProblems, 4U);
+    EXPECT_EQ(t.maxProblems, 4U);
+    ASSERT_EQ(t.methods, (std::vector<std::string>{"Perfect (VBS)", "M"}));
+    ASSERT_EQ(t.skipped.size(), 1U);
+    EXPECT_NE(t.skipped[0].find("classifier"), std::string::npos);
+    // Planner A: the easiest is p0 (0.2 s); M also scores p0 lowest for A.
+    EXPECT_NEAR(t.totals[0][0], 20.0, 1e-9);
+    EXPECT_NEAR(t.totals[0][1], 20.0, 1e-9);
+    // Planner B: the easiest is p0 (0.1 s); M ties p1 (0.6 s) and p2 (0.4 s) and must pick both.
+    EXPECT_NEAR(t.totals[1][0], 10.0, 1e-9);
+    EXPECT_GT(t.totals[1][1], 40.0 + 1e-9);
+    EXPECT_LT(t.totals[1][1], 60.0 - 1e-9);
+}
+
+TEST(EasiestProblemTable, DrawsBetweenMinAndMaxProblems)
+{
+    const RuntimeDataset d = handDataset();
+    const std::vector<std::size_t> test = handSplit().test;
+    EvaluationOptions options;
+    options.table2Iterations = 400;
+    // Draws of 2..4 of {p0..p3} for planner A with the oracle: p0 (0.2 s) is in a draw of n with
+    // probability n / 4, otherwise p1 (0.3 s) is there or only {p2, p3} (1 s) are. The total must
+    // lie strictly between all-easiest (80 s) and always the full draw's easiest.
+    const std::vector<MethodScores> methods{perfectScores(d, test)};
+    const EasiestProblemTable t = easiestProblemTable(d, test, methods, options);
+    EXPECT_EQ(t.minProblems, 2U);
+    EXPECT_EQ(t.maxProblems, 4U);
+    EXPECT_GT(t.totals[0][0], 80.0 + 1.0);
+    EXPECT_LT(t.totals[0][0], 400 * 0.3);
+    EXPECT_EQ(easiestProblemTable(d, test, methods, options).totals, t.totals) << "seeded";
+}
+
+TEST(ScoreWithPredictor, MapsPlannerOrderAndMeasuresOverhead)
+{
+    const RuntimeDataset d = handDataset();
+    const ReversedPredictor reversed({"B", "A"});
+    const MethodScores m = scoreWithPredictor(reversed, "reversed.json", d, {0, 1}, 3);
+    ASSERT_EQ(m.scores.size(), 2U);
+    EXPECT_EQ(m.scores[0], (std::vector<double>{1.0, 2.0}));
+    EXPECT_TRUE(m.ranksProblems);
+    ASSERT_EQ(m.overheadSeconds.size(), 2U);
+    EXPECT_GE(m.overheadSeconds[0], 0.0);
+    const ReversedPredictor other({"A", "C"});
+    try
+    {
+        scoreWithPredictor(other, "other.json", d, {0}, 1);
+        FAIL() << "a planner mismatch must throw";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("other.json"), std::string::npos) << e.what();
+    }
+}
+
+TEST(EvaluationJson, HasTablesWithHandValues)
+{
+    const RuntimeDataset d = handDataset();
+    EvaluationOptions options;
+    options.table2Iterations = 100;
+    options.table2MinProblems = 4;
+    options.table2MaxProblems = 4;
+    EvaluationSetup setup;
+    setup.command = "ompl_portfolio evaluate ...";
+    const EvaluationReport report =
+        evaluatePortfolio(d, handSplit(), {perfectScores(d, handSplit().test), handMethod()}, setup, options);
+    const auto j = nlohmann::json::parse(evaluationJson(report));
+    EXPECT_NEAR(j["table1"]["M"]["total_s"].get<double>(), 1.2, 1e-12);
+    EXPECT_NEAR(j["table1"]["M"]["total_with_overhead_s"].get<double>(), 1.35, 1e-12);
+    EXPECT_NEAR(j["table1"]["M"]["gap_closed"].get<double>(), 0.3 / 0.7, 1e-12);
+    EXPECT_NEAR(j["table1"]["M"]["par10"].get<double>(), 0.4, 1e-12);
+    EXPECT_NEAR(j["table1"]["M"]["accuracy"].get<double>(), 1.0 / 3.0, 1e-12);
+    EXPECT_NEAR(j["table2"]["A"]["Perfect (VBS)"]["total_s"].get<double>(), 20.0, 1e-9);
+    EXPECT_NEAR(j["table2"]["A"]["M"]["ratio_to_perfect"].get<double>(), 1.0, 1e-9);
+    EXPECT_EQ(j["unsolved"]["count"].get<int>(), 1);
+    EXPECT_NEAR(j["sbs_vbs_ratio"].get<double>(), 1.5 / 0.8, 1e-12);
+    const std::string md = evaluationMarkdown(report);
+    EXPECT_NE(md.find("ompl_portfolio evaluate ..."), std::string::npos);
+    EXPECT_NE(md.find("| M |"), std::string::npos);
+    const MethodScores twin = handMethod();
+    EXPECT_THROW(evaluatePortfolio(d, handSplit(), {twin, twin}, setup, options), Error);
+}
