@@ -205,13 +205,13 @@ TEST(GnnModel, ASceneOfAnotherSchemaIsAnErrorNotAGuess)
     EXPECT_THROW(model.predict(scene), Error);
 }
 
-// The shipped compact model predates the architecture's "aggregation" and "readout" fields: it
-// must load as sum aggregation and sum readout and predict exactly what the code that wrote it
-// predicted (these bit patterns were produced by that code, before the fields existed).
-TEST(GnnModel, ShippedModelWithoutAggregationFieldsPredictsAsBefore)
+// The model shipped before the architecture had "aggregation" and "readout" fields (kept as a
+// test file): it must load as sum aggregation and sum readout and predict exactly what the code
+// that wrote it predicted (these bit patterns were produced by that code, before the fields existed).
+TEST(GnnModel, ModelWithoutAggregationFieldsPredictsAsBefore)
 {
-    const GnnModel model =
-        GnnModel::load(std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/models/nav2d_gnn_regress.json");
+    const GnnModel model = GnnModel::load(std::string(OMPL_PORTFOLIO_SOURCE_DIR) +
+                                          "/tests/data/gnn_model_without_aggregation_fields.json");
     EXPECT_EQ(model.network().architecture().aggregation, Aggregation::Sum);
     EXPECT_EQ(model.network().architecture().readout, Readout::Sum);
     const std::vector<double> scores = scoresOn(model, 6);
