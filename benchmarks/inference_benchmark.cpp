@@ -3,6 +3,7 @@
 // scene, the EdgeConv forward pass, and both together (what PortfolioPlanner pays per solve),
 // for the compact default size and the paper's size. Run: build/bin/bench_inference
 #include "ompl_portfolio/graph/WorkspaceGraph.h"
+#include "ompl_portfolio/nn/DefaultModel.h"
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 
@@ -27,6 +28,8 @@ namespace
         a.edgeConv = edgeConv;
         a.head = head;
         a.outputs = 4;
+        a.aggregation = Aggregation::Mean; // what `train` uses by default
+        a.readout = Readout::Mean;
         GnnModel m(a, GraphOptions{}, PredictionTask::Regress, {"RRT", "RRTConnect", "TRRT", "LazyRRT"});
         m.network().initialize(1);
         return m;
@@ -56,7 +59,7 @@ namespace
         }
     }
 
-    void wholeQuery(benchmark::State &state, const GnnModel &m)
+    void wholeQuery(benchmark::State &state, const RuntimePredictor &m)
     {
         const auto s = scenes();
         std::size_t i = 0;
@@ -80,6 +83,11 @@ namespace
     {
         wholeQuery(state, model(kPaper, {512}));
     }
+    // The model compiled into the library: what a PortfolioPlanner pays per solve by default.
+    void BM_QueryDefaultModel(benchmark::State &state)
+    {
+        wholeQuery(state, *defaultPredictor());
+    }
 } // namespace
 
 BENCHMARK(BM_BuildGraph)->Unit(benchmark::kMicrosecond);
@@ -87,4 +95,5 @@ BENCHMARK(BM_ForwardCompact)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardPaper)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QueryCompact)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QueryPaper)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_QueryDefaultModel)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

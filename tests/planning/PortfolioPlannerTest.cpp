@@ -126,6 +126,7 @@ TEST_F(PortfolioPlannerTest, PlannerDataCarriesTheDecision)
     EXPECT_EQ(data.properties.at("chosen planner VARCHAR(128)"), planner.lastSelection().ranking.front());
     EXPECT_EQ(data.properties.at("fallback BOOLEAN"), "0");
     EXPECT_EQ(data.properties.at("children run INTEGER"), "1");
+    EXPECT_EQ(data.properties.at("child solve calls INTEGER"), "1");
     EXPECT_GT(std::stod(data.properties.at("selection time us REAL")), 0.0);
     for (const std::string child : {"RRT", "RRTConnect", "TRRT", "LazyRRT"})
         EXPECT_EQ(data.properties.count("predicted time " + child + " REAL"), 1u) << child;
@@ -274,12 +275,16 @@ TEST_F(PortfolioPlannerTest, ScheduleHandsOverToTheNextChildWhenTheFirstOverruns
     EXPECT_NE(planner.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner.lastSelection().ran,
               (std::vector<std::string>{"RRTConnect", "RRT", "TRRT", "LazyRRT"}));
+    // Round 0 gives the four 2 x (0.01 + 0.02 + 0.03 + 0.04) = 0.2 s, round 1 0.4 s: a second
+    // round (slices doubled, trees kept) starts within the 1 s budget.
+    EXPECT_GT(planner.lastSelection().slices, 4);
 
     planner.setScheduleFactor(0.0); // off: only the predicted-fastest child runs
     planner.clear();
     blockedContext.pdef->clearSolutionPaths();
     EXPECT_NE(planner.solve(0.2), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner.lastSelection().ran, std::vector<std::string>{"RRTConnect"});
+    EXPECT_EQ(planner.lastSelection().slices, 1);
 }
 
 TEST_F(PortfolioPlannerTest, AnAlreadyTerminatedConditionReturnsAtOnce)

@@ -27,8 +27,9 @@ namespace ompl_portfolio
     /// fallback child runs and a warning is logged; solve() never fails because of selection.
     ///
     /// Schedule mode (schedule_factor f > 0, needs a model that predicts times): the children
-    /// run one after another in predicted order; child i gets f times its predicted time and
-    /// the last child the rest of the budget. This bounds the cost of a misprediction.
+    /// run in rounds r = 0, 1, ..., in predicted order, child i for f * 2^r times its predicted
+    /// time, keeping its search tree between slices, until one finds an exact solution or the
+    /// caller's condition ends. This bounds the cost of a misprediction.
     class PortfolioPlanner : public ompl::base::Planner
     {
     public:
@@ -82,8 +83,10 @@ namespace ompl_portfolio
             double selectionSeconds{0.0};
             /// Why the prediction was not used (empty if it was).
             std::string fallbackReason;
-            /// Children that ran, in order (more than one only in schedule mode).
+            /// Children that ran, in the order they first ran (more than one only in schedule mode).
             std::vector<std::string> ran;
+            /// How many times a child's solve() was called (the schedule's slices; 1 without).
+            int slices{0};
         };
         const Selection &lastSelection() const { return selection_; }
 

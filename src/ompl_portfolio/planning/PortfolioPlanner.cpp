@@ -294,27 +294,52 @@ namespace ompl_portfolio
             OMPL_DEBUG("%s: chose %s in %.1f us", getName().c_str(), selection_.ranking.front().c_str(),
                        1e6 * selection_.selectionSeconds);
 
-        const bool schedule = scheduleFactor_ > 0.0 && std::isfinite(selection_.predictedSeconds.front());
-        const std::size_t attempts = schedule ? selection_.ranking.size() : 1;
-        ompl::base::PlannerStatus status = ompl::base::PlannerStatus::TIMEOUT;
-        for (std::size_t i = 0; i < attempts && !ptc(); ++i)
+        auto childNamed = [this](const std::string &name)
         {
-            const std::string &name = selection_.ranking[i];
-            lastChild_ =
-                *std::find_if(children_.begin(), children_.end(),
-                              [&](const ompl::base::PlannerPtr &child) { return child->getName() == name; });
+            return *std::find_if(children_.begin(), children_.end(),
+                                 [&](const ompl::base::PlannerPtr &child)
+                                 { return child->getName() == name; });
+        };
+        auto run = [&](std::size_t rank, const ompl::base::PlannerTerminationCondition &condition)
+        {
+            const std::string &name = selection_.ranking[rank];
+            lastChild_ = childNamed(name);
             if (!lastChild_->isSetup())
                 lastChild_->setup();
-            selection_.ran.push_back(name);
-            const bool last = i + 1 == attempts || !std::isfinite(selection_.predictedSeconds[i + 1]);
-            status = last ? lastChild_->solve(ptc)
-                          : lastChild_->solve(ompl::base::plannerOrTerminationCondition(
-                                ptc, ompl::base::timedPlannerTerminationCondition(
-                                         scheduleFactor_ * selection_.predictedSeconds[i])));
-            if (status == ompl::base::PlannerStatus::EXACT_SOLUTION || last)
-                break;
+            if (std::find(selection_.ran.begin(), selection_.ran.end(), name) == selection_.ran.end())
+                selection_.ran.push_back(name);
+            ++selection_.slices;
+            return lastChild_->solve(condition);
+        };
+
+        ompl::base::PlannerStatus status = ompl::base::PlannerStatus::TIMEOUT;
+        if (ptc())
+            return status;
+        const bool schedule = scheduleFactor_ > 0.0 && std::isfinite(selection_.predictedSeconds.front());
+        if (!schedule)
+            return run(0, ptc);
+
+        // Rounds r = 0, 1, ...: in predicted order, child i runs for f * 2^r * its predicted time.
+        // Children keep their search trees between slices (no clear), so a misprediction costs
+        // the slices given to the others, never a restart, and the predicted-fastest child gets
+        // the largest share of any long budget.
+        double scale = scheduleFactor_;
+        while (true)
+        {
+            for (std::size_t i = 0; i < selection_.ranking.size(); ++i)
+            {
+                if (!std::isfinite(selection_.predictedSeconds[i]))
+                    break; // children the model does not predict are not scheduled
+                if (ptc())
+                    return status;
+                status = run(i, ompl::base::plannerOrTerminationCondition(
+                                    ptc, ompl::base::timedPlannerTerminationCondition(
+                                             scale * selection_.predictedSeconds[i])));
+                if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+                    return status;
+            }
+            scale *= 2.0;
         }
-        return status;
     }
 
     void PortfolioPlanner::getPlannerData(ompl::base::PlannerData &data) const
@@ -334,6 +359,7 @@ namespace ompl_portfolio
         data.properties["selection time us REAL"] = ompl::toString(1e6 * selection_.selectionSeconds);
         data.properties["fallback BOOLEAN"] = selection_.fallbackReason.empty() ? "0" : "1";
         data.properties["children run INTEGER"] = std::to_string(selection_.ran.size());
+        data.properties["child solve calls INTEGER"] = std::to_string(selection_.slices);
         for (std::size_t i = 0; i < selection_.ranking.size(); ++i)
             if (std::isfinite(selection_.predictedSeconds[i]))
                 data.properties["predicted time " + selection_.ranking[i] + " REAL"] =
