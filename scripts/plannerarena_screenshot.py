@@ -138,7 +138,9 @@ def main():
         planners = [p["value"] for p in state["planners"] if p["checked"]]
         page_text = driver.find_element("tag name", "body").text
         for name in args.expect:
-            if name not in planners or name not in page_text:
+            # Checkboxes carry the database's name; the plot's axis shows it without the prefix.
+            shown = name.removeprefix("geometric_").removeprefix("control_")
+            if name not in planners or shown not in page_text:
                 fail(f"planner '{name}' is not on the page (plotted: {', '.join(planners)}); screenshot: {args.out}")
         print(f"{ME}: '{args.attribute}' for {', '.join(planners)} -> {args.out}", file=sys.stderr)
     except WebDriverException as e:
