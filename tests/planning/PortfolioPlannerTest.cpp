@@ -275,9 +275,20 @@ TEST_F(PortfolioPlannerTest, ScheduleHandsOverToTheNextChildWhenTheFirstOverruns
     EXPECT_NE(planner.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner.lastSelection().ran,
               (std::vector<std::string>{"RRTConnect", "RRT", "TRRT", "LazyRRT"}));
-    // Round 0 gives the four 2 x (0.01 + 0.02 + 0.03 + 0.04) = 0.2 s, round 1 0.4 s: a second
-    // round (slices doubled, trees kept) starts within the 1 s budget.
-    EXPECT_GT(planner.lastSelection().slices, 4);
+    // Round 0 gives each of the four 2 x 0.01 s (the best prediction), round 1 0.04 s each: later
+    // rounds (slices doubled, trees kept) start within the 1 s budget.
+    EXPECT_GT(planner.lastSelection().slices, 8);
+
+    // A child predicted more than 10 x slower than the best gets no slices.
+    auto lopsided =
+        std::make_shared<FixedPredictor>(std::vector<std::string>{"RRT", "RRTConnect", "TRRT", "LazyRRT"},
+                                         std::vector<double>{0.02, 0.01, 0.03, 0.5});
+    PortfolioPlanner cut(blockedContext.si, lopsided);
+    cut.setSceneProvider(RigidBodySceneProvider::forProblem(blocked));
+    cut.setScheduleFactor(2.0);
+    cut.setProblemDefinition(blockedContext.pdef);
+    EXPECT_NE(cut.solve(0.5), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(cut.lastSelection().ran, (std::vector<std::string>{"RRTConnect", "RRT", "TRRT"}));
 
     planner.setScheduleFactor(0.0); // off: only the predicted-fastest child runs
     planner.clear();

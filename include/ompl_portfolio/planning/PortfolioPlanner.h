@@ -27,9 +27,10 @@ namespace ompl_portfolio
     /// fallback child runs and a warning is logged; solve() never fails because of selection.
     ///
     /// Schedule mode (schedule_factor f > 0, needs a model that predicts times): the children
-    /// run in rounds r = 0, 1, ..., in predicted order, child i for f * 2^r times its predicted
-    /// time, keeping its search tree between slices, until one finds an exact solution or the
-    /// caller's condition ends. This bounds the cost of a misprediction.
+    /// predicted at most 10 times slower than the best run in rounds r = 0, 1, ..., in predicted
+    /// order, each for f * 2^r times the best predicted time, keeping its search tree between
+    /// slices, until one finds an exact solution or the caller's condition ends. This bounds
+    /// the cost of a misprediction.
     class PortfolioPlanner : public ompl::base::Planner
     {
     public:

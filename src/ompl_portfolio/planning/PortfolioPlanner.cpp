@@ -319,26 +319,30 @@ namespace ompl_portfolio
         if (!schedule)
             return run(0, ptc);
 
-        // Rounds r = 0, 1, ...: in predicted order, child i runs for f * 2^r * its predicted time.
-        // Children keep their search trees between slices (no clear), so a misprediction costs
-        // the slices given to the others, never a restart, and the predicted-fastest child gets
-        // the largest share of any long budget.
-        double scale = scheduleFactor_;
+        // Rounds r = 0, 1, ...: in predicted order, each scheduled child runs for f * 2^r times
+        // the best predicted time. Children keep their search trees between slices (no clear),
+        // so a misprediction costs the slices given to the others, never a restart. Children
+        // predicted more than kScheduleCutoff times slower than the best are left out: giving
+        // them slices (measured: LazyRRT on nav2d) costs far more than they ever rescue.
+        constexpr double kScheduleCutoff = 10.0;
+        const double best = selection_.predictedSeconds.front();
+        std::size_t scheduled = 0;
+        while (scheduled < selection_.ranking.size() &&
+               selection_.predictedSeconds[scheduled] <= kScheduleCutoff * best) // NaN compares false
+            ++scheduled;
+        double slice = scheduleFactor_ * best;
         while (true)
         {
-            for (std::size_t i = 0; i < selection_.ranking.size(); ++i)
+            for (std::size_t i = 0; i < scheduled; ++i)
             {
-                if (!std::isfinite(selection_.predictedSeconds[i]))
-                    break; // children the model does not predict are not scheduled
                 if (ptc())
                     return status;
                 status = run(i, ompl::base::plannerOrTerminationCondition(
-                                    ptc, ompl::base::timedPlannerTerminationCondition(
-                                             scale * selection_.predictedSeconds[i])));
+                                    ptc, ompl::base::timedPlannerTerminationCondition(slice)));
                 if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
                     return status;
             }
-            scale *= 2.0;
+            slice *= 2.0;
         }
     }
 
