@@ -61,6 +61,28 @@ namespace ompl_portfolio
             return selected;
         }
 
+        /// An experiment from a planning context (Nav2dPlanningContext, RigidBodyPlanningContext):
+        /// its space, start and goal in a SimpleSetup, and its checker's counter.
+        template <typename Context>
+        BenchmarkExperiment experimentOf(const std::string &name, const Context &context,
+                                         SceneProviderPtr scene)
+        {
+            BenchmarkExperiment experiment;
+            experiment.name = name;
+            experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
+            // SimpleSetup owns its problem definition: give it the context's start and goal.
+            experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
+            experiment.setup->setGoal(context.pdef->getGoal());
+            experiment.scene = std::move(scene);
+            experiment.takeValidityChecks = [checker = context.checker]
+            {
+                const std::uint64_t checks = checker->checks();
+                checker->resetChecks();
+                return checks;
+            };
+            return experiment;
+        }
+
         RigidBodyPose poseOf(const CfgPose &pose, bool se3)
         {
             if (!se3)
@@ -94,18 +116,8 @@ namespace ompl_portfolio
                 else
                     problem.volume = readTriangleMesh(cfg.world).bounds(); // as OMPL.app: the world's box
                 const RigidBodyPlanningContext context = makeRigidBodyContext(problem);
-                BenchmarkExperiment experiment;
-                experiment.name = cfg.name;
-                experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
-                experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
-                experiment.setup->setGoal(context.pdef->getGoal());
-                experiment.scene = makeMeshSceneProvider(problem);
-                experiment.takeValidityChecks = [checker = context.checker]
-                {
-                    const std::uint64_t checks = checker->checks();
-                    checker->resetChecks();
-                    return checks;
-                };
+                BenchmarkExperiment experiment =
+                    experimentOf(cfg.name, context, makeMeshSceneProvider(problem));
                 experiment.properties["world"] = std::filesystem::path(cfg.world).filename().string();
                 experiment.properties["robot"] = std::filesystem::path(cfg.robot).filename().string();
                 return experiment;
@@ -167,20 +179,8 @@ namespace ompl_portfolio
 
     BenchmarkExperiment nav2dExperiment(const Nav2dProblem &problem)
     {
-        const Nav2dPlanningContext context = makePlanningContext(problem);
-        BenchmarkExperiment experiment;
-        experiment.name = problem.id;
-        experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
-        // SimpleSetup owns its problem definition: give it the context's start and goal.
-        experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
-        experiment.setup->setGoal(context.pdef->getGoal());
-        experiment.scene = RigidBodySceneProvider::forProblem(problem);
-        experiment.takeValidityChecks = [checker = context.checker]
-        {
-            const std::uint64_t checks = checker->checks();
-            checker->resetChecks();
-            return checks;
-        };
+        BenchmarkExperiment experiment = experimentOf(problem.id, makePlanningContext(problem),
+                                                      RigidBodySceneProvider::forProblem(problem));
         experiment.properties["problem_id"] = problem.id;
         experiment.properties["family"] = problem.family;
         return experiment;

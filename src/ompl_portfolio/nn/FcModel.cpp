@@ -140,10 +140,7 @@ namespace ompl_portfolio
 
         const ordered_json &p = r.at(j, "parameters");
         std::vector<float> &values = model->network_.parameters();
-        const ordered_json &count = r.at(p, "count", "parameters.");
-        if (!count.is_number_unsigned() || count.get<std::size_t>() != values.size())
-            r.fail("field 'parameters.count' does not match the architecture (" +
-                   std::to_string(values.size()) + " parameters)");
+        r.requireParameterCount(p, values.size());
         values = r.base64Floats(p, "float32_le_base64", values.size(), "parameters.");
         return std::move(*model);
     }

@@ -193,10 +193,7 @@ namespace ompl_portfolio
 
         const ordered_json &p = r.at(j, "parameters");
         std::vector<float> &values = model->network_.parameters();
-        const ordered_json &count = r.at(p, "count", "parameters.");
-        if (!count.is_number_unsigned() || count.get<std::size_t>() != values.size())
-            r.fail("field 'parameters.count' does not match the architecture (" +
-                   std::to_string(values.size()) + " parameters)");
+        r.requireParameterCount(p, values.size());
         const ordered_json &list = r.at(p, "values", "parameters.");
         if (!list.is_array() || list.size() != values.size())
             r.fail("field 'parameters.values' must hold " + std::to_string(values.size()) + " numbers");

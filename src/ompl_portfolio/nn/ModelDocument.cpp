@@ -178,6 +178,14 @@ namespace ompl_portfolio
         return v.dump();
     }
 
+    void ModelReader::requireParameterCount(const ordered_json &p, std::size_t expected) const
+    {
+        const ordered_json &count = at(p, "count", "parameters.");
+        if (!count.is_number_unsigned() || count.get<std::size_t>() != expected)
+            fail("field 'parameters.count' does not match the architecture (" + std::to_string(expected) +
+                 " parameters)");
+    }
+
     std::vector<float> ModelReader::base64Floats(const ordered_json &j, const char *key, std::size_t count,
                                                  const std::string &path) const
     {

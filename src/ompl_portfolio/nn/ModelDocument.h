@@ -72,6 +72,8 @@ namespace ompl_portfolio
         /// Field `key` as a JSON object, dumped compactly.
         std::string object(const nlohmann::ordered_json &j, const char *key) const;
         /// `count` finite floats from base64 text (floatsToBase64's inverse) in field `path`.
+        /// Field `parameters.count` of the `parameters` object `p` must equal `expected`.
+        void requireParameterCount(const nlohmann::ordered_json &p, std::size_t expected) const;
         std::vector<float> base64Floats(const nlohmann::ordered_json &j, const char *key, std::size_t count,
                                         const std::string &path) const;
 
