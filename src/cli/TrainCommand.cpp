@@ -52,7 +52,7 @@ namespace ompl_portfolio::cli
         struct Options
         {
             std::string db, out, model{"gnn"}, task{"regress"}, edgeConv{"64,64/32,32"}, head{"64"},
-                aggregation{"mean"}, readout{"mean"};
+                aggregation{"mean"}, readout{"mean"}, globalFeatures{"none"}, globalBranch{"32"};
             std::vector<std::string> planners;
             TrainOptions train;
             FcTrainOptions fc; ///< only its grid settings are read from the command line
@@ -85,6 +85,13 @@ namespace ompl_portfolio::cli
                         "(sum / sqrt(nodes))")
             ->check(CLI::IsMember({"sum", "mean", "sqrt"}))
             ->capture_default_str();
+        cmd->add_option("--global-features", o->globalFeatures,
+                        "gnn: per-problem inputs beside the graph: none, or hand-made (the tree "
+                        "baseline's features, through a fully-connected branch)")
+            ->check(CLI::IsMember({"none", "hand-made"}))
+            ->capture_default_str();
+        cmd->add_option("--global-branch", o->globalBranch, "gnn: widths of the global features' branch")
+            ->capture_default_str();
         cmd->add_option("--grid", o->fc.grid.resolution, "fc: occupancy grid cells per side")
             ->capture_default_str();
         cmd->add_option("--grid-samples", o->fc.grid.samples, "fc: sample points per grid cell and axis")
@@ -113,6 +120,11 @@ namespace ompl_portfolio::cli
                 options.head = head[0];
                 options.aggregation = aggregationFromString(o->aggregation);
                 options.readout = readoutFromString(o->readout);
+                options.globalFeatures = globalFeaturesFromString(o->globalFeatures);
+                const auto branch = parseLayers(o->globalBranch, "--global-branch");
+                if (branch.size() != 1)
+                    throw Error("--global-branch must be one list of widths, e.g. 32 or 64,32");
+                options.globalBranch = branch[0];
                 options.onEpoch = [](const EpochReport &r)
                 {
                     std::printf("epoch %3d  train loss %.4f  val loss %.4f  val selected %.3f s  val "

@@ -13,14 +13,31 @@
 
 namespace ompl_portfolio
 {
+    /// Per-problem inputs of the network's global branch, beside the graph. HandMade: the
+    /// tree baseline's hand-made features (baselines/ProblemFeatures.h) - scalars a graph of
+    /// boxes only implies (the narrowest gap on the way, how many barriers lie between start and
+    /// goal) and that decide how far apart easy problems' times are.
+    enum class GlobalFeatures
+    {
+        None,
+        HandMade
+    };
+    std::string toString(GlobalFeatures features);
+    /// Throws Error listing the accepted names.
+    GlobalFeatures globalFeaturesFromString(const std::string &text);
+    /// How many inputs `features` gives the global branch.
+    int globalFeatureCount(GlobalFeatures features);
+
     /// A trained EdgeConv runtime predictor: network, graph construction, feature and output
     /// normalisation, planner names, and how it was trained. Saved as one self-describing,
     /// versioned file (docs/formats.md).
     class GnnModel : public RuntimePredictor
     {
     public:
+        /// Throws Error unless the architecture's sizes fit the schema, the planners and
+        /// `global` (architecture.globalInputs == globalFeatureCount(global)).
         GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
-                 std::vector<std::string> planners);
+                 std::vector<std::string> planners, GlobalFeatures global = GlobalFeatures::None);
 
         static constexpr const char *kFormat = "ompl_portfolio.model/1";
 
@@ -36,16 +53,23 @@ namespace ompl_portfolio
         bool predictsTime() const override { return task_ == PredictionTask::Regress; }
         std::vector<double> predict(const Scene &scene) const override;
         std::string singleBestPlanner() const override;
-        /// Raw outputs for an already-built graph (normalises features itself).
-        void predictGraph(const WorkspaceGraph &graph, double *scores) const;
+        /// Raw outputs for an already-built graph (normalises features itself). `globalInputs`
+        /// (globalFeatureCount() values, not normalised) is required if the model has global
+        /// features and ignored otherwise.
+        void predictGraph(const WorkspaceGraph &graph, double *scores, const float *globalInputs = nullptr) const;
+        /// The un-normalised global inputs of `scene` (empty for GlobalFeatures::None).
+        std::vector<float> globalInputsOf(const Scene &scene) const;
 
         GnnNetwork &network() { return network_; }
         const GnnNetwork &network() const { return network_; }
         const GraphOptions &graphOptions() const { return graph_; }
         PredictionTask task() const { return task_; }
+        GlobalFeatures globalFeatures() const { return global_; }
 
         /// Per-feature standardisation, fitted on the training split.
         Eigen::VectorXf featureMean, featureScale;
+        /// The same for the global inputs (size globalFeatureCount()).
+        Eigen::VectorXf globalMean, globalScale;
         /// Regression outputs are standardised log-times: log t = output * outputScale + outputOffset.
         Eigen::VectorXf outputOffset, outputScale;
         /// Free-form JSON objects stored with the model: training setup and held-out metrics.
@@ -57,5 +81,6 @@ namespace ompl_portfolio
         GraphOptions graph_;
         PredictionTask task_;
         std::vector<std::string> planners_;
+        GlobalFeatures global_;
     };
 } // namespace ompl_portfolio

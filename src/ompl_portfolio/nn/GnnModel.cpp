@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/nn/GnnModel.h"
 
+#include "ompl_portfolio/baselines/ProblemFeatures.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ModelDocument.h"
@@ -17,11 +18,34 @@ namespace ompl_portfolio
 {
     using nlohmann::ordered_json;
 
+    std::string toString(GlobalFeatures features)
+    {
+        return features == GlobalFeatures::HandMade ? "hand-made" : "none";
+    }
+
+    GlobalFeatures globalFeaturesFromString(const std::string &text)
+    {
+        if (text == "none")
+            return GlobalFeatures::None;
+        if (text == "hand-made")
+            return GlobalFeatures::HandMade;
+        throw Error("unknown global features '" + text + "' (expected none or hand-made)");
+    }
+
+    int globalFeatureCount(GlobalFeatures features)
+    {
+        return features == GlobalFeatures::HandMade ? static_cast<int>(handMadeFeatureNames().size()) : 0;
+    }
+
     GnnModel::GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
-                       std::vector<std::string> planners)
-        : network_(std::move(architecture)), graph_(graph), task_(task), planners_(std::move(planners))
+                       std::vector<std::string> planners, GlobalFeatures global)
+        : network_(std::move(architecture)), graph_(graph), task_(task), planners_(std::move(planners)),
+          global_(global)
     {
         const GnnArchitecture &a = network_.architecture();
+        if (a.globalInputs != globalFeatureCount(global_))
+            throw Error("the network takes " + std::to_string(a.globalInputs) + " global inputs but global features " +
+                        toString(global_) + " are " + std::to_string(globalFeatureCount(global_)));
         if (a.nodeFeatures != featureCount(graph_.schema))
             throw Error("the network takes " + std::to_string(a.nodeFeatures) + " node features but schema " +
                         toString(graph_.schema) + " has " + std::to_string(featureCount(graph_.schema)));
@@ -30,17 +54,30 @@ namespace ompl_portfolio
                         std::to_string(planners_.size()) + " planners");
         featureMean = Eigen::VectorXf::Zero(a.nodeFeatures);
         featureScale = Eigen::VectorXf::Ones(a.nodeFeatures);
+        globalMean = Eigen::VectorXf::Zero(a.globalInputs);
+        globalScale = Eigen::VectorXf::Ones(a.globalInputs);
         outputOffset = Eigen::VectorXf::Zero(a.outputs);
         outputScale = Eigen::VectorXf::Ones(a.outputs);
     }
 
-    void GnnModel::predictGraph(const WorkspaceGraph &graph, double *scores) const
+    std::vector<float> GnnModel::globalInputsOf(const Scene &scene) const
+    {
+        return global_ == GlobalFeatures::HandMade ? handMadeFeatures(scene) : std::vector<float>{};
+    }
+
+    void GnnModel::predictGraph(const WorkspaceGraph &graph, double *scores, const float *globalInputs) const
     {
         const GnnArchitecture &a = network_.architecture();
         if (graph.features.cols() != a.nodeFeatures)
             throw Error("graph has " + std::to_string(graph.features.cols()) +
                         " features per node, the model expects " + std::to_string(a.nodeFeatures));
-        thread_local std::vector<float> normalised, outputs;
+        if (a.globalInputs > 0 && globalInputs == nullptr)
+            throw Error("the model needs " + toString(global_) + " global inputs beside the graph");
+        thread_local std::vector<float> normalised, outputs, global;
+        if (global.size() < static_cast<std::size_t>(a.globalInputs))
+            global.resize(static_cast<std::size_t>(a.globalInputs));
+        for (int i = 0; i < a.globalInputs; ++i)
+            global[static_cast<std::size_t>(i)] = (globalInputs[i] - globalMean[i]) / globalScale[i];
         const std::size_t size = static_cast<std::size_t>(graph.features.size());
         if (normalised.size() < size)
             normalised.resize(size);
@@ -51,7 +88,7 @@ namespace ompl_portfolio
             for (int r = 0; r < x.rows(); ++r)
                 x(r, c) = (graph.features(r, c) - featureMean[c]) / featureScale[c];
         network_.forward(normalised.data(), graph.nodes(), graph.source.data(), graph.target.data(),
-                         graph.edges(), nullptr, outputs.data());
+                         graph.edges(), a.globalInputs > 0 ? global.data() : nullptr, outputs.data());
         if (task_ == PredictionTask::Regress)
         {
             for (int p = 0; p < a.outputs; ++p)
@@ -70,7 +107,8 @@ namespace ompl_portfolio
     std::vector<double> GnnModel::predict(const Scene &scene) const
     {
         std::vector<double> scores(planners_.size());
-        predictGraph(buildGraph(scene, graph_), scores.data());
+        const std::vector<float> global = globalInputsOf(scene);
+        predictGraph(buildGraph(scene, graph_), scores.data(), global.data());
         return scores;
     }
 
@@ -83,6 +121,8 @@ namespace ompl_portfolio
         j["task"] = toString(task_);
         j["planners"] = planners_;
         j["graph"] = {{"schema", toString(graph_.schema)}, {"k", graph_.k}};
+        if (global_ != GlobalFeatures::None)
+            j["global_features"] = toString(global_);
         j["architecture"] = {{"node_features", a.nodeFeatures},
                              {"edge_conv", a.edgeConv},
                              {"global_inputs", a.globalInputs},
@@ -95,6 +135,11 @@ namespace ompl_portfolio
                               {"feature_scale", vectorToJson(featureScale)},
                               {"output_offset", vectorToJson(outputOffset)},
                               {"output_scale", vectorToJson(outputScale)}};
+        if (global_ != GlobalFeatures::None)
+        {
+            j["normalisation"]["global_mean"] = vectorToJson(globalMean);
+            j["normalisation"]["global_scale"] = vectorToJson(globalScale);
+        }
         j["training"] = ordered_json::parse(trainingJson);
         j["metrics"] = ordered_json::parse(metricsJson);
         const std::vector<float> &values = network_.parameters();
@@ -173,10 +218,24 @@ namespace ompl_portfolio
             }
         }
 
+        // Files written before global features existed have none.
+        GlobalFeatures global = GlobalFeatures::None;
+        if (j.contains("global_features"))
+        {
+            try
+            {
+                global = globalFeaturesFromString(r.string(j, "global_features"));
+            }
+            catch (const Error &e)
+            {
+                r.fail(std::string("field 'global_features': ") + e.what());
+            }
+        }
+
         std::optional<GnnModel> model;
         try
         {
-            model.emplace(a, graph, task, planners);
+            model.emplace(a, graph, task, planners, global);
         }
         catch (const Error &e)
         {
@@ -186,6 +245,11 @@ namespace ompl_portfolio
         const ordered_json &n = r.at(j, "normalisation");
         model->featureMean = r.vector(n, "feature_mean", a.nodeFeatures, false, "normalisation.");
         model->featureScale = r.vector(n, "feature_scale", a.nodeFeatures, true, "normalisation.");
+        if (a.globalInputs > 0)
+        {
+            model->globalMean = r.vector(n, "global_mean", a.globalInputs, false, "normalisation.");
+            model->globalScale = r.vector(n, "global_scale", a.globalInputs, true, "normalisation.");
+        }
         model->outputOffset = r.vector(n, "output_offset", a.outputs, false, "normalisation.");
         model->outputScale = r.vector(n, "output_scale", a.outputs, true, "normalisation.");
         model->trainingJson = r.object(j, "training");

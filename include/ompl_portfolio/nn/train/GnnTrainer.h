@@ -21,6 +21,9 @@ namespace ompl_portfolio
         /// the lower validation loss at both sizes.
         Aggregation aggregation{Aggregation::Mean};
         Readout readout{Readout::Mean};
+        /// Per-problem inputs beside the graph, and the widths of their branch.
+        GlobalFeatures globalFeatures{GlobalFeatures::None};
+        std::vector<int> globalBranch{32};
     };
 
     struct TrainResult

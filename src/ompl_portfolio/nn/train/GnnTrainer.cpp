@@ -26,8 +26,19 @@ namespace ompl_portfolio
         architecture.aggregation = options.aggregation;
         architecture.readout = options.readout;
         architecture.outputs = planners;
-        TrainResult result{
-            GnnModel(architecture, options.graph, options.task, dataset.planners), {}, {}, 0.0, 0.0};
+        architecture.globalInputs = globalFeatureCount(options.globalFeatures);
+        if (architecture.globalInputs > 0)
+        {
+            if (options.globalBranch.empty())
+                throw Error("global features need a global branch of at least one layer");
+            architecture.globalBranch = options.globalBranch;
+        }
+        TrainResult result{GnnModel(architecture, options.graph, options.task, dataset.planners,
+                                    options.globalFeatures),
+                           {},
+                           {},
+                           0.0,
+                           0.0};
         GnnModel &model = result.model;
         result.split =
             splitByProblem(dataset, options.splitSeed, options.testFraction, options.validationFraction);
@@ -65,13 +76,41 @@ namespace ompl_portfolio
                         (graph.features.col(c).array() - model.featureMean[c]) / model.featureScale[c];
         }
 
+        // Global inputs, standardised the same way (per input, over the training problems).
+        const int globalInputs = architecture.globalInputs;
+        std::vector<Eigen::VectorXf> globals(dataset.problems.size());
+        if (globalInputs > 0)
+        {
+            for (std::size_t i = 0; i < dataset.problems.size(); ++i)
+            {
+                const std::vector<float> values = model.globalInputsOf(dataset.problems[i].problem.scene());
+                globals[i] = Eigen::Map<const Eigen::VectorXf>(values.data(), globalInputs);
+            }
+            for (int c = 0; c < globalInputs; ++c)
+            {
+                double sum = 0.0, squares = 0.0;
+                for (std::size_t i : split.train)
+                {
+                    sum += globals[i][c];
+                    squares += static_cast<double>(globals[i][c]) * globals[i][c];
+                }
+                const double n = static_cast<double>(split.train.size()), mean = sum / n,
+                             var = squares / n - mean * mean;
+                model.globalMean[c] = static_cast<float>(mean);
+                model.globalScale[c] = static_cast<float>(var > 1e-12 ? std::sqrt(var) : 1.0);
+            }
+            for (Eigen::VectorXf &g : globals)
+                g = (g - model.globalMean).cwiseQuotient(model.globalScale);
+        }
+
         GnnNetwork &network = model.network();
         network.initialize(options.seed);
-        auto batchOf = [&graphs](const std::vector<std::size_t> &indices, std::size_t begin, std::size_t end)
+        auto batchOf = [&graphs, &globals](const std::vector<std::size_t> &indices, std::size_t begin,
+                                           std::size_t end)
         {
             GraphBatch batch;
             for (std::size_t i = begin; i < end; ++i)
-                batch.add(graphs[indices[i]]);
+                batch.add(graphs[indices[i]], globals[indices[i]]);
             return batch;
         };
         const training::Outcome outcome = training::fit(
