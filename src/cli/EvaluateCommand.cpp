@@ -50,11 +50,13 @@ namespace ompl_portfolio::cli
             std::optional<std::uint64_t> splitSeed;
             int repetitions{5};
             std::size_t resamples{1000};
+            std::string table3Planner{"RRTConnect"};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
-            "evaluate", "Tables I and II: per-problem planner selection and easiest-problem selection on the "
-                        "held-out split, against Perfect (VBS), SBS, random and least obstacles");
+            "evaluate", "Tables I-III: per-problem planner selection, easiest-problem selection and TAMP "
+                        "sequence selection on the held-out split, against Perfect (VBS), SBS, random and "
+                        "least obstacles");
         cmd->add_option("--db", o->db, "Label database")->required();
         cmd->add_option("--models", o->models, "Model files, comma-separated (all trained on one split)")
             ->required()
@@ -72,6 +74,9 @@ namespace ompl_portfolio::cli
             ->capture_default_str();
         cmd->add_option("--resamples", o->resamples, "Bootstrap resamples over problems")
             ->check(CLI::Range(1, 100000))
+            ->capture_default_str();
+        cmd->add_option("--table3-planner", o->table3Planner,
+                        "Planner whose true times Table III (TAMP sequences) sums")
             ->capture_default_str();
         cmd->callback(
             [o]
@@ -94,6 +99,12 @@ namespace ompl_portfolio::cli
                                         "', which has no runs in database '" + o->db +
                                         "' (it has: " + joined(everything.planners, ", ") + ")");
                 const RuntimeDataset dataset = loadDataset(db, records.front().planners);
+                // Checked before the models score every problem, which takes a while.
+                if (std::find(dataset.planners.begin(), dataset.planners.end(), o->table3Planner) ==
+                    dataset.planners.end())
+                    throw Error("--table3-planner '" + o->table3Planner +
+                                "' is not among the evaluated planners (" + joined(dataset.planners, ", ") +
+                                ") of database '" + o->db + "'");
 
                 EvaluationSetup setup;
                 setup.database = o->db;
@@ -128,11 +139,12 @@ namespace ompl_portfolio::cli
                                 joined(o->models, ",") + " --out " + o->out + " --seed " +
                                 std::to_string(o->seed) + " --split-seed " + std::to_string(setup.splitSeed) +
                                 " --timing-repetitions " + std::to_string(o->repetitions) + " --resamples " +
-                                std::to_string(o->resamples);
+                                std::to_string(o->resamples) + " --table3-planner " + o->table3Planner;
 
                 EvaluationOptions options;
                 options.seed = o->seed;
                 options.bootstrapResamples = o->resamples;
+                options.table3Planner = o->table3Planner;
 
                 std::vector<MethodScores> methods;
                 methods.push_back(perfectScores(dataset, split.test));

@@ -70,7 +70,7 @@ namespace
     }
 } // namespace
 
-TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneAndTwo)
+TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneToThree)
 {
     TempDirectory dir;
     const std::string out = dir.file("report");
@@ -104,6 +104,28 @@ TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneAndTwo)
             EXPECT_GE(column[method]["total_s"].get<double>(),
                       column["Perfect (VBS)"]["total_s"].get<double>());
     }
+    // Table III: 100 feasible initial conditions for triples and for sequences of 3 and 5.
+    EXPECT_EQ(j["table3_setup"]["planner"], "RRTConnect");
+    EXPECT_EQ(j["table3_setup"]["conditions"].get<int>(), 100);
+    EXPECT_EQ(j["table3_setup"]["problems_without_cell"]["count"].get<int>(), 0) << "x <= 0.9 in nav2d";
+    EXPECT_FALSE(j["table3"].contains("SBS (RRTConnect)"));
+    for (const char *method : {"nav2d_trees", "Least obstacles", "Random"})
+        EXPECT_GE(j["table3"][method]["total_s"].get<double>(),
+                  j["table3"]["Perfect (VBS)"]["total_s"].get<double>())
+            << method;
+    EXPECT_TRUE(j["sequences"]["3"]["matches_table3"].get<bool>());
+    EXPECT_EQ(j["sequences"]["3"]["methods"]["nav2d_trees"]["total_s"],
+              j["table3"]["nav2d_trees"]["total_s"]);
+    EXPECT_EQ(j["sequences"]["5"]["conditions"].get<int>(), 100);
+    EXPECT_GE(j["sequences"]["5"]["methods"]["nav2d_trees"]["ratio_to_perfect"].get<double>(), 1.0);
+}
+
+TEST(EvaluateCommand, Table3PlannerNotEvaluated)
+{
+    TempDirectory dir;
+    expectOneLineError(runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", dir.file("o"),
+                               "--table3-planner", "PRM"}),
+                       {"PRM", kDb});
 }
 
 TEST(EvaluateCommand, MissingDatabase)

@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 using namespace ompl_portfolio;
 
 namespace
@@ -211,6 +214,7 @@ TEST(EvaluationJson, HasTablesWithHandValues)
     options.table2Iterations = 100;
     options.table2MinProblems = 4;
     options.table2MaxProblems = 4;
+    options.table3Planner = "B";
     EvaluationSetup setup;
     setup.command = "ompl_portfolio evaluate ...";
     const EvaluationReport report =
@@ -230,4 +234,147 @@ TEST(EvaluationJson, HasTablesWithHandValues)
     EXPECT_NE(md.find("| M |"), std::string::npos);
     const MethodScores twin = handMethod();
     EXPECT_THROW(evaluatePortfolio(d, handSplit(), {twin, twin}, setup, options), Error);
+}
+
+namespace
+{
+    /// Planners A and B; the cell of a pose is (x segment, theta quadrant), theta 0 -> quadrant 0,
+    /// theta 2 -> quadrant 1. Two disjoint triples from (segment 0, q0) to (segment 3, q0):
+    ///   path 1: p0 (0->1), p1 (1->2), p2 (2->3), all in q0; B's true times 0.2 each (0.6 s)
+    ///   path 2: p3, p4, p5 through q1;                       B's true times 0.5 each (1.5 s)
+    /// p6 starts at x = 0.95, in no cell. A's times are 1.0 everywhere (not used).
+    RuntimeDataset tampDataset()
+    {
+        RuntimeDataset d;
+        d.planners = {"A", "B"};
+        d.timeoutSeconds = 1.0;
+        struct Row
+        {
+            double startX, startTheta, goalX, goalTheta, bSeconds;
+        };
+        const std::vector<Row> rows{{0.05, 0.0, 0.15, 0.0, 0.2}, {0.15, 0.0, 0.25, 0.0, 0.2},
+                                    {0.25, 0.0, 0.35, 0.0, 0.2}, {0.05, 0.0, 0.15, 2.0, 0.5},
+                                    {0.15, 2.0, 0.25, 2.0, 0.5}, {0.25, 2.0, 0.35, 0.0, 0.5},
+                                    {0.95, 0.0, 0.35, 0.0, 0.1}};
+        for (std::size_t i = 0; i < rows.size(); ++i)
+        {
+            LabelledProblem lp;
+            lp.problem = test::openProblem("p" + std::to_string(i));
+            lp.problem.start = PlanarPose{rows[i].startX, 0.0, rows[i].startTheta};
+            lp.problem.goal = PlanarPose{rows[i].goalX, 0.9, rows[i].goalTheta};
+            lp.meanSeconds = {1.0, rows[i].bSeconds};
+            lp.solvedRuns = {10, 10};
+            lp.runs = {10, 10};
+            d.problems.push_back(lp);
+        }
+        return d;
+    }
+
+    const std::vector<std::size_t> kTampTest{0, 1, 2, 3, 4, 5, 6};
+
+    /// A regressor whose predicted times for B are path 1: 0.1, 0.1, 1.0 (sum 1.2) and path 2:
+    /// 0.3 each (sum 0.9). Summed as times it picks path 2 (true 1.5 s); summing its log scores
+    /// instead would pick path 1 (log 0.01 < log 0.027).
+    MethodScores tampRegressor()
+    {
+        std::vector<std::vector<double>> scores;
+        for (double t : {0.1, 0.1, 1.0, 0.3, 0.3, 0.3, 0.01})
+            scores.push_back({0.0, std::log(t)});
+        MethodScores m = method("regressor", scores, 0.0, true);
+        m.task = "regress";
+        return m;
+    }
+} // namespace
+
+TEST(TampTable, HandTriplesWithPredictedTimesSummedAsTimes)
+{
+    const RuntimeDataset d = tampDataset();
+    EvaluationOptions options;
+    options.table3Planner = "B";
+    MethodScores counts = method("obstacles", std::vector<std::vector<double>>(7, {3.0, 3.0}), 0.0, true);
+    counts.scores[3] = counts.scores[4] = counts.scores[5] = {1.0, 1.0}; // prefers path 2: 3 obstacles to 9
+    MethodScores classifier =
+        method("classifier", std::vector<std::vector<double>>(7, {0.0, 1.0}), 0.0, false);
+    classifier.table2Note = "a classifier";
+    const std::vector<MethodScores> methods{perfectScores(d, kTampTest), tampRegressor(), counts, classifier};
+    const TampTable t = tampTable(d, kTampTest, methods, options);
+    EXPECT_EQ(t.planner, "B");
+    EXPECT_EQ(t.heldOutProblems, 7U);
+    EXPECT_EQ(t.problemsWithoutCell, std::vector<std::string>{"p6"});
+    ASSERT_EQ(t.skipped.size(), 1U);
+    EXPECT_EQ(t.skipped[0], "classifier: a classifier");
+    const SequenceTable &triples = t.triples;
+    EXPECT_EQ(triples.possibleConditions, kPoseCells * kPoseCells);
+    EXPECT_EQ(triples.feasibleConditions, 1U);
+    ASSERT_EQ(triples.conditions.size(), 1U);
+    EXPECT_EQ(triples.conditions[0], (InitialCondition{0, 3 * kThetaQuadrants}));
+    EXPECT_EQ(triples.candidates, std::vector<std::uint64_t>{2});
+    ASSERT_EQ(triples.methods, (std::vector<std::string>{"Perfect (VBS)", "regressor", "obstacles"}));
+    EXPECT_NEAR(triples.totalSeconds[0], 0.6, 1e-12);
+    EXPECT_NEAR(triples.totalSeconds[1], 1.5, 1e-12);
+    EXPECT_NEAR(triples.totalSeconds[2], 1.5, 1e-12);
+    ASSERT_EQ(t.shortestPaths.size(), 2U);
+    EXPECT_EQ(t.shortestPaths[0].length, 3U);
+    EXPECT_EQ(t.shortestPaths[0].totalSeconds, triples.totalSeconds);
+    EXPECT_EQ(t.shortestPathMatchesTriples, true);
+    EXPECT_EQ(t.shortestPaths[1].length, 5U);
+    EXPECT_EQ(t.shortestPaths[1].feasibleConditions, 0U) << "no 5 consecutive moves exist";
+    EXPECT_TRUE(t.shortestPaths[1].conditions.empty());
+}
+
+TEST(TampTable, UnknownPlannerAndIncompleteMethodsAreErrors)
+{
+    const RuntimeDataset d = tampDataset();
+    EvaluationOptions options; // RRTConnect: not in this dataset
+    try
+    {
+        tampTable(d, kTampTest, {perfectScores(d, kTampTest)}, options);
+        FAIL() << "an unknown planner must throw";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("'RRTConnect'"), std::string::npos) << e.what();
+    }
+    options.table3Planner = "B";
+    EXPECT_THROW(tampTable(d, kTampTest, {method("short", {{0.0, 1.0}}, 0.0, true)}, options), Error);
+    RuntimeDataset bad = d;
+    bad.problems[2].problem.goal.theta = std::numeric_limits<double>::quiet_NaN();
+    try
+    {
+        tampTable(bad, kTampTest, {perfectScores(bad, kTampTest)}, options);
+        FAIL() << "a non-finite angle must throw";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("'p2'"), std::string::npos) << e.what();
+    }
+}
+
+TEST(TampTable, JsonAndMarkdown)
+{
+    const RuntimeDataset d = tampDataset();
+    EvaluationOptions options;
+    options.table3Planner = "B";
+    options.table2Iterations = 10;
+    DatasetSplit split;
+    split.train = {0, 1};
+    split.test = kTampTest;
+    const EvaluationReport report = evaluatePortfolio(
+        d, split, {perfectScores(d, kTampTest), tampRegressor()}, EvaluationSetup{}, options);
+    const auto j = nlohmann::json::parse(evaluationJson(report));
+    EXPECT_NEAR(j["table3"]["Perfect (VBS)"]["total_s"].get<double>(), 0.6, 1e-12);
+    EXPECT_NEAR(j["table3"]["regressor"]["total_s"].get<double>(), 1.5, 1e-12);
+    EXPECT_NEAR(j["table3"]["regressor"]["ratio_to_perfect"].get<double>(), 2.5, 1e-12);
+    EXPECT_EQ(j["table3_setup"]["planner"], "B");
+    EXPECT_EQ(j["table3_setup"]["feasible_conditions"].get<int>(), 1);
+    EXPECT_EQ(j["table3_setup"]["problems_without_cell"]["count"].get<int>(), 1);
+    EXPECT_EQ(j["table3_setup"]["candidates_per_condition"]["max"].get<double>(), 2.0);
+    EXPECT_TRUE(j["sequences"]["3"]["matches_table3"].get<bool>());
+    EXPECT_NEAR(j["sequences"]["3"]["methods"]["regressor"]["total_s"].get<double>(), 1.5, 1e-12);
+    EXPECT_EQ(j["sequences"]["5"]["conditions"].get<int>(), 0);
+    EXPECT_TRUE(j["sequences"]["5"]["methods"]["regressor"]["ratio_to_perfect"].is_null());
+    const std::string md = evaluationMarkdown(report);
+    EXPECT_NE(md.find("## Table III"), std::string::npos);
+    EXPECT_NE(md.find("| regressor | 1.500 (2.50) |"), std::string::npos) << md;
+    EXPECT_NE(md.find("p6"), std::string::npos) << "the problem in no cell is named";
 }

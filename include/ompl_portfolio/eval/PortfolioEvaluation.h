@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/eval/Bootstrap.h"
+#include "ompl_portfolio/eval/SequenceSelection.h"
 #include "ompl_portfolio/nn/RuntimeDataset.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
@@ -114,6 +115,9 @@ namespace ompl_portfolio
         std::size_t table2Iterations{1000};
         std::size_t table2MinProblems{2};
         std::size_t table2MaxProblems{10};
+        std::string table3Planner{"RRTConnect"};              ///< whose times Table III sums
+        std::size_t table3Conditions{100};                    ///< random initial conditions per length
+        std::vector<std::size_t> table3SequenceLengths{3, 5}; ///< shortest-path sequence lengths
     };
 
     /// Table I over `split.test` (problems no planner solves are listed, not scored). The SBS is
@@ -132,6 +136,16 @@ namespace ompl_portfolio
                                             const std::vector<MethodScores> &methods,
                                             const EvaluationOptions &options);
 
+    /// Table III over `test`: each held-out problem is a move from its start pose's cell to its goal
+    /// pose's cell (problems with a pose in no cell are listed and left out). Methods with
+    /// ranksProblems predict a move's cost as exp(score) for a regressor (task "regress": scores are
+    /// log seconds) and the score itself otherwise (the oracle's true times, obstacle counts,
+    /// random numbers); a sequence costs the sum. Triples by enumeration, then the shortest-path
+    /// search for each of options.table3SequenceLengths; true times are options.table3Planner's
+    /// mean times. Throws Error if that planner is not in the dataset or a method does not cover `test`.
+    TampTable tampTable(const RuntimeDataset &dataset, const std::vector<std::size_t> &test,
+                        const std::vector<MethodScores> &methods, const EvaluationOptions &options);
+
     /// Where the evaluation came from, reported verbatim.
     struct EvaluationSetup
     {
@@ -147,9 +161,9 @@ namespace ompl_portfolio
         std::vector<std::string> notes; ///< caveats, e.g. a model trained on other data
     };
 
-    /// Everything `ompl_portfolio evaluate` reports. Later parts (Table III, TAMP triples; real
-    /// execution of the portfolio, its children and a parallel race) are added here as members
-    /// beside table1 and table2 and written by evaluationJson / evaluationMarkdown.
+    /// Everything `ompl_portfolio evaluate` reports. Later parts (real execution of the portfolio,
+    /// its children and a parallel race) are added here as members beside the tables and written
+    /// by evaluationJson / evaluationMarkdown.
     struct EvaluationReport
     {
         EvaluationSetup setup;
@@ -157,19 +171,22 @@ namespace ompl_portfolio
         std::vector<MethodScores> methods; ///< kept for the per-method overhead statistics
         SelectionTable table1;
         EasiestProblemTable table2;
+        TampTable table3;
     };
 
-    /// Tables I and II for these methods.
+    /// Tables I, II and III for these methods.
     EvaluationReport evaluatePortfolio(const RuntimeDataset &dataset, const DatasetSplit &split,
                                        std::vector<MethodScores> methods, EvaluationSetup setup,
                                        const EvaluationOptions &options);
 
     /// One JSON object: setup, seeds, "table1" {method: {total_s, total_with_overhead_s,
-    /// gap_closed, par10, mcp, accuracy, ...}} and "table2" {planner: {method: {total_s,
-    /// ratio_to_perfect}}}. NaN values are written as null. Documented in docs/formats.md.
+    /// gap_closed, par10, mcp, accuracy, ...}}, "table2" {planner: {method: {total_s,
+    /// ratio_to_perfect}}}, "table3" {method: {total_s, ratio_to_perfect, ...}} with "table3_setup"
+    /// and "sequences" {length: {..., methods}}. NaN values are written as null. Documented in
+    /// docs/formats.md.
     std::string evaluationJson(const EvaluationReport &report);
 
     /// The Markdown report: command, seeds, split sizes, SBS/VBS ratio, unsolved problems, Tables
-    /// I and II, and how each number is computed.
+    /// I-III, and how each number is computed.
     std::string evaluationMarkdown(const EvaluationReport &report);
 } // namespace ompl_portfolio

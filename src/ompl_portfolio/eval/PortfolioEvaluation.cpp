@@ -329,6 +329,78 @@ namespace ompl_portfolio
         return table;
     }
 
+    TampTable tampTable(const RuntimeDataset &dataset, const std::vector<std::size_t> &test,
+                        const std::vector<MethodScores> &methods, const EvaluationOptions &options)
+    {
+        const auto plannerIt =
+            std::find(dataset.planners.begin(), dataset.planners.end(), options.table3Planner);
+        if (plannerIt == dataset.planners.end())
+            throw Error("evaluation: Table III planner '" + options.table3Planner +
+                        "' is not in the dataset (planners: " + joined(dataset.planners) + ")");
+        const auto planner = static_cast<std::size_t>(plannerIt - dataset.planners.begin());
+        TampTable table;
+        table.planner = options.table3Planner;
+        table.heldOutProblems = test.size();
+        std::vector<CellMove> moves;
+        std::vector<std::size_t> positions; // move -> position in `test`
+        std::vector<double> trueSeconds;
+        for (std::size_t k = 0; k < test.size(); ++k)
+        {
+            const LabelledProblem &lp = dataset.problems.at(test[k]);
+            std::optional<std::size_t> start, goal;
+            try
+            {
+                start = poseCell(lp.problem.start);
+                goal = poseCell(lp.problem.goal);
+            }
+            catch (const Error &e)
+            {
+                throw Error("evaluation: problem '" + lp.problem.id + "': " + e.what());
+            }
+            if (!start || !goal)
+            {
+                table.problemsWithoutCell.push_back(lp.problem.id);
+                continue;
+            }
+            moves.push_back({*start, *goal});
+            positions.push_back(k);
+            trueSeconds.push_back(lp.meanSeconds[planner]);
+        }
+        std::vector<SequenceMethod> costed;
+        for (const MethodScores &m : methods)
+        {
+            checkCoverage(m, test.size(), dataset.planners.size());
+            if (!m.ranksProblems)
+            {
+                table.skipped.push_back(
+                    m.name + ": " +
+                    (m.table2Note.empty() ? "scores are not comparable across problems" : m.table2Note));
+                continue;
+            }
+            SequenceMethod sm{m.name, {}};
+            for (std::size_t k : positions)
+            {
+                const double score = m.scores[k][planner];
+                sm.costs.push_back(m.task == "regress" ? std::exp(score) : score);
+            }
+            costed.push_back(std::move(sm));
+        }
+        const CellGraph graph(kPoseCells, std::move(moves));
+        table.triples = sequenceTable(graph, trueSeconds, costed, 3, SequenceSearch::TripleEnumeration,
+                                      options.table3Conditions, options.seed);
+        for (std::size_t length : options.table3SequenceLengths)
+        {
+            table.shortestPaths.push_back(sequenceTable(graph, trueSeconds, costed, length,
+                                                        SequenceSearch::ShortestPath,
+                                                        options.table3Conditions, options.seed));
+            if (length == 3)
+                table.shortestPathMatchesTriples =
+                    table.shortestPaths.back().conditions == table.triples.conditions &&
+                    table.shortestPaths.back().picks == table.triples.picks;
+        }
+        return table;
+    }
+
     EvaluationReport evaluatePortfolio(const RuntimeDataset &dataset, const DatasetSplit &split,
                                        std::vector<MethodScores> methods, EvaluationSetup setup,
                                        const EvaluationOptions &options)
@@ -340,6 +412,7 @@ namespace ompl_portfolio
         EvaluationReport report;
         report.table1 = selectionTable(dataset, split, methods, options);
         report.table2 = easiestProblemTable(dataset, split.test, methods, options);
+        report.table3 = tampTable(dataset, split.test, methods, options);
         report.setup = std::move(setup);
         report.options = options;
         report.methods = std::move(methods);
@@ -358,12 +431,13 @@ namespace ompl_portfolio
             return nlohmann::ordered_json::array({number(i.low), number(i.high)});
         }
 
-        /// Index of the oracle among Table II's methods, if it is there.
-        std::optional<std::size_t> perfectColumn(const EvaluationReport &report)
+        /// Index of the oracle among a table's methods, if it is there.
+        std::optional<std::size_t> perfectColumn(const EvaluationReport &report,
+                                                 const std::vector<std::string> &tableMethods)
         {
-            for (std::size_t m = 0; m < report.table2.methods.size(); ++m)
+            for (std::size_t m = 0; m < tableMethods.size(); ++m)
                 for (const MethodScores &method : report.methods)
-                    if (method.name == report.table2.methods[m] && method.kind == "oracle")
+                    if (method.name == tableMethods[m] && method.kind == "oracle")
                         return m;
             return std::nullopt;
         }
@@ -398,6 +472,51 @@ namespace ompl_portfolio
                 return "n/a";
             return fixed(e.value, digits) + " [" + fixed(e.interval.low, digits) + ", " +
                    fixed(e.interval.high, digits) + "]";
+        }
+
+        const char *searchName(SequenceSearch search)
+        {
+            return search == SequenceSearch::TripleEnumeration ? "triple enumeration" : "shortest path";
+        }
+
+        /// Min, median and max number of candidate sequences over a table's conditions (0 if none).
+        std::vector<double> candidateSpread(const SequenceTable &t)
+        {
+            std::vector<double> counts(t.candidates.begin(), t.candidates.end());
+            if (counts.empty())
+                return {0.0, 0.0, 0.0};
+            return {*std::min_element(counts.begin(), counts.end()), median(counts),
+                    *std::max_element(counts.begin(), counts.end())};
+        }
+
+        double sequenceRatioToPerfect(const EvaluationReport &report, const SequenceTable &t, std::size_t m)
+        {
+            const auto perfect = perfectColumn(report, t.methods);
+            return perfect ? ratio(t.totalSeconds[m], t.totalSeconds[*perfect])
+                           : std::numeric_limits<double>::quiet_NaN();
+        }
+
+        nlohmann::ordered_json sequenceMethodsJson(const EvaluationReport &report, const SequenceTable &t)
+        {
+            nlohmann::ordered_json methods = nlohmann::ordered_json::object();
+            for (std::size_t m = 0; m < t.methods.size(); ++m)
+                methods[t.methods[m]] = {{"total_s", t.totalSeconds[m]},
+                                         {"ratio_to_perfect", number(sequenceRatioToPerfect(report, t, m))},
+                                         {"picks_with_repeated_problem", t.picksWithRepeatedMove[m]}};
+            return methods;
+        }
+
+        nlohmann::ordered_json sequenceSetupJson(const SequenceTable &t)
+        {
+            const std::vector<double> spread = candidateSpread(t);
+            return {
+                {"length", t.length},
+                {"search", searchName(t.search)},
+                {"possible_conditions", t.possibleConditions},
+                {"feasible_conditions", t.feasibleConditions},
+                {"conditions", t.conditions.size()},
+                {"candidates_per_condition", {{"min", spread[0]}, {"median", spread[1]}, {"max", spread[2]}}},
+                {"problems_on_no_sequence", t.movesOnNoSequence}};
         }
     } // namespace
 
@@ -460,7 +579,7 @@ namespace ompl_portfolio
         }
         j["table1"] = table1;
         const EasiestProblemTable &t2 = report.table2;
-        const auto perfect = perfectColumn(report);
+        const auto perfect = perfectColumn(report, report.table2.methods);
         nlohmann::ordered_json table2 = nlohmann::ordered_json::object();
         for (std::size_t p = 0; p < t2.planners.size(); ++p)
         {
@@ -477,9 +596,114 @@ namespace ompl_portfolio
                              {"min_problems", t2.minProblems},
                              {"max_problems", t2.maxProblems},
                              {"skipped", t2.skipped}};
+        const TampTable &t3 = report.table3;
+        j["table3"] = sequenceMethodsJson(report, t3.triples);
+        nlohmann::ordered_json setup3 = sequenceSetupJson(t3.triples);
+        setup3["planner"] = t3.planner;
+        setup3["held_out_problems"] = t3.heldOutProblems;
+        setup3["problems_without_cell"] = {{"count", t3.problemsWithoutCell.size()},
+                                           {"ids", t3.problemsWithoutCell}};
+        setup3["cells"] = {
+            {"x_segments", kXSegments},
+            {"x_segment_width", 0.1},
+            {"x_range", {0.0, 0.1 * kXSegments}},
+            {"x_rule", "segment k = [k/10, (k+1)/10), the last includes 0.9; x outside: no cell"},
+            {"theta_quadrants", kThetaQuadrants},
+            {"theta_rule", "theta normalised to [0, 2pi); quadrant q = [q pi/2, (q+1) pi/2)"},
+            {"y", "ignored"}};
+        setup3["cost"] =
+            "sum of predicted times: exp(score) for regressors, the score otherwise (true time for "
+            "the oracle, obstacle count, random number); ties broken at random";
+        setup3["skipped"] = t3.skipped;
+        j["table3_setup"] = setup3;
+        nlohmann::ordered_json sequences = nlohmann::ordered_json::object();
+        for (const SequenceTable &t : t3.shortestPaths)
+        {
+            nlohmann::ordered_json entry = sequenceSetupJson(t);
+            entry["methods"] = sequenceMethodsJson(report, t);
+            if (t.length == 3 && t3.shortestPathMatchesTriples)
+                entry["matches_table3"] = *t3.shortestPathMatchesTriples;
+            sequences[std::to_string(t.length)] = entry;
+        }
+        j["sequences"] = sequences;
         j["notes"] = s.notes;
         return j.dump(2);
     }
+
+    namespace
+    {
+        /// The Table III section of the Markdown report.
+        std::string tampMarkdown(const EvaluationReport &report)
+        {
+            const TampTable &t3 = report.table3;
+            std::vector<const SequenceTable *> tables{&t3.triples};
+            for (const SequenceTable &t : t3.shortestPaths)
+                tables.push_back(&t);
+            std::ostringstream md;
+            md << "\n## Table III: task-and-motion planning sequences (" << t3.planner << ", "
+               << report.options.table3Conditions << " random initial conditions)\n\n";
+            md << "Each held-out problem is a move between cells: a cell is an x segment of 0.1 in [0, 0.9] "
+                  "(the last includes 0.9) and a quadrant of theta normalised to [0, 2 pi); y is ignored. An "
+                  "initial condition fixes the first element's start cell and the last element's goal cell, "
+                  "and "
+                  "each element must start in the cell where the previous one ends (a problem may be used "
+                  "again). For random feasible initial conditions, the same for every method, each method "
+                  "picks "
+                  "the sequence with the lowest sum of predicted times (exp of a regressor's predicted log "
+                  "time; "
+                  "obstacle counts for least obstacles; ties at random) and is charged the sum of the chosen "
+                  "problems' true mean "
+               << t3.planner
+               << " times. Triples are enumerated as in the paper; the shortest-path search (dynamic "
+                  "programming over elements still to go and cell) plans sequences of any length and, for "
+                  "length 3, made the same picks as the enumeration: "
+               << (t3.shortestPathMatchesTriples ? (*t3.shortestPathMatchesTriples ? "yes" : "**no**")
+                                                 : "not checked")
+               << ".\n\n";
+            md << "| method | triples (enumerated) s |";
+            for (const SequenceTable &t : t3.shortestPaths)
+                md << " length " << t.length << " (shortest path) s |";
+            md << "\n|---|";
+            for (std::size_t c = 0; c < tables.size(); ++c)
+                md << "---:|";
+            md << "\n";
+            for (std::size_t m = 0; m < t3.triples.methods.size(); ++m)
+            {
+                md << "| " << t3.triples.methods[m] << " |";
+                for (const SequenceTable *t : tables)
+                    md << " " << fixed(t->totalSeconds[m], 3) << " ("
+                       << fixed(sequenceRatioToPerfect(report, *t, m), 2) << ") |";
+                md << "\n";
+            }
+            md << "\nTotals in seconds over the conditions, ratio to Perfect in parentheses.\n\n";
+            md << "| sequences | feasible conditions | conditions used | candidates per condition (min / "
+                  "median / max) | problems on no sequence | picks repeating a problem |\n";
+            md << "|---|---:|---:|---|---:|---|\n";
+            for (const SequenceTable *t : tables)
+            {
+                const std::vector<double> spread = candidateSpread(*t);
+                std::vector<std::string> repeats;
+                for (std::size_t m = 0; m < t->methods.size(); ++m)
+                    repeats.push_back(t->methods[m] + " " + std::to_string(t->picksWithRepeatedMove[m]));
+                md << "| length " << t->length << ", " << searchName(t->search) << " | "
+                   << t->feasibleConditions << " of " << t->possibleConditions << " | "
+                   << t->conditions.size() << " | " << fixed(spread[0], 0) << " / " << fixed(spread[1], 1)
+                   << " / " << fixed(spread[2], 0) << " | " << t->movesOnNoSequence << " | "
+                   << joined(repeats) << " |\n";
+            }
+            md << "\nHeld-out problems: " << t3.heldOutProblems << "; with a start or goal pose in no cell "
+               << "(x outside [0, 0.9]), left out: " << t3.problemsWithoutCell.size()
+               << (t3.problemsWithoutCell.empty() ? "" : " (" + joined(t3.problemsWithoutCell) + ")")
+               << ".\n";
+            if (!t3.skipped.empty())
+            {
+                md << "\nNot in Table III:\n\n";
+                for (const std::string &skip : t3.skipped)
+                    md << "- " << skip << "\n";
+            }
+            return md.str();
+        }
+    } // namespace
 
     std::string evaluationMarkdown(const EvaluationReport &report)
     {
@@ -488,7 +712,7 @@ namespace ompl_portfolio
         const SelectionTable &t1 = report.table1;
         const EasiestProblemTable &t2 = report.table2;
         std::ostringstream md;
-        md << "# Portfolio evaluation (Tables I and II)\n\n";
+        md << "# Portfolio evaluation (Tables I-III)\n\n";
         md << "Regenerate with:\n\n```\n" << s.command << "\n```\n\n";
         md << "## Data and seeds\n\n";
         md << "- Database: `" << s.database << "` (fingerprint " << s.dataFingerprint << "), planners "
@@ -546,7 +770,7 @@ namespace ompl_portfolio
         for (std::size_t p = 0; p < t2.planners.size(); ++p)
             md << "---:|";
         md << "\n";
-        const auto perfect = perfectColumn(report);
+        const auto perfect = perfectColumn(report, report.table2.methods);
         for (std::size_t m = 0; m < t2.methods.size(); ++m)
         {
             md << "| " << t2.methods[m] << " |";
@@ -565,6 +789,7 @@ namespace ompl_portfolio
             for (const std::string &skip : t2.skipped)
                 md << "- " << skip << "\n";
         }
+        md << tampMarkdown(report);
         md << "\n## Models\n\n";
         for (const MethodScores &m : report.methods)
             if (!m.source.empty())
@@ -575,8 +800,7 @@ namespace ompl_portfolio
             for (const std::string &note : s.notes)
                 md << "- " << note << "\n";
         }
-        md << "\nNot yet reported: Table III (TAMP triples) and real execution (portfolio, children, "
-              "parallel race).\n";
+        md << "\nNot yet reported: real execution (portfolio, children, parallel race).\n";
         return md.str();
     }
 } // namespace ompl_portfolio
