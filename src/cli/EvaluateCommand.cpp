@@ -51,6 +51,7 @@ namespace ompl_portfolio::cli
             int repetitions{5};
             std::size_t resamples{1000};
             std::string table3Planner{"RRTConnect"};
+            std::string split{"test"};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -74,6 +75,11 @@ namespace ompl_portfolio::cli
             ->capture_default_str();
         cmd->add_option("--resamples", o->resamples, "Bootstrap resamples over problems")
             ->check(CLI::Range(1, 100000))
+            ->capture_default_str();
+        cmd->add_option("--split", o->split,
+                        "Problems the tables cover: test (held-out; the report) or validation (for "
+                        "choosing hyper-parameters without looking at the test split)")
+            ->check(CLI::IsMember({"test", "validation"}))
             ->capture_default_str();
         cmd->add_option("--table3-planner", o->table3Planner,
                         "Planner whose true times Table III (TAMP sequences) sums")
@@ -115,8 +121,16 @@ namespace ompl_portfolio::cli
                 setup.testFraction = records.front().testFraction;
                 setup.validationFraction = records.front().validationFraction;
                 setup.timingRepetitions = o->repetitions;
-                const DatasetSplit split =
+                DatasetSplit split =
                     splitByProblem(dataset, setup.splitSeed, setup.testFraction, setup.validationFraction);
+                // Every table reads split.test; model selection swaps in the validation problems.
+                if (o->split == "validation")
+                {
+                    split.test = split.validation;
+                    setup.notes.push_back("tables cover the validation split (" +
+                                          std::to_string(split.validation.size()) +
+                                          " problems), not the held-out test split");
+                }
                 if (split.test.empty())
                     throw Error("database '" + o->db + "' has no held-out (test) problems for split seed " +
                                 std::to_string(setup.splitSeed) + " (" +
@@ -139,7 +153,8 @@ namespace ompl_portfolio::cli
                                 joined(o->models, ",") + " --out " + o->out + " --seed " +
                                 std::to_string(o->seed) + " --split-seed " + std::to_string(setup.splitSeed) +
                                 " --timing-repetitions " + std::to_string(o->repetitions) + " --resamples " +
-                                std::to_string(o->resamples) + " --table3-planner " + o->table3Planner;
+                                std::to_string(o->resamples) + " --table3-planner " + o->table3Planner +
+                                (o->split == "test" ? "" : " --split " + o->split);
 
                 EvaluationOptions options;
                 options.seed = o->seed;

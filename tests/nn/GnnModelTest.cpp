@@ -230,3 +230,83 @@ TEST(GnnModel, ModelWithoutAggregationFieldsPredictsAsBefore)
         EXPECT_EQ(bits, expected[i]) << "score " << i << " = " << scores[i] << " bits 0x" << std::hex << bits;
     }
 }
+
+namespace
+{
+    GnnModel modelWithHandMadeFeatures()
+    {
+        GnnArchitecture a;
+        a.nodeFeatures = 8;
+        a.edgeConv = {{8}, {4}};
+        a.globalInputs = globalFeatureCount(GlobalFeatures::HandMade);
+        a.globalBranch = {5};
+        a.head = {6};
+        a.outputs = 2;
+        a.aggregation = Aggregation::Mean;
+        a.readout = Readout::Sqrt;
+        GnnModel model(a, GraphOptions{}, PredictionTask::Regress, {"RRT", "RRTConnect"}, GlobalFeatures::HandMade);
+        model.network().initialize(5);
+        for (int i = 0; i < a.globalInputs; ++i)
+        {
+            model.globalMean[i] = 0.2f * static_cast<float>(i);
+            model.globalScale[i] = 1.0f + 0.3f * static_cast<float>(i);
+        }
+        return model;
+    }
+} // namespace
+
+TEST(GnnModel, GlobalFeaturesAreSavedLoadedAndUsed)
+{
+    test::TempDirectory dir;
+    const GnnModel model = modelWithHandMadeFeatures();
+    model.save(dir.file("g.json"));
+    const GnnModel loaded = GnnModel::load(dir.file("g.json"));
+    EXPECT_EQ(loaded.globalFeatures(), GlobalFeatures::HandMade);
+    EXPECT_EQ(loaded.toText(), model.toText());
+    const auto a = scoresOn(model, 10), b = scoresOn(loaded, 10);
+    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+
+    // The branch's inputs reach the output: other normalisation, other predictions.
+    GnnModel shifted = model;
+    shifted.globalMean.array() += 1.0f;
+    EXPECT_NE(scoresOn(shifted, 10), a);
+
+    // A model with global inputs cannot silently run on a graph alone.
+    const Nav2dProblem problem = Nav2dGenerator().generate(3, 0);
+    double scores[2];
+    EXPECT_THROW(model.predictGraph(buildGraph(problem.scene(), model.graphOptions()), scores), Error);
+    const std::vector<float> global = model.globalInputsOf(problem.scene());
+    model.predictGraph(buildGraph(problem.scene(), model.graphOptions()), scores, global.data());
+    const std::vector<double> viaScene = model.predict(problem.scene());
+    EXPECT_EQ(scores[0], viaScene[0]);
+    EXPECT_EQ(scores[1], viaScene[1]);
+}
+
+TEST(GnnModel, GlobalFeaturesMustMatchTheArchitecture)
+{
+    GnnArchitecture a;
+    a.globalInputs = 3;
+    a.globalBranch = {4};
+    a.outputs = 1;
+    EXPECT_THROW(GnnModel(a, GraphOptions{}, PredictionTask::Regress, {"RRT"}, GlobalFeatures::HandMade), Error);
+    EXPECT_THROW(GnnModel(a, GraphOptions{}, PredictionTask::Regress, {"RRT"}, GlobalFeatures::None), Error);
+
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(modelWithHandMadeFeatures().toText());
+    for (const char *bad : {"hand", "none"})
+    {
+        j["global_features"] = bad;
+        j.erase("fnv1a64");
+        j["fnv1a64"] = toHex(fnv1a64(j.dump()));
+        try
+        {
+            GnnModel::fromText(j.dump(), "global.json");
+            ADD_FAILURE() << "global_features '" << bad << "' loaded";
+        }
+        catch (const Error &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("global.json"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("global"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_THROW(globalFeaturesFromString("all"), Error);
+}

@@ -141,3 +141,27 @@ TEST(SelectionMetrics, SpearmanAndSelectionQualityOnHandComputedCases)
     EXPECT_DOUBLE_EQ(q.bestSeconds, 1 + 3 + 5);
     EXPECT_NEAR(q.accuracy, 2.0 / 3.0, 1e-12);
 }
+
+TEST(GnnTrainer, LearnsWithHandMadeGlobalFeatures)
+{
+    const RuntimeDataset d = syntheticDataset(200);
+    TrainOptions options = quickOptions(PredictionTask::Regress);
+    options.globalFeatures = GlobalFeatures::HandMade;
+    options.globalBranch = {8};
+    const TrainResult r = trainGnn(d, options);
+    EXPECT_EQ(r.model.globalFeatures(), GlobalFeatures::HandMade);
+    EXPECT_EQ(r.model.network().architecture().globalBranch, std::vector<int>{8});
+    // Standardisation fitted on the training split: the obstacle count (feature 0) varies.
+    EXPECT_NE(r.model.globalScale[0], 1.0f);
+    EXPECT_LT(r.history.back().trainLoss, r.history.front().trainLoss);
+    std::vector<std::vector<double>> scores, times;
+    for (std::size_t i : r.split.test)
+    {
+        scores.push_back(r.model.predict(d.problems[i].problem.scene()));
+        times.push_back(d.problems[i].meanSeconds);
+    }
+    EXPECT_GT(selectionQuality(scores, times).accuracy, 0.9);
+
+    options.globalBranch.clear();
+    EXPECT_THROW(trainGnn(d, options), Error);
+}
