@@ -88,6 +88,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/nn/GnnModel.cpp
   src/ompl_portfolio/nn/FcNetwork.cpp
   src/ompl_portfolio/nn/FcModel.cpp
+  src/ompl_portfolio/nn/EnsembleModel.cpp
   src/ompl_portfolio/nn/ModelDocument.cpp
   src/ompl_portfolio/nn/RuntimePredictor.cpp
   src/ompl_portfolio/nn/RuntimeDataset.cpp
@@ -132,6 +133,7 @@ add_executable(ompl_portfolio_cli
   src/cli/BenchmarkCommand.cpp
   src/cli/ExportMeshesCommand.cpp
   src/cli/EvaluateCommand.cpp
+  src/cli/EnsembleCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

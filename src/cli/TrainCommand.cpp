@@ -77,7 +77,7 @@ namespace ompl_portfolio::cli
         cmd->add_option("--head", o->head, "Hidden widths of the head (paper: 512)")->capture_default_str();
         cmd->add_option("--aggregation", o->aggregation,
                         "EdgeConv: sum (the paper's) or mean of the messages arriving at a node (mean trains "
-                        "the paper-size network; sum is how models/nav2d_gnn_regress.json was trained)")
+                        "the paper-size network)")
             ->check(CLI::IsMember({"sum", "mean"}))
             ->capture_default_str();
         cmd->add_option("--readout", o->readout,

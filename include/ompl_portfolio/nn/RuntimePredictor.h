@@ -35,7 +35,7 @@ namespace ompl_portfolio
     /// Indices of `scores` from lowest (fastest) to highest; ties keep planner order.
     std::vector<std::size_t> rankingOf(const std::vector<double> &scores);
 
-    /// Load any model file (`kind` gnn, trees or fc); throws Error naming the file.
+    /// Load any model file (`kind` gnn, trees, fc or ensemble); throws Error naming the file.
     std::unique_ptr<RuntimePredictor> loadPredictor(const std::string &path);
     /// The same for a model file's text; `origin` names it in errors.
     std::unique_ptr<RuntimePredictor> predictorFromText(const std::string &text, const std::string &origin);

@@ -4,6 +4,7 @@
 #include "ompl_portfolio/baselines/TreeModel.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/nn/EnsembleModel.h"
 #include "ompl_portfolio/nn/FcModel.h"
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/nn/PredictionTask.h"
@@ -65,6 +66,8 @@ namespace ompl_portfolio
             return std::make_unique<TreeModel>(TreeModel::fromText(text, origin));
         if (kind == "fc")
             return std::make_unique<FcModel>(FcModel::fromText(text, origin));
+        if (kind == "ensemble")
+            return std::make_unique<EnsembleModel>(EnsembleModel::fromText(text, origin));
         return std::make_unique<GnnModel>(GnnModel::fromText(text, origin));
     }
 } // namespace ompl_portfolio
