@@ -108,6 +108,9 @@ add_library(ompl_portfolio SHARED
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
   src/ompl_portfolio/benchmark/BenchmarkConfig.cpp
   src/ompl_portfolio/baselines/SimpleBaselines.cpp
+  src/ompl_portfolio/core/Svg.cpp
+  src/ompl_portfolio/scene/SceneSvg.cpp
+  src/ompl_portfolio/eval/SvgPlot.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC

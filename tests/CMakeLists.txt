@@ -99,3 +99,8 @@ target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_
 ompl_portfolio_add_test(test_eval
   SOURCES eval/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
+
+# SVG drawing, evaluation plots and the obstacle ablation (`explain`).
+target_sources(test_core PRIVATE core/SvgTest.cpp)
+target_sources(test_scene PRIVATE scene/SceneSvgTest.cpp)
+target_sources(test_eval PRIVATE eval/SvgPlotTest.cpp)

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/core/Svg.h"
+#include "ompl_portfolio/scene/Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// What to change from the default look of a planar scene drawing (obstacles grey, the body
+    /// at its start green and at its goal purple, each labelled "start" / "goal").
+    struct SceneDrawing
+    {
+        /// [object] fill colour (SVG paint); an empty vector or entry keeps the default.
+        std::vector<std::string> fills;
+        /// [object] label at the object's centre (start and goal: beside the box); an empty
+        /// vector keeps the defaults, an empty entry draws no label.
+        std::vector<std::string> labels;
+    };
+
+    /// Draws a planar scene into the rectangle (left, top, width, height) of `svg`, workspace y
+    /// up, scaled uniformly and centred: every object as its rotated box, and the scene's bounds
+    /// (where the body's centre may go) as a dashed outline. The view covers the bounds and every
+    /// object. Throws Error for a scene that is not planar or fills/labels of the wrong size.
+    void drawPlanarScene(SvgWriter &svg, const Scene &scene, double left, double top, double width,
+                         double height, const SceneDrawing &drawing = {});
+
+    /// The four corners of an object's box in the workspace plane (x, y), counter-clockwise.
+    std::vector<SvgPoint> planarCorners(const WorkspaceObject &object);
+} // namespace ompl_portfolio
