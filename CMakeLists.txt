@@ -111,6 +111,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/Svg.cpp
   src/ompl_portfolio/scene/SceneSvg.cpp
   src/ompl_portfolio/eval/SvgPlot.cpp
+  src/ompl_portfolio/eval/ObstacleAblation.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC
@@ -134,6 +135,7 @@ add_executable(ompl_portfolio_cli
   src/cli/BenchmarkCommand.cpp
   src/cli/ExportMeshesCommand.cpp
   src/cli/EvaluateCommand.cpp
+  src/cli/ExplainCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

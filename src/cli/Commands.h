@@ -15,4 +15,5 @@ namespace ompl_portfolio::cli
     void addBenchmarkCommand(CLI::App &app);
     void addExportMeshesCommand(CLI::App &app);
     void addEvaluateCommand(CLI::App &app);
+    void addExplainCommand(CLI::App &app);
 } // namespace ompl_portfolio::cli

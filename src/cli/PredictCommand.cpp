@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 
 namespace ompl_portfolio::cli
@@ -49,8 +48,7 @@ namespace ompl_portfolio::cli
                             j["ranking"].push_back(names[i]);
                         nlohmann::ordered_json values;
                         for (std::size_t i = 0; i < names.size(); ++i)
-                            values[names[i]] =
-                                model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]);
+                            values[names[i]] = predictedValue(scores[i], model.predictsTime());
                         j[model.predictsTime() ? "predicted_s" : "probability"] = values;
                         j["inference_us"] = micros;
                         std::printf("%s\n", j.dump().c_str());
@@ -59,7 +57,7 @@ namespace ompl_portfolio::cli
                     std::printf("%s:", record.problem.id.c_str());
                     for (std::size_t i : order)
                         std::printf(model.predictsTime() ? " %s %.4fs" : " %s p=%.3f", names[i].c_str(),
-                                    model.predictsTime() ? std::exp(scores[i]) : std::exp(-scores[i]));
+                                    predictedValue(scores[i], model.predictsTime()));
                     std::printf("  (%.1f us)\n", micros);
                 }
             });

@@ -24,6 +24,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addBenchmarkCommand(app);
     ompl_portfolio::cli::addExportMeshesCommand(app);
     ompl_portfolio::cli::addEvaluateCommand(app);
+    ompl_portfolio::cli::addExplainCommand(app);
     try
     {
         app.parse(argc, argv);

@@ -35,6 +35,10 @@ namespace ompl_portfolio
     /// Indices of `scores` from lowest (fastest) to highest; ties keep planner order.
     std::vector<std::size_t> rankingOf(const std::vector<double> &scores);
 
+    /// A score in the unit a user reads: predicted seconds exp(score) if `predictsTime`, else
+    /// the classifier's probability of the planner being fastest, exp(-score).
+    double predictedValue(double score, bool predictsTime);
+
     /// Load any model file (`kind` gnn, trees or fc); throws Error naming the file.
     std::unique_ptr<RuntimePredictor> loadPredictor(const std::string &path);
     /// The same for a model file's text; `origin` names it in errors.

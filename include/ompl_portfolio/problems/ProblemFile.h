@@ -20,6 +20,11 @@ namespace ompl_portfolio
     /// "FILE:LINE: what" for an unreadable file, a malformed or truncated line, or a duplicate id.
     std::vector<ProblemRecord> readProblemFile(const std::string &path);
 
+    /// The problem of `records` (read from `path`) with this id; throws Error naming the id, the
+    /// file and the number of problems in it if there is none.
+    const ProblemRecord &findProblem(const std::vector<ProblemRecord> &records, const std::string &id,
+                                     const std::string &path);
+
     /// Write problems, one line each, atomically: a temporary file beside `path` is renamed
     /// over it, so a failed or killed write never leaves a half-written file.
     void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace ompl_portfolio
@@ -36,6 +37,11 @@ namespace ompl_portfolio
         std::stable_sort(order.begin(), order.end(),
                          [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
         return order;
+    }
+
+    double predictedValue(double score, bool predictsTime)
+    {
+        return predictsTime ? std::exp(score) : std::exp(-score);
     }
 
     std::vector<std::size_t> RuntimePredictor::ranking(const Scene &scene) const

@@ -49,6 +49,17 @@ namespace ompl_portfolio
         return records;
     }
 
+    const ProblemRecord &findProblem(const std::vector<ProblemRecord> &records, const std::string &id,
+                                     const std::string &path)
+    {
+        for (const ProblemRecord &record : records)
+            if (record.problem.id == id)
+                return record;
+        throw Error("unknown problem id '" + id + "' in problem file '" + path + "' (" +
+                    std::to_string(records.size()) + " problems" +
+                    (records.empty() ? "" : ", the first is '" + records.front().problem.id + "'") + ")");
+    }
+
     void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems)
     {
         std::string text;
