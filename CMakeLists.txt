@@ -112,6 +112,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/SceneSvg.cpp
   src/ompl_portfolio/eval/SvgPlot.cpp
   src/ompl_portfolio/eval/ObstacleAblation.cpp
+  src/ompl_portfolio/eval/EvaluationPlots.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC

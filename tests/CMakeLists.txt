@@ -103,5 +103,5 @@ ompl_portfolio_add_test(test_eval
 # SVG drawing, evaluation plots and the obstacle ablation (`explain`).
 target_sources(test_core PRIVATE core/SvgTest.cpp)
 target_sources(test_scene PRIVATE scene/SceneSvgTest.cpp)
-target_sources(test_eval PRIVATE eval/SvgPlotTest.cpp eval/ObstacleAblationTest.cpp)
+target_sources(test_eval PRIVATE eval/SvgPlotTest.cpp eval/ObstacleAblationTest.cpp eval/EvaluationPlotsTest.cpp)
 target_sources(test_cli PRIVATE cli/ExplainCommandTest.cpp)

@@ -4,6 +4,7 @@
 #include "ompl_portfolio/baselines/SimpleBaselines.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/eval/EvaluationPlots.h"
 #include "ompl_portfolio/eval/PortfolioEvaluation.h"
 
 #include <algorithm>
@@ -59,7 +60,8 @@ namespace ompl_portfolio::cli
         cmd->add_option("--models", o->models, "Model files, comma-separated (all trained on one split)")
             ->required()
             ->delimiter(',');
-        cmd->add_option("--out", o->out, "Directory for report.md and evaluation.json")->required();
+        cmd->add_option("--out", o->out, "Directory for report.md, evaluation.json and the plots (.svg)")
+            ->required();
         cmd->add_flag("--json", o->json, "Print the evaluation as one JSON object on stdout");
         cmd->add_option("--seed", o->seed,
                         "Seed of the bootstrap, random baseline, tie-breaks and Table II draws")
@@ -180,6 +182,10 @@ namespace ompl_portfolio::cli
                                     "evaluation");
                 writeFileAtomically((std::filesystem::path(o->out) / "report.md").string(),
                                     evaluationMarkdown(report), "report");
+                const std::vector<EvaluationPlot> plots = evaluationPlots(report);
+                for (const EvaluationPlot &plot : plots)
+                    writeFileAtomically((std::filesystem::path(o->out) / plot.file).string(), plot.svg,
+                                        "plot");
                 if (o->json)
                 {
                     std::printf("%s\n", json.c_str());
@@ -190,7 +196,8 @@ namespace ompl_portfolio::cli
                         "%-24s total %8.3f s  with overhead %8.3f s  gap closed %6.3f  accuracy %.3f\n",
                         r.method.c_str(), r.totalSeconds, r.totalWithOverheadSeconds, r.gapClosed.value,
                         r.accuracy.value);
-                std::printf("wrote %s/report.md and %s/evaluation.json\n", o->out.c_str(), o->out.c_str());
+                std::printf("wrote %s/report.md, %s/evaluation.json and %zu plots (.svg)\n", o->out.c_str(),
+                            o->out.c_str(), plots.size());
             });
     }
 } // namespace ompl_portfolio::cli

@@ -154,3 +154,21 @@ TEST(EvaluateCommand, EmptyTestSplit)
                                "--split-seed", std::to_string(seed)}),
                        {db, "no held-out"});
 }
+
+TEST(EvaluateCommand, WritesPlotsLinkedFromTheReport)
+{
+    TempDirectory dir;
+    const std::string out = dir.file("report");
+    const ProcessResult r = runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", out, "--resamples",
+                                    "20", "--timing-repetitions", "1"});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const std::string report = readFile(out + "/report.md", "report");
+    for (const char *plot :
+         {"predicted_vs_true_nav2d_trees.svg", "cumulative_runtime.svg", "winners.svg", "problems.svg"})
+    {
+        const std::string svg = readFile(out + "/" + plot, "plot");
+        EXPECT_EQ(svg.rfind("<?xml", 0), 0U) << plot;
+        EXPECT_NE(svg.find("</svg>"), std::string::npos) << plot;
+        EXPECT_NE(report.find(std::string("(") + plot + ")"), std::string::npos) << plot << " not linked";
+    }
+}

@@ -80,6 +80,7 @@ namespace ompl_portfolio
         double par10Seconds{0.0};             ///< mean PAR10 time of the picks
         double mcpSeconds{0.0};               ///< mean (pick's time - best time)
         Estimate accuracy;                    ///< fraction of problems whose pick is a fastest planner
+        std::vector<std::size_t> picks;       ///< [SelectionTable::solvable entry] the chosen planner
     };
 
     /// Table I: one row per method, over the held-out problems some planner solves.
@@ -91,6 +92,7 @@ namespace ompl_portfolio
         double vbsSeconds{0.0};            ///< per-problem best, same problems
         std::size_t solvableProblems{0};   ///< problems the table covers
         std::vector<std::string> unsolved; ///< ids of held-out problems no planner solved (excluded)
+        std::vector<std::size_t> solvable; ///< positions in split.test of the problems covered
     };
 
     /// Table II: for each planner, the sum over iterations of the true time of the problem each
@@ -157,6 +159,8 @@ namespace ompl_portfolio
         std::vector<MethodScores> methods; ///< kept for the per-method overhead statistics
         SelectionTable table1;
         EasiestProblemTable table2;
+        /// [held-out problem] the problem and its labels, in the order of every method's scores.
+        std::vector<LabelledProblem> heldOut;
     };
 
     /// Tables I and II for these methods.

@@ -6,6 +6,7 @@
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/core/SplitMix64.h"
+#include "ompl_portfolio/eval/EvaluationPlots.h"
 #include "ompl_portfolio/eval/SelectionMetrics.h"
 
 #include <nlohmann/json.hpp>
@@ -193,6 +194,7 @@ namespace ompl_portfolio
             throw Error("evaluation: no held-out problem is solved by any planner (" +
                         std::to_string(split.test.size()) + " held-out problems)");
         table.solvableProblems = solvable.size();
+        table.solvable = solvable;
         const std::size_t sbs =
             SingleBestPredictor::fromTraining(dataset, split.train).fixedRanking().front();
         table.sbsPlanner = dataset.planners[sbs];
@@ -243,6 +245,7 @@ namespace ompl_portfolio
             row.gapClosedWithOverhead.value =
                 nanIfNone(gapClosed(table.sbsSeconds, table.vbsSeconds, row.totalWithOverheadSeconds));
             row.accuracy.value = totals.accuracy;
+            row.picks = picks;
 
             std::vector<double> gaps, gapsWithOverhead, accuracies;
             for (const auto &resample : resamples)
@@ -343,6 +346,8 @@ namespace ompl_portfolio
         report.setup = std::move(setup);
         report.options = options;
         report.methods = std::move(methods);
+        for (std::size_t i : split.test)
+            report.heldOut.push_back(dataset.problems.at(i));
         return report;
     }
 
@@ -565,7 +570,10 @@ namespace ompl_portfolio
             for (const std::string &skip : t2.skipped)
                 md << "- " << skip << "\n";
         }
-        md << "\n## Models\n\n";
+        md << "\n## Plots\n\n";
+        for (const EvaluationPlot &plot : evaluationPlots(report))
+            md << "![" << plot.file << "](" << plot.file << ")\n\n" << plot.caption << "\n\n";
+        md << "## Models\n\n";
         for (const MethodScores &m : report.methods)
             if (!m.source.empty())
                 md << "- " << m.name << ": `" << m.source << "` (" << m.kind << ", " << m.task << ")\n";
