@@ -71,6 +71,7 @@ namespace
         EvaluationSetup setup;
         setup.testProblems = split.test.size();
         EvaluationOptions options;
+        options.table3Planner = "A"; // Table III sums one planner's times; this dataset has A and B
         options.bootstrapResamples = 20;
         options.table2Iterations = 10;
         return evaluatePortfolio(d, split, std::move(methods), setup, options);
