@@ -15,5 +15,6 @@ namespace ompl_portfolio::cli
     void addBenchmarkCommand(CLI::App &app);
     void addExportMeshesCommand(CLI::App &app);
     void addEvaluateCommand(CLI::App &app);
+    void addExplainCommand(CLI::App &app);
     void addEnsembleCommand(CLI::App &app);
 } // namespace ompl_portfolio::cli
