@@ -12,6 +12,7 @@ endif()
 option(OMPL_PORTFOLIO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_PORTFOLIO_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(OMPL_PORTFOLIO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OMPL_PORTFOLIO_SANITIZE_THREAD "Build with ThreadSanitizer (exclusive with OMPL_PORTFOLIO_SANITIZE)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -19,6 +20,10 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 if(OMPL_PORTFOLIO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(OMPL_PORTFOLIO_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 include(GNUInstallDirs)
@@ -103,6 +108,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
   src/ompl_portfolio/nn/DefaultModel.cpp
   src/ompl_portfolio/planning/PortfolioPlanner.cpp
+  src/ompl_portfolio/planning/RacePlanner.cpp
   src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
   src/ompl_portfolio/benchmark/BenchmarkExperiments.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp

@@ -55,7 +55,7 @@ target_compile_definitions(test_nn PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SO
 
 # The installed CMake package works for a downstream project (find_package + link + run).
 # Not in sanitizer builds: a consumer without the sanitizer runtime cannot load that library.
-if(NOT OMPL_PORTFOLIO_SANITIZE)
+if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
   add_test(NAME PackageConsumer
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_BINARY_DIR}/package_test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
@@ -70,13 +70,14 @@ ompl_portfolio_add_test(test_benchmark
 
 # Counts heap allocations with a replaced operator new, so it is its own executable; sanitizers
 # replace the allocator themselves.
-if(NOT OMPL_PORTFOLIO_SANITIZE)
+if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
   ompl_portfolio_add_test(test_inference_allocation
     SOURCES nn/InferenceAllocationTest.cpp)
 endif()
 
 ompl_portfolio_add_test(test_planning
-  SOURCES planning/PortfolioPlannerTest.cpp)
+  SOURCES planning/PortfolioPlannerTest.cpp planning/RacePlannerTest.cpp planning/Nav2dSetupTest.cpp
+  LIBRARIES Threads::Threads)
 
 # Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
 ompl_portfolio_add_test(test_benchmark_runner

@@ -6,6 +6,8 @@
 #include <ompl/base/Planner.h>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace ompl_portfolio
 {
@@ -19,4 +21,18 @@ namespace ompl_portfolio
 
     /// The paper's portfolio, in its order: RRT, RRTConnect, TRRT, LazyRRT.
     const std::vector<std::string> &defaultPortfolio();
+
+    /// The `children` parameter of a meta-planner (PortfolioPlanner, RacePlanner): comma-separated
+    /// names from planners(), blanks around them ignored. Throws Error for an unknown name (listing
+    /// the known ones), a name given twice, or `parent`, the meta-planner's own name.
+    std::vector<std::string> childPlannerNames(const std::string &names, const std::string &parent);
+
+    /// Names joined with "," (the inverse of childPlannerNames).
+    std::string joinPlannerNames(const std::vector<std::string> &names);
+
+    /// A new planner from planners() per name, for `si`, with OMPL's default parameters (as the
+    /// labels were made); each gets `pdef` if it is set.
+    std::vector<ompl::base::PlannerPtr> makePlanners(const std::vector<std::string> &names,
+                                                     const ompl::base::SpaceInformationPtr &si,
+                                                     const ompl::base::ProblemDefinitionPtr &pdef = nullptr);
 } // namespace ompl_portfolio

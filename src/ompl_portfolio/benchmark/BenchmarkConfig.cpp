@@ -48,6 +48,7 @@ namespace ompl_portfolio
             // project additions
             {"bitrrt", "BiTRRT"},
             {"portfolio", "Portfolio"},
+            {"race", "Race"},
         };
         return table;
     }

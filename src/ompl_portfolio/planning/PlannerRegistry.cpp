@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
+#include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
+#include "ompl_portfolio/planning/RacePlanner.h"
 
 #include <ompl/geometric/planners/AnytimePathShortening.h>
 #include <ompl/geometric/planners/cforest/CForest.h>
@@ -30,7 +32,9 @@
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
+#include <algorithm>
 #include <mutex>
+#include <sstream>
 
 namespace ompl_portfolio
 {
@@ -82,6 +86,7 @@ namespace ompl_portfolio
                            registerPlanner<og::AnytimePathShortening>(r, "AnytimePathShortening");
                            registerPlanner<og::CForest>(r, "CForest");
                            registerPlanner<PortfolioPlanner>(r, kPortfolioPlannerName);
+                           registerPlanner<RacePlanner>(r, kRacePlannerName);
                        });
         return registry;
     }
@@ -90,5 +95,49 @@ namespace ompl_portfolio
     {
         static const std::vector<std::string> names{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
         return names;
+    }
+
+    std::vector<std::string> childPlannerNames(const std::string &names, const std::string &parent)
+    {
+        std::vector<std::string> result;
+        std::stringstream stream(names);
+        std::string name;
+        while (std::getline(stream, name, ','))
+        {
+            name.erase(0, name.find_first_not_of(" \t"));
+            name.erase(name.find_last_not_of(" \t") + 1);
+            if (name.empty())
+                continue;
+            planners().get(name); // throws for an unknown name, listing the known ones
+            if (name == parent)
+                throw Error("a " + parent + " planner cannot be its own child");
+            if (std::find(result.begin(), result.end(), name) != result.end())
+                throw Error("child planner '" + name + "' is listed twice");
+            result.push_back(name);
+        }
+        return result;
+    }
+
+    std::string joinPlannerNames(const std::vector<std::string> &names)
+    {
+        std::string joined;
+        for (const std::string &name : names)
+            joined += (joined.empty() ? "" : ",") + name;
+        return joined;
+    }
+
+    std::vector<ompl::base::PlannerPtr> makePlanners(const std::vector<std::string> &names,
+                                                     const ompl::base::SpaceInformationPtr &si,
+                                                     const ompl::base::ProblemDefinitionPtr &pdef)
+    {
+        std::vector<ompl::base::PlannerPtr> result;
+        for (const std::string &name : names)
+        {
+            ompl::base::PlannerPtr planner = planners().get(name)(si);
+            if (pdef)
+                planner->setProblemDefinition(pdef);
+            result.push_back(std::move(planner));
+        }
+        return result;
     }
 } // namespace ompl_portfolio

@@ -13,35 +13,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace ompl_portfolio
 {
     namespace
     {
-        std::vector<std::string> splitNames(const std::string &names)
-        {
-            std::vector<std::string> result;
-            std::stringstream stream(names);
-            std::string name;
-            while (std::getline(stream, name, ','))
-            {
-                name.erase(0, name.find_first_not_of(" \t"));
-                name.erase(name.find_last_not_of(" \t") + 1);
-                if (!name.empty())
-                    result.push_back(name);
-            }
-            return result;
-        }
-
-        std::string joinNames(const std::vector<std::string> &names)
-        {
-            std::string joined;
-            for (const std::string &name : names)
-                joined += (joined.empty() ? "" : ",") + name;
-            return joined;
-        }
-
         std::size_t indexOf(const std::vector<std::string> &names, const std::string &name)
         {
             return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
@@ -94,15 +70,7 @@ namespace ompl_portfolio
 
     void PortfolioPlanner::setChildren(const std::string &names)
     {
-        std::vector<std::string> parsed = splitNames(names);
-        for (std::size_t i = 0; i < parsed.size(); ++i)
-        {
-            planners().get(parsed[i]); // throws for an unknown name, listing the known ones
-            if (parsed[i] == kPortfolioPlannerName)
-                throw Error("a portfolio cannot be its own child");
-            if (indexOf(parsed, parsed[i]) != i)
-                throw Error("child planner '" + parsed[i] + "' is listed twice");
-        }
+        std::vector<std::string> parsed = childPlannerNames(names, kPortfolioPlannerName);
         if (parsed == childNames_)
             return;
         childNames_ = std::move(parsed);
@@ -113,11 +81,11 @@ namespace ompl_portfolio
     std::string PortfolioPlanner::getChildren() const
     {
         if (!childNames_.empty())
-            return joinNames(childNames_);
+            return joinPlannerNames(childNames_);
         std::vector<std::string> names;
         for (const auto &child : children_)
             names.push_back(child->getName());
-        return joinNames(names);
+        return joinPlannerNames(names);
     }
 
     void PortfolioPlanner::setFallback(const std::string &name)
@@ -162,14 +130,7 @@ namespace ompl_portfolio
             names = predictor_ ? predictor_->planners() : defaultPortfolio();
         if (!fallbackName_.empty() && indexOf(names, fallbackName_) == names.size())
             names.push_back(fallbackName_); // a fallback outside the portfolio still has to run
-        children_.clear();
-        for (const std::string &name : names)
-        {
-            ompl::base::PlannerPtr child = planners().get(name)(si_);
-            if (pdef_)
-                child->setProblemDefinition(pdef_);
-            children_.push_back(std::move(child));
-        }
+        children_ = makePlanners(names, si_, pdef_);
     }
 
     void PortfolioPlanner::setup()
@@ -217,7 +178,7 @@ namespace ompl_portfolio
         const std::vector<std::string> names = sceneProviders().names();
         if (names.size() != 1)
             throw Error(names.empty() ? std::string("no scene provider is registered")
-                                      : "several scene providers are registered (" + joinNames(names) +
+                                      : "several scene providers are registered (" + joinPlannerNames(names) +
                                             "); set the parameter scene_provider");
         return sceneProviders().get(names.front());
     }
@@ -259,7 +220,7 @@ namespace ompl_portfolio
             }
             if (std::none_of(childScores.begin(), childScores.end(),
                              [](double v) { return std::isfinite(v); }))
-                throw Error("the model predicts none of the children (" + joinNames(childNames) + ")");
+                throw Error("the model predicts none of the children (" + joinPlannerNames(childNames) + ")");
         }
         catch (const std::exception &e)
         {
