@@ -67,6 +67,8 @@ TEST_F(BenchmarkRunnerTest, LogsBecomeAPlannerArenaDatabaseWithThePortfolioDecis
     EXPECT_EQ(db.integer("SELECT count(*) FROM runs"), 12);
     EXPECT_EQ(db.integer("SELECT count(*) FROM runs WHERE chosen_planner IS NOT NULL"), 4);
     EXPECT_EQ(db.rows("SELECT problem_id FROM experiments ORDER BY id LIMIT 1").at(0).at(0), "easy-1");
+    // Process CPU time per run, carried into the database by ompl_benchmark_statistics.
+    EXPECT_EQ(db.integer("SELECT count(*) FROM runs WHERE cpu_time > 0"), 12);
 
     const auto summaries = summarizeStatisticsDatabase(dir.file("out/benchmark.db"));
     ASSERT_EQ(summaries.size(), 3u);
@@ -85,7 +87,13 @@ TEST_F(BenchmarkRunnerTest, LogsBecomeAPlannerArenaDatabaseWithThePortfolioDecis
     EXPECT_GT(summaries[0].meanSelectionMicros, 0.0);
     EXPECT_GT(summaries[0].p99SelectionMicros, 0.0);
     EXPECT_DOUBLE_EQ(summaries[0].meanChildrenRun, 1.0);
+    for (const PlannerSummary &s : summaries)
+    {
+        ASSERT_TRUE(s.totalCpuSeconds.has_value()) << s.planner;
+        EXPECT_GT(*s.totalCpuSeconds, 0.0) << s.planner;
+    }
     const std::string table = summaryTable(summaries);
+    EXPECT_NE(table.find("CPU s"), std::string::npos) << table;
     EXPECT_NE(table.find("geometric_Portfolio chose:"), std::string::npos) << table;
     EXPECT_NE(table.find("RRT-short"), std::string::npos) << table;
     EXPECT_NE(table.find("x the best single planner"), std::string::npos) << table;
@@ -93,6 +101,38 @@ TEST_F(BenchmarkRunnerTest, LogsBecomeAPlannerArenaDatabaseWithThePortfolioDecis
     const std::string pdf = writeStatisticsPlots(dir.file("out/benchmark.db"));
     EXPECT_EQ(pdf, dir.file("out/benchmark.pdf"));
     EXPECT_EQ(test::readBytes(pdf).substr(0, 5), "%PDF-");
+}
+
+TEST_F(BenchmarkRunnerTest, TheRaceRecordsItsWinnerAndTheCpuTimeOfAllItsThreads)
+{
+    // A winner where some child solves the problem, none where no child can; CPU time either way
+    // (how it compares with wall time depends on the cores and the load, so it is not asserted).
+    const std::vector<BenchmarkExperiment> both{nav2dExperiment(test::easyProblem("easy")),
+                                                nav2dExperiment(test::infeasibleProblem("blocked"))};
+    const std::vector<PlannerInstance> race{
+        {"Race", "", {{"children", "RRTConnect,RRT", "bench.cfg:5"}}, "bench.cfg:4"}};
+    const BenchmarkLimits shortLimits{0.2, 4096.0, 2, false};
+    const auto logs = runBenchmarks(both, race, shortLimits, dir.file("out"));
+    writeStatisticsDatabase(logs, dir.file("out/benchmark.db"));
+    test::SqliteConnection db(dir.file("out/benchmark.db"), true);
+    EXPECT_EQ(db.integer("SELECT count(*) FROM runs"), 4);
+    EXPECT_EQ(db.integer("SELECT count(*) FROM runs r JOIN experiments e ON r.experimentid = e.id WHERE "
+                         "e.problem_id = 'easy' AND r.winner_planner IN ('RRTConnect', 'RRT') AND "
+                         "r.winner_planner_index IN (0, 1) AND r.solved = 1"),
+              2);
+    EXPECT_EQ(db.integer("SELECT count(*) FROM runs r JOIN experiments e ON r.experimentid = e.id WHERE "
+                         "e.problem_id = 'blocked' AND r.winner_planner IS NULL AND r.solved = 0 AND "
+                         "r.children_run = 2 AND r.children_crashed = 0 AND r.cpu_time > 0"),
+              2);
+
+    const auto summaries = summarizeStatisticsDatabase(dir.file("out/benchmark.db"));
+    ASSERT_EQ(summaries.size(), 1u);
+    EXPECT_TRUE(summaries[0].race);
+    int won = 0;
+    for (const auto &winner : summaries[0].winners)
+        won += winner.second;
+    EXPECT_EQ(won, 2); // the two runs on the solvable problem
+    EXPECT_NE(summaryTable(summaries).find("geometric_Race won by:"), std::string::npos);
 }
 
 TEST_F(BenchmarkRunnerTest, ASecondRunKeepsFinishedExperiments)

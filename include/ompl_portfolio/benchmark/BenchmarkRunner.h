@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,9 @@ namespace ompl_portfolio
         int solved{0};
         /// Wall time of solve() (Benchmark's "time"), unsolved runs as recorded (about the limit).
         double totalSeconds{0.0};
+        /// Process CPU time of the runs ("cpu time", all threads); unset for a database made
+        /// before runBenchmarks recorded it.
+        std::optional<double> totalCpuSeconds;
         double meanSeconds{0.0};
         double medianSeconds{0.0};
         /// Unsolved runs count as 10 times the time limit.
@@ -80,6 +84,10 @@ namespace ompl_portfolio
         double p99SelectionMicros{0.0};
         /// Mean number of children that ran per solve (above 1 only in schedule mode).
         double meanChildrenRun{0.0};
+        /// True for a RacePlanner; then how often each child won (runs without a winner are
+        /// not counted).
+        bool race{false};
+        std::map<std::string, int> winners;
     };
 
     /// Build a planner instance for a problem: the type from planners() (or a PortfolioPlanner
@@ -91,6 +99,11 @@ namespace ompl_portfolio
 
     /// Runs experiments with ompl::tools::Benchmark and writes one OMPL log per experiment to
     /// `outputDirectory`/<experiment name>.log (atomically, when the experiment is complete).
+    /// Besides OMPL's run properties each run records "validity checks INTEGER" (if the
+    /// experiment counts them) and "cpu time REAL": the CPU time of the whole process (every
+    /// thread, so a RacePlanner's children count) from Benchmark's pre-run to its post-run
+    /// event. That spans solve() and Benchmark's bookkeeping after it (planner data, solution
+    /// checks and, with `simplify`, simplification), which "time REAL" leaves out.
     /// Experiments whose log already exists are skipped, so a killed benchmark resumes where it
     /// stopped. Returns the paths of every experiment's log, done now or before.
     std::vector<std::string> runBenchmarks(const std::vector<BenchmarkExperiment> &experiments,

@@ -10,6 +10,7 @@
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/String.h>
 
 #include <algorithm>
 #include <cctype>
@@ -24,6 +25,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <time.h>
 
 extern char **environ;
 
@@ -49,6 +51,14 @@ namespace ompl_portfolio
                 if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
                     c = '_';
             return result.empty() ? "experiment" : result;
+        }
+
+        /// CPU time of the process, all threads, in seconds.
+        double processCpuSeconds()
+        {
+            timespec ts{};
+            clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+            return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
         }
 
         /// Runs a program found on PATH with stdout discarded and stderr into `errorFile`;
@@ -193,15 +203,21 @@ namespace ompl_portfolio
                                 "two planners are named '" + planner->getName() + "'; rename one");
                 benchmark.addPlanner(planner);
             }
-            if (experiment.takeValidityChecks)
-                benchmark.setPreRunEvent([&](const ompl::base::PlannerPtr &)
-                                         { experiment.takeValidityChecks(); });
+            double cpuAtStart = 0.0;
+            benchmark.setPreRunEvent(
+                [&](const ompl::base::PlannerPtr &)
+                {
+                    if (experiment.takeValidityChecks)
+                        experiment.takeValidityChecks();
+                    cpuAtStart = processCpuSeconds(); // last: nothing of ours counts
+                });
             const fs::path pathsDirectory = fs::path(outputDirectory) / (fileName + ".paths");
             std::map<std::string, int> runIndex;
             std::map<std::string, double> shortest;
             benchmark.setPostRunEvent(
                 [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
                 {
+                    run["cpu time REAL"] = ompl::toString(processCpuSeconds() - cpuAtStart); // first
                     if (experiment.takeValidityChecks)
                         run["validity checks INTEGER"] = std::to_string(experiment.takeValidityChecks());
                     const int index = runIndex[planner->getName()]++;
@@ -295,10 +311,16 @@ namespace ompl_portfolio
         std::unique_ptr<sqlite3, int (*)(sqlite3 *)> closer(db, sqlite3_close);
 
         const bool portfolioColumns = hasColumn(db, database, "runs", "chosen_planner");
+        const bool cpuColumn = hasColumn(db, database, "runs", "cpu_time");
+        const bool raceColumns = hasColumn(db, database, "runs", "children_crashed");
+        const bool winnerColumn = hasColumn(db, database, "runs", "winner_planner");
         SqliteStatement runs(db,
                              std::string("SELECT p.name, r.time, r.solved, e.timelimit, ") +
                                  (portfolioColumns ? "r.chosen_planner, r.selection_time_us, r.children_run"
                                                    : "NULL, NULL, NULL") +
+                                 (cpuColumn ? ", r.cpu_time" : ", NULL") +
+                                 (winnerColumn ? ", r.winner_planner" : ", NULL") +
+                                 (raceColumns ? ", r.children_crashed" : ", NULL") +
                                  " FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id"
                                  " JOIN experiments e ON r.experimentid = e.id ORDER BY p.id, r.id",
                              database);
@@ -326,6 +348,11 @@ namespace ompl_portfolio
             summary.totalSeconds += time;
             summary.par10Seconds += solved ? time : 10.0 * limit;
             times[planner].push_back(time);
+            if (!runs.isNull(7))
+                summary.totalCpuSeconds = summary.totalCpuSeconds.value_or(0.0) + runs.real(7);
+            if (!runs.isNull(8))
+                summary.winners[runs.text(8)] += 1;
+            summary.race = summary.race || !runs.isNull(9);
             const std::string chosen = runs.text(4);
             if (!chosen.empty())
             {
@@ -362,15 +389,31 @@ namespace ompl_portfolio
         for (const PlannerSummary &s : summaries)
             width = std::max(width, static_cast<int>(s.planner.size()));
         char line[512];
-        std::snprintf(line, sizeof line, "%-*s %6s %8s %11s %10s %10s %11s\n", width, "planner", "runs",
-                      "solved", "total s", "mean s", "median s", "PAR10 s");
+        std::snprintf(line, sizeof line, "%-*s %6s %8s %11s %11s %10s %10s %11s\n", width, "planner", "runs",
+                      "solved", "total s", "CPU s", "mean s", "median s", "PAR10 s");
         out << line;
         for (const PlannerSummary &s : summaries)
         {
-            std::snprintf(line, sizeof line, "%-*s %6d %7.1f%% %11.3f %10.4f %10.4f %11.3f\n", width,
+            char cpu[32] = "-";
+            if (s.totalCpuSeconds)
+                std::snprintf(cpu, sizeof cpu, "%.3f", *s.totalCpuSeconds);
+            std::snprintf(line, sizeof line, "%-*s %6d %7.1f%% %11.3f %11s %10.4f %10.4f %11.3f\n", width,
                           s.planner.c_str(), s.runs, s.runs ? 100.0 * s.solved / s.runs : 0.0, s.totalSeconds,
-                          s.meanSeconds, s.medianSeconds, s.par10Seconds);
+                          cpu, s.meanSeconds, s.medianSeconds, s.par10Seconds);
             out << line;
+        }
+        for (const PlannerSummary &s : summaries)
+        {
+            if (!s.race)
+                continue;
+            out << s.planner << (s.winners.empty() ? " won by: no child in any run" : " won by:");
+            for (const auto &winner : s.winners)
+            {
+                std::snprintf(line, sizeof line, " %s %.1f%%", winner.first.c_str(),
+                              100.0 * winner.second / s.runs);
+                out << line;
+            }
+            out << "\n";
         }
         for (const PlannerSummary &s : summaries)
         {
@@ -390,7 +433,8 @@ namespace ompl_portfolio
             // Against the fastest planner that is not a portfolio: what a user would otherwise pick.
             const PlannerSummary *best = nullptr;
             for (const PlannerSummary &other : summaries)
-                if (other.chosen.empty() && (best == nullptr || other.totalSeconds < best->totalSeconds))
+                if (other.chosen.empty() && !other.race &&
+                    (best == nullptr || other.totalSeconds < best->totalSeconds))
                     best = &other;
             if (best != nullptr && best->totalSeconds > 0.0)
             {

@@ -52,6 +52,7 @@ namespace ompl_portfolio
         }
         double real(int i) { return sqlite3_column_double(stmt_, i); }
         std::int64_t integer(int i) { return sqlite3_column_int64(stmt_, i); }
+        bool isNull(int i) { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
 
     private:
         sqlite3 *db_;
