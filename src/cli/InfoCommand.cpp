@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
+#include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/label/DatasetSummary.h"
+#include "ompl_portfolio/nn/RuntimeDataset.h"
 
 #include <cstdio>
 
@@ -13,15 +15,53 @@ namespace ompl_portfolio::cli
         {
             std::string db;
             bool json{false};
+            std::string exportSplit, out;
+            std::uint64_t splitSeed{1};
+            double testFraction{0.2}, validationFraction{0.1};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand("info", "Summarise a label database");
         cmd->add_option("db", o->db, "Label database")->required();
         cmd->add_flag("--json", o->json, "Print one JSON object");
+        CLI::Option *exportSplit =
+            cmd->add_option("--export-split", o->exportSplit,
+                            "Write the problems of one side of the training split (train, validation or "
+                            "test) as a problem file, e.g. the held-out problems for a benchmark")
+                ->check(CLI::IsMember({"train", "validation", "test"}));
+        cmd->add_option("--split-seed", o->splitSeed, "Split seed of --export-split (as in train/evaluate)")
+            ->capture_default_str()
+            ->needs(exportSplit);
+        cmd->add_option("--test-fraction", o->testFraction, "Test fraction of --export-split")
+            ->capture_default_str()
+            ->needs(exportSplit);
+        cmd->add_option("--validation-fraction", o->validationFraction,
+                        "Validation fraction (of the rest) of --export-split")
+            ->capture_default_str()
+            ->needs(exportSplit);
+        CLI::Option *out = cmd->add_option("--out", o->out, "Problem file written by --export-split");
+        exportSplit->needs(out);
+        out->needs(exportSplit);
         cmd->callback(
             [o]
             {
                 const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
+                if (!o->exportSplit.empty())
+                {
+                    const std::vector<ProblemRecord> records =
+                        splitProblems(db, o->splitSeed, splitPartNamed(o->exportSplit), o->testFraction,
+                                      o->validationFraction);
+                    std::string text;
+                    for (const ProblemRecord &record : records)
+                        text += record.line + '\n';
+                    writeFileAtomically(o->out, text, "problem file");
+                    std::printf(
+                        "%s: wrote the %zu %s problems of split seed %llu (test fraction %g, validation "
+                        "fraction %g) to %s\n",
+                        o->db.c_str(), records.size(), o->exportSplit.c_str(),
+                        static_cast<unsigned long long>(o->splitSeed), o->testFraction, o->validationFraction,
+                        o->out.c_str());
+                    return;
+                }
                 const DatasetSummary s = summarize(db);
                 if (o->json)
                 {

@@ -3,6 +3,7 @@
 #include "cli/Subprocess.h"
 #include "ompl_portfolio/label/DatasetSummary.h"
 #include "ompl_portfolio/label/RuntimeLabeller.h"
+#include "ompl_portfolio/nn/RuntimeDataset.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "support/Problems.h"
@@ -187,6 +188,31 @@ namespace
         const ProcessResult text = runCli({"info", db});
         expectSuccess(text);
         EXPECT_TRUE(contains(text.out, "3 problems (3 labelled), 12 runs")) << text.out;
+    }
+
+    TEST(Cli, InfoExportsOneSideOfTheSplitAsAProblemFile)
+    {
+        const TempDirectory dir;
+        const std::string problems = dir.file("problems.jsonl"), db = dir.file("labels.db");
+        generate(problems, 6);
+        expectSuccess(runCli(labelArguments(problems, db)));
+        const std::string out = dir.file("held_out.jsonl");
+        const ProcessResult r = runCli({"info", db, "--export-split", "test", "--split-seed", "2",
+                                        "--test-fraction", "0.5", "--out", out});
+        expectSuccess(r);
+        const LabelDatabase database(db, LabelDatabase::Mode::ReadOnly);
+        std::string expected;
+        for (const ProblemRecord &record : splitProblems(database, 2, SplitPart::Test, 0.5, 0.1))
+            expected += record.line + "\n";
+        ASSERT_FALSE(expected.empty()) << "pick another split seed: the test side is empty";
+        EXPECT_EQ(test::readBytes(out), expected);
+        EXPECT_TRUE(contains(r.out, "test problems of split seed 2")) << r.out;
+        // The file is a problem file: it reads back.
+        EXPECT_EQ(readProblemFile(out).size(), test::lineCount(expected));
+
+        expectOneLineError(runCli({"info", db, "--export-split", "held-out", "--out", out}),
+                           {"--export-split"});
+        expectOneLineError(runCli({"info", db, "--out", out}), {"--out", "--export-split"});
     }
 
     TEST(Cli, MergedShardsEqualAnUnshardedLabelling)

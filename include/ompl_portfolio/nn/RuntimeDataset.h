@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/label/LabelDatabase.h"
 #include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/problems/ProblemFile.h"
 
 #include <cstdint>
 #include <string>
@@ -46,4 +47,23 @@ namespace ompl_portfolio
     };
     DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed, double testFraction = 0.2,
                                 double validationFraction = 0.1);
+
+    /// One side of a DatasetSplit.
+    enum class SplitPart
+    {
+        Train,
+        Validation,
+        Test
+    };
+
+    /// "train", "validation" or "test"; throws Error naming the three otherwise.
+    SplitPart splitPartNamed(const std::string &name);
+
+    /// The problems on one side of the split of `db` that training and evaluation use: the
+    /// problems with runs of every planner (loadDataset(db)), split by splitByProblem with these
+    /// settings. In database order, each with its line exactly as stored, so a problem file of
+    /// them (e.g. for a benchmark of the held-out problems) labels and benchmarks as the same
+    /// problems.
+    std::vector<ProblemRecord> splitProblems(const LabelDatabase &db, std::uint64_t seed, SplitPart part,
+                                             double testFraction = 0.2, double validationFraction = 0.1);
 } // namespace ompl_portfolio

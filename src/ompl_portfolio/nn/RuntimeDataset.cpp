@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <set>
+#include <unordered_set>
 
 namespace ompl_portfolio
 {
@@ -89,5 +90,34 @@ namespace ompl_portfolio
                 split.train.push_back(i);
         }
         return split;
+    }
+
+    SplitPart splitPartNamed(const std::string &name)
+    {
+        if (name == "train")
+            return SplitPart::Train;
+        if (name == "validation")
+            return SplitPart::Validation;
+        if (name == "test")
+            return SplitPart::Test;
+        throw Error("unknown split part '" + name + "' (known: train, validation, test)");
+    }
+
+    std::vector<ProblemRecord> splitProblems(const LabelDatabase &db, std::uint64_t seed, SplitPart part,
+                                             double testFraction, double validationFraction)
+    {
+        const RuntimeDataset dataset = loadDataset(db);
+        const DatasetSplit split = splitByProblem(dataset, seed, testFraction, validationFraction);
+        const std::vector<std::size_t> &side = part == SplitPart::Train        ? split.train
+                                               : part == SplitPart::Validation ? split.validation
+                                                                               : split.test;
+        std::unordered_set<std::string> ids;
+        for (std::size_t i : side)
+            ids.insert(dataset.problems[i].problem.id);
+        std::vector<ProblemRecord> records;
+        for (ProblemRecord &record : db.problems())
+            if (ids.count(record.problem.id))
+                records.push_back(std::move(record));
+        return records;
     }
 } // namespace ompl_portfolio
