@@ -103,6 +103,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/eval/HeldOutMetrics.cpp
   src/ompl_portfolio/eval/Bootstrap.cpp
   src/ompl_portfolio/eval/PortfolioEvaluation.cpp
+  src/ompl_portfolio/eval/ExecutionResults.cpp
   src/ompl_portfolio/baselines/ProblemFeatures.cpp
   src/ompl_portfolio/baselines/TreeModel.cpp
   src/ompl_portfolio/scene/RigidBodySceneProvider.cpp

@@ -2,9 +2,11 @@
 #include "Commands.h"
 
 #include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
+#include "ompl_portfolio/core/FileIO.h"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl/util/String.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -65,6 +67,18 @@ namespace ompl_portfolio::cli
                     limits.runCount = o->runCount;
                 if (o->timeLimit > 0.0)
                     limits.timeLimitSeconds = o->timeLimit;
+                // Recorded beside the results, so a report of them (evaluate --execution) names it.
+                std::string command = "ompl_portfolio benchmark " + o->config + " --out " + out;
+                if (o->seed >= 0)
+                    command += " --seed " + std::to_string(o->seed);
+                if (o->runCount > 0)
+                    command += " --run-count " + std::to_string(o->runCount);
+                if (o->timeLimit > 0.0)
+                    command += " --time-limit " + ompl::toString(o->timeLimit);
+                std::error_code ec; // a directory that cannot be made fails the write below, naming it
+                std::filesystem::create_directories(out, ec);
+                writeFileAtomically((std::filesystem::path(out) / kBenchmarkCommandFile).string(),
+                                    command + "\n", "benchmark command");
                 std::printf("benchmark %s: %zu experiments x %zu planners x %u runs, %.3g s limit -> %s\n",
                             o->config.c_str(), experiments.size(), planners.size(), limits.runCount,
                             limits.timeLimitSeconds, out.c_str());
@@ -75,7 +89,7 @@ namespace ompl_portfolio::cli
                                                                         std::printf("%s\n", message.c_str());
                                                                         std::fflush(stdout);
                                                                     });
-                const std::string database = (std::filesystem::path(out) / "benchmark.db").string();
+                const std::string database = (std::filesystem::path(out) / kBenchmarkDatabaseFile).string();
                 writeStatisticsDatabase(logs, database);
                 if (o->plots)
                     std::printf("plots: %s\n", writeStatisticsPlots(database).c_str());

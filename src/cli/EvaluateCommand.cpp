@@ -5,6 +5,8 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/eval/PortfolioEvaluation.h"
+#include "ompl_portfolio/planning/PortfolioPlanner.h"
+#include "ompl_portfolio/planning/RacePlanner.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -50,6 +52,7 @@ namespace ompl_portfolio::cli
             std::optional<std::uint64_t> splitSeed;
             int repetitions{5};
             std::size_t resamples{1000};
+            std::string execution;
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -73,6 +76,10 @@ namespace ompl_portfolio::cli
         cmd->add_option("--resamples", o->resamples, "Bootstrap resamples over problems")
             ->check(CLI::Range(1, 100000))
             ->capture_default_str();
+        cmd->add_option(
+            "--execution", o->execution,
+            "Output directory of `ompl_portfolio benchmark` (holding benchmark.db) with real runs of "
+            "the portfolio, its children and the race: adds the execution section");
         cmd->callback(
             [o]
             {
@@ -94,6 +101,15 @@ namespace ompl_portfolio::cli
                                         "', which has no runs in database '" + o->db +
                                         "' (it has: " + joined(everything.planners, ", ") + ")");
                 const RuntimeDataset dataset = loadDataset(db, records.front().planners);
+                std::optional<ExecutionResults> execution;
+                if (!o->execution.empty())
+                {
+                    // Read first: a bad benchmark directory fails before the long part.
+                    std::vector<std::string> methods = dataset.planners;
+                    methods.push_back(kPortfolioPlannerName);
+                    methods.push_back(kRacePlannerName);
+                    execution = readExecutionResults(o->execution, methods);
+                }
 
                 EvaluationSetup setup;
                 setup.database = o->db;
@@ -128,7 +144,10 @@ namespace ompl_portfolio::cli
                                 joined(o->models, ",") + " --out " + o->out + " --seed " +
                                 std::to_string(o->seed) + " --split-seed " + std::to_string(setup.splitSeed) +
                                 " --timing-repetitions " + std::to_string(o->repetitions) + " --resamples " +
-                                std::to_string(o->resamples);
+                                std::to_string(o->resamples) +
+                                (o->execution.empty() ? "" : " --execution " + o->execution);
+                if (execution)
+                    compareWithLabels(*execution, dataset, split.test);
 
                 EvaluationOptions options;
                 options.seed = o->seed;
@@ -169,8 +188,9 @@ namespace ompl_portfolio::cli
                 chance.ranksProblems = true;
                 methods.push_back(std::move(chance));
 
-                const EvaluationReport report =
+                EvaluationReport report =
                     evaluatePortfolio(dataset, split, std::move(methods), std::move(setup), options);
+                report.execution = std::move(execution);
                 std::error_code ec;
                 std::filesystem::create_directories(o->out, ec);
                 if (ec)
@@ -190,6 +210,11 @@ namespace ompl_portfolio::cli
                         "%-24s total %8.3f s  with overhead %8.3f s  gap closed %6.3f  accuracy %.3f\n",
                         r.method.c_str(), r.totalSeconds, r.totalWithOverheadSeconds, r.gapClosed.value,
                         r.accuracy.value);
+                if (report.execution)
+                    for (const ExecutionMethod &m : report.execution->methods)
+                        std::printf("executed %-15s wall %8.3f s  CPU %8.3f s  solved %5.1f%%\n",
+                                    m.method.c_str(), m.wallSeconds, m.cpuSeconds,
+                                    100.0 * m.solvedFraction());
                 std::printf("wrote %s/report.md and %s/evaluation.json\n", o->out.c_str(), o->out.c_str());
             });
     }

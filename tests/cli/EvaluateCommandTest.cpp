@@ -154,3 +154,75 @@ TEST(EvaluateCommand, EmptyTestSplit)
                                "--split-seed", std::to_string(seed)}),
                        {db, "no held-out"});
 }
+
+namespace
+{
+    /// `ompl_portfolio benchmark` on the first `count` held-out problems, as execution.cfg but short.
+    void runHeldOutBenchmark(const TempDirectory &dir, const std::string &out, const std::string &planners,
+                             int count)
+    {
+        const std::string cfg = dir.file("execution_small.cfg");
+        test::writeBytes(
+            cfg,
+            "[problem]\nname = small\nproblems = " + kSource +
+                "/benchmark_configs/nav2d/heldout_problems.jsonl\nproblems.count = " + std::to_string(count) +
+                "\n[benchmark]\ntime_limit = 0.2\nrun_count = 2\nsimplify = false\n[planner]\n" + planners);
+        const ProcessResult r = runCli({"benchmark", cfg, "--out", out, "--seed", "1"});
+        ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    }
+} // namespace
+
+TEST(EvaluateCommand, ExecutionSectionFromABenchmarkOfHeldOutProblems)
+{
+    TempDirectory dir;
+    const std::string runs = dir.file("execution"), out = dir.file("report");
+    runHeldOutBenchmark(dir, runs, "portfolio =\nrrtconnect =\nrace =\n", 2);
+    const ProcessResult r = runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", out, "--json",
+                                    "--resamples", "20", "--timing-repetitions", "1", "--execution", runs});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("execution"));
+    for (const char *method : {"Portfolio", "RRTConnect", "Race"})
+    {
+        ASSERT_TRUE(j["execution"].contains(method)) << method;
+        const auto &m = j["execution"][method];
+        for (const char *field : {"wall_s", "cpu_s", "solved_fraction", "par10"})
+            EXPECT_TRUE(m.contains(field)) << method << " " << field;
+        EXPECT_GT(m["wall_s"].get<double>(), 0.0) << method;
+        EXPECT_GT(m["cpu_s"].get<double>(), 0.0) << method;
+        EXPECT_EQ(m["runs"].get<int>(), 4) << method;
+    }
+    EXPECT_TRUE(j["execution"]["RRTConnect"]["labelled_s"].is_number());
+    EXPECT_TRUE(j["execution"]["Race"]["labelled_s"].is_null());
+    const auto &setup = j["execution_setup"];
+    EXPECT_EQ(setup["problems"].get<int>(), 2);
+    EXPECT_EQ(setup["held_out_problems"].get<int>(), 2); // exported from this very split
+    EXPECT_EQ(setup["runs_per_problem"].get<int>(), 2);
+    const std::string command = setup["command"].get<std::string>();
+    EXPECT_EQ(
+        command.rfind("ompl_portfolio benchmark " + dir.file("execution_small.cfg") + " --out " + runs, 0),
+        0u)
+        << command;
+    const std::string report = readFile(out + "/report.md", "report");
+    EXPECT_NE(report.find("## Real execution"), std::string::npos);
+    EXPECT_NE(report.find(command), std::string::npos);
+    EXPECT_NE(j["command"].get<std::string>().find("--execution " + runs), std::string::npos);
+}
+
+TEST(EvaluateCommand, ExecutionDirectoryWithoutABenchmark)
+{
+    TempDirectory dir;
+    expectOneLineError(runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", dir.file("o"),
+                               "--execution", dir.file("nothing")}),
+                       {dir.file("nothing") + "/benchmark.db", "no benchmark database"});
+}
+
+TEST(EvaluateCommand, ExecutionWithAPlannerTheEvaluationDoesNotKnow)
+{
+    TempDirectory dir;
+    const std::string runs = dir.file("execution");
+    runHeldOutBenchmark(dir, runs, "est =\n", 1);
+    expectOneLineError(
+        runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", dir.file("o"), "--execution", runs}),
+        {runs + "/benchmark.db", "unexpected planner 'EST'", "Race"});
+}

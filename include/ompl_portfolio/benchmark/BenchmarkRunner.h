@@ -14,6 +14,11 @@
 
 namespace ompl_portfolio
 {
+    /// The database `ompl_portfolio benchmark` writes into its output directory.
+    inline constexpr const char *kBenchmarkDatabaseFile = "benchmark.db";
+    /// The file beside it with the command line that wrote it (one line).
+    inline constexpr const char *kBenchmarkCommandFile = "command.txt";
+
     /// One parameter of a planner instance, with where it was given (e.g. "bench.cfg:12") so an
     /// unknown name or a bad value is reported at its source.
     struct PlannerParameter

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/eval/Bootstrap.h"
+#include "ompl_portfolio/eval/ExecutionResults.h"
 #include "ompl_portfolio/nn/RuntimeDataset.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
@@ -157,6 +158,8 @@ namespace ompl_portfolio
         std::vector<MethodScores> methods; ///< kept for the per-method overhead statistics
         SelectionTable table1;
         EasiestProblemTable table2;
+        /// Real runs from a benchmark (`evaluate --execution DIR`), if given.
+        std::optional<ExecutionResults> execution;
     };
 
     /// Tables I and II for these methods.
@@ -166,7 +169,8 @@ namespace ompl_portfolio
 
     /// One JSON object: setup, seeds, "table1" {method: {total_s, total_with_overhead_s,
     /// gap_closed, par10, mcp, accuracy, ...}} and "table2" {planner: {method: {total_s,
-    /// ratio_to_perfect}}}. NaN values are written as null. Documented in docs/formats.md.
+    /// ratio_to_perfect}}}, with real runs "execution" {method: {wall_s, cpu_s, solved_fraction,
+    /// ...}} and "execution_setup". NaN values are written as null. Documented in docs/formats.md.
     std::string evaluationJson(const EvaluationReport &report);
 
     /// The Markdown report: command, seeds, split sizes, SBS/VBS ratio, unsolved problems, Tables

@@ -8,6 +8,8 @@
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/eval/SelectionMetrics.h"
 
+#include "ExecutionJson.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -477,6 +479,11 @@ namespace ompl_portfolio
                              {"min_problems", t2.minProblems},
                              {"max_problems", t2.maxProblems},
                              {"skipped", t2.skipped}};
+        if (report.execution)
+        {
+            j["execution"] = executionJson(*report.execution);
+            j["execution_setup"] = executionSetupJson(*report.execution);
+        }
         j["notes"] = s.notes;
         return j.dump(2);
     }
@@ -565,6 +572,8 @@ namespace ompl_portfolio
             for (const std::string &skip : t2.skipped)
                 md << "- " << skip << "\n";
         }
+        if (report.execution)
+            md << "\n" << executionMarkdown(*report.execution);
         md << "\n## Models\n\n";
         for (const MethodScores &m : report.methods)
             if (!m.source.empty())
@@ -575,8 +584,10 @@ namespace ompl_portfolio
             for (const std::string &note : s.notes)
                 md << "- " << note << "\n";
         }
-        md << "\nNot yet reported: Table III (TAMP triples) and real execution (portfolio, children, "
-              "parallel race).\n";
+        md << "\nNot yet reported: Table III (TAMP triples)"
+           << (report.execution ? ""
+                                : " and real execution (portfolio, children, parallel race: --execution)")
+           << ".\n";
         return md.str();
     }
 } // namespace ompl_portfolio
