@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/eval/Bootstrap.h"
 #include "ompl_portfolio/eval/SequenceSelection.h"
+#include "ompl_portfolio/eval/ExecutionResults.h"
 #include "ompl_portfolio/nn/RuntimeDataset.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
@@ -176,6 +177,8 @@ namespace ompl_portfolio
         TampTable table3;
         /// [held-out problem] the problem and its labels, in the order of every method's scores.
         std::vector<LabelledProblem> heldOut;
+        /// Real runs from a benchmark (`evaluate --execution DIR`), if given.
+        std::optional<ExecutionResults> execution;
     };
 
     /// Tables I, II and III for these methods.
@@ -186,8 +189,9 @@ namespace ompl_portfolio
     /// One JSON object: setup, seeds, "table1" {method: {total_s, total_with_overhead_s,
     /// gap_closed, par10, mcp, accuracy, ...}}, "table2" {planner: {method: {total_s,
     /// ratio_to_perfect}}}, "table3" {method: {total_s, ratio_to_perfect, ...}} with "table3_setup"
-    /// and "sequences" {length: {..., methods}}. NaN values are written as null. Documented in
-    /// docs/formats.md.
+    /// and "sequences" {length: {..., methods}}, and with real runs "execution" {method: {wall_s,
+    /// cpu_s, solved_fraction, ...}} and "execution_setup". NaN values are written as null.
+    /// Documented in docs/formats.md.
     std::string evaluationJson(const EvaluationReport &report);
 
     /// The Markdown report: command, seeds, split sizes, SBS/VBS ratio, unsolved problems, Tables

@@ -9,6 +9,8 @@
 #include "ompl_portfolio/eval/EvaluationPlots.h"
 #include "ompl_portfolio/eval/SelectionMetrics.h"
 
+#include "ExecutionJson.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -631,6 +633,11 @@ namespace ompl_portfolio
             sequences[std::to_string(t.length)] = entry;
         }
         j["sequences"] = sequences;
+        if (report.execution)
+        {
+            j["execution"] = executionJson(*report.execution);
+            j["execution_setup"] = executionSetupJson(*report.execution);
+        }
         j["notes"] = s.notes;
         return j.dump(2);
     }
@@ -798,6 +805,8 @@ namespace ompl_portfolio
         md << "\n## Plots\n\n";
         for (const EvaluationPlot &plot : evaluationPlots(report))
             md << "![" << plot.file << "](" << plot.file << ")\n\n" << plot.caption << "\n\n";
+        if (report.execution)
+            md << "\n" << executionMarkdown(*report.execution);
         md << "## Models\n\n";
         for (const MethodScores &m : report.methods)
             if (!m.source.empty())
@@ -808,7 +817,8 @@ namespace ompl_portfolio
             for (const std::string &note : s.notes)
                 md << "- " << note << "\n";
         }
-        md << "\nNot yet reported: real execution (portfolio, children, parallel race).\n";
+        if (!report.execution)
+            md << "\nNot yet reported: real execution (portfolio, children, parallel race: --execution).\n";
         return md.str();
     }
 } // namespace ompl_portfolio
