@@ -143,6 +143,7 @@ TEST_F(RacePlannerTest, DefaultChildrenAreThePortfolios)
     ASSERT_EQ(race.children().size(), 4u);
     for (std::size_t i = 0; i < 4; ++i)
         EXPECT_EQ(race.children()[i]->getName(), defaultPortfolio()[i]);
+    EXPECT_THROW(race.solve(1.0), Error); // no problem definition to race on
     race.setProblemDefinition(context.pdef);
     EXPECT_EQ(race.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
 }

@@ -37,6 +37,8 @@ namespace ompl_portfolio
         ~RacePlanner() override;
 
         using ompl::base::Planner::solve; // keep solve(double seconds) visible
+        /// Races the children; TIMEOUT at once if `ptc` has already ended. Throws Error without a
+        /// problem definition.
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         /// Clears every child and the last race.
         void clear() override;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/planning/RacePlanner.h"
 
+#include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
 #include <ompl/base/PlannerData.h>
@@ -81,6 +82,8 @@ namespace ompl_portfolio
 
     ompl::base::PlannerStatus RacePlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
+        if (!pdef_)
+            throw Error(getName() + ": solve() needs a problem definition (setProblemDefinition)");
         if (!isSetup())
             setup();
         checkValidity();
