@@ -142,8 +142,8 @@ TEST(EvaluationPlots, OneScatterPerRegressorAndTheSummaryPlots)
     EXPECT_EQ(winners.find("Perfect (VBS) picks"), std::string::npos) << "the same bars as 'fastest'";
 
     const std::string &problems = plotNamed(plots, "problems.svg").svg;
-    EXPECT_NE(problems.find(">p2: gnn right (picks B)</text>"), std::string::npos);
-    EXPECT_NE(problems.find(">p1: gnn wrong (picks B)</text>"), std::string::npos);
+    EXPECT_NE(problems.find(">p2: right (picks B)</text>"), std::string::npos);
+    EXPECT_NE(problems.find(">p1: wrong (picks B)</text>"), std::string::npos);
     EXPECT_NE(problems.find(">true mean time (s): A 0.3*, B 0.6</text>"), std::string::npos);
     EXPECT_NE(problems.find(">classifier: A 0.3 s *</text>"), std::string::npos);
 

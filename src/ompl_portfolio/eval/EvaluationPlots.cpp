@@ -198,8 +198,8 @@ namespace ompl_portfolio
                 const std::size_t pick = t.rows[row].picks[j];
                 svg.text(
                     left + 14.0, top + 22.0,
-                    lp.problem.id + ": " + t.rows[row].method + " " + (chosen[i].right ? "right" : "wrong") +
-                        " (picks " + planners[pick] + ")",
+                    // The figure's title names the method; a panel is only as wide as its scene.
+                    lp.problem.id + ": " + (chosen[i].right ? "right" : "wrong") + " (picks " + planners[pick] + ")",
                     SvgTextStyle{12.0, TextAnchor::Start, chosen[i].right ? "#1b7837" : "#b2182b", true});
                 drawPlanarScene(svg, lp.problem.scene(), left + 14.0, top + 32.0, panelWidth - 28.0,
                                 sceneHeight);
