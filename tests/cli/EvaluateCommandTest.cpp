@@ -266,3 +266,36 @@ TEST(EvaluateCommand, ExecutionWithAPlannerTheEvaluationDoesNotKnow)
         runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", dir.file("o"), "--execution", runs}),
         {runs + "/benchmark.db", "unexpected planner 'EST'", "Race"});
 }
+
+TEST(EvaluateCommand, ValidationSplitScoresTheValidationProblems)
+{
+    TempDirectory dir;
+    const ProcessResult r = runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", dir.file("v"), "--json",
+                                    "--split", "validation", "--resamples", "20", "--timing-repetitions", "1"});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    // The shipped split: 164 validation problems (none unsolved there), not the 385 test problems.
+    EXPECT_EQ(j["solvable_test_problems"].get<int>() + static_cast<int>(j["unsolved"].size()), 164);
+    EXPECT_NE(j["command"].get<std::string>().find("--split validation"), std::string::npos);
+}
+
+TEST(EnsembleCommand, CombinesRegressorsAndRejectsAClassifierByName)
+{
+    TempDirectory dir;
+    const std::string gnn = kSource + "/models/nav2d_gnn_regress.json", out = dir.file("e.json");
+    const ProcessResult r = runCli({"ensemble", "--models", gnn + "," + kTrees, "--out", out});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const ProcessResult p =
+        runCli({"predict", "--model", out, "--problems", kSource + "/benchmark_configs/nav2d/heldout_problems.jsonl",
+                "--json"});
+    ASSERT_TRUE(p.exited && p.exitCode == 0) << describe(p);
+    EXPECT_EQ(test::lineCount(p.out), 385U);
+
+    // A classifier's scores are not log times: averaging them with a regressor's is an error.
+    const std::string classifier = dir.file("classify.json");
+    const ProcessResult t = runCli({"train", "--db", kDb, "--out", classifier, "--task", "classify", "--epochs", "1"});
+    ASSERT_TRUE(t.exited && t.exitCode == 0) << describe(t);
+    expectOneLineError(runCli({"ensemble", "--models", gnn + "," + classifier, "--out", dir.file("bad.json")}),
+                       {classifier, "classifier"});
+    expectOneLineError(runCli({"ensemble", "--models", gnn, "--out", dir.file("one.json")}), {"at least two"});
+}
