@@ -274,8 +274,9 @@ TEST(EvaluateCommand, ValidationSplitScoresTheValidationProblems)
                                     "--split", "validation", "--resamples", "20", "--timing-repetitions", "1"});
     ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
     const auto j = nlohmann::json::parse(r.out);
-    // The shipped split: 164 validation problems (none unsolved there), not the 385 test problems.
-    EXPECT_EQ(j["solvable_test_problems"].get<int>() + static_cast<int>(j["unsolved"].size()), 164);
+    // The shipped split has 164 validation problems and 385 test problems.
+    EXPECT_EQ(j["split"]["test"].get<int>(), 164);
+    EXPECT_EQ(j["solvable_test_problems"].get<int>() + j["unsolved"]["count"].get<int>(), 164);
     EXPECT_NE(j["command"].get<std::string>().find("--split validation"), std::string::npos);
 }
 
