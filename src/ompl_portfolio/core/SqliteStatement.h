@@ -59,4 +59,15 @@ namespace ompl_portfolio
         std::string path_;
         sqlite3_stmt *stmt_{nullptr};
     };
+
+    /// True if `table` of the database at `path` has `column` (ompl_benchmark_statistics adds a
+    /// column per planner property, so what a database holds depends on the planners run).
+    inline bool hasColumn(sqlite3 *db, const std::string &path, const std::string &table, const std::string &column)
+    {
+        SqliteStatement info(db, "PRAGMA table_info(" + table + ")", path);
+        while (info.step())
+            if (info.text(1) == column)
+                return true;
+        return false;
+    }
 } // namespace ompl_portfolio

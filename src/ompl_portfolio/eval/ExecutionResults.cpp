@@ -44,16 +44,6 @@ namespace ompl_portfolio
             return buffer;
         }
 
-        bool hasColumn(sqlite3 *db, const std::string &path, const std::string &table,
-                       const std::string &column)
-        {
-            SqliteStatement info(db, "PRAGMA table_info(" + table + ")", path);
-            while (info.step())
-                if (info.text(1) == column)
-                    return true;
-            return false;
-        }
-
         std::string firstLineOf(const std::string &path)
         {
             std::ifstream in(path);
