@@ -96,16 +96,6 @@ namespace ompl_portfolio
                     last = line;
             return last;
         }
-
-        bool hasColumn(sqlite3 *db, const std::string &path, const std::string &table,
-                       const std::string &column)
-        {
-            SqliteStatement info(db, "PRAGMA table_info(" + table + ")", path);
-            while (info.step())
-                if (info.text(1) == column)
-                    return true;
-            return false;
-        }
     } // namespace
 
     ompl::base::PlannerPtr makeBenchmarkPlanner(const PlannerInstance &instance,
