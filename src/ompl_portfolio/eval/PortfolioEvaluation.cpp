@@ -802,11 +802,11 @@ namespace ompl_portfolio
                 md << "- " << skip << "\n";
         }
         md << tampMarkdown(report);
+        if (report.execution)
+            md << "\n" << executionMarkdown(*report.execution);
         md << "\n## Plots\n\n";
         for (const EvaluationPlot &plot : evaluationPlots(report))
             md << "![" << plot.file << "](" << plot.file << ")\n\n" << plot.caption << "\n\n";
-        if (report.execution)
-            md << "\n" << executionMarkdown(*report.execution);
         md << "## Models\n\n";
         for (const MethodScores &m : report.methods)
             if (!m.source.empty())
