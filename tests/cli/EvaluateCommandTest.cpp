@@ -300,3 +300,44 @@ TEST(EnsembleCommand, CombinesRegressorsAndRejectsAClassifierByName)
                        {classifier, "classifier"});
     expectOneLineError(runCli({"ensemble", "--models", gnn, "--out", dir.file("one.json")}), {"at least two"});
 }
+
+// The acceptance rule of the committed report: a fresh run of its command (here with the three
+// committed models; each method's figures do not depend on the others') gives the same
+// deterministic figures, and the overhead-dependent ones within the committed intervals.
+TEST(EvaluateCommand, CommittedReportMatchesAFreshRun)
+{
+    const std::string results = kSource + "/docs/results";
+    const auto committed = nlohmann::json::parse(readFile(results + "/evaluation/evaluation.json", "report"));
+    TempDirectory dir;
+    const ProcessResult r =
+        runCli({"evaluate", "--db", kDb, "--models",
+                kSource + "/models/nav2d_gnn_regress.json," + kSource + "/models/nav2d_gnn_trees_ensemble.json," + kTrees,
+                "--out", dir.file("fresh"), "--json", "--execution", results + "/execution"});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const auto fresh = nlohmann::json::parse(r.out);
+    const std::vector<std::string> methods{"Perfect (VBS)", "SBS (RRTConnect)", "nav2d_gnn_regress",
+                                           "nav2d_gnn_trees_ensemble", "nav2d_trees", "Least obstacles", "Random"};
+    for (const std::string &m : methods)
+    {
+        ASSERT_TRUE(committed["table1"].contains(m)) << m;
+        const auto &a = committed["table1"][m], &b = fresh["table1"][m];
+        EXPECT_DOUBLE_EQ(a["total_s"].get<double>(), b["total_s"].get<double>()) << m;
+        EXPECT_DOUBLE_EQ(a["gap_closed"].get<double>(), b["gap_closed"].get<double>()) << m;
+        const auto &ci = a["gap_closed_with_overhead_ci"];
+        const double withOverhead = b["gap_closed_with_overhead"].get<double>();
+        EXPECT_GE(withOverhead, ci[0].get<double>()) << m;
+        EXPECT_LE(withOverhead, ci[1].get<double>()) << m;
+        if (committed["table3"].contains(m))
+            EXPECT_DOUBLE_EQ(committed["table3"][m]["total_s"].get<double>(), fresh["table3"][m]["total_s"].get<double>())
+                << m;
+    }
+    for (const auto &[planner, row] : committed["table2"].items())
+        for (const std::string &m : methods)
+            if (row.contains(m))
+                EXPECT_DOUBLE_EQ(row[m]["total_s"].get<double>(), fresh["table2"][planner][m]["total_s"].get<double>())
+                    << planner << " " << m;
+    for (const auto &[method, row] : committed["execution"].items())
+        for (const char *field : {"wall_s", "cpu_s", "solved_fraction"})
+            EXPECT_DOUBLE_EQ(row[field].get<double>(), fresh["execution"][method][field].get<double>())
+                << method << " " << field;
+}
