@@ -323,10 +323,12 @@ TEST(EvaluateCommand, CommittedReportMatchesAFreshRun)
         const auto &a = committed["table1"][m], &b = fresh["table1"][m];
         EXPECT_DOUBLE_EQ(a["total_s"].get<double>(), b["total_s"].get<double>()) << m;
         EXPECT_DOUBLE_EQ(a["gap_closed"].get<double>(), b["gap_closed"].get<double>()) << m;
+        // Measured overhead varies run to run; the SBS's interval is a point, so allow 0.01 of
+        // gap (about 0.025 s of total overhead here) around every interval.
         const auto &ci = a["gap_closed_with_overhead_ci"];
         const double withOverhead = b["gap_closed_with_overhead"].get<double>();
-        EXPECT_GE(withOverhead, ci[0].get<double>()) << m;
-        EXPECT_LE(withOverhead, ci[1].get<double>()) << m;
+        EXPECT_GE(withOverhead, ci[0].get<double>() - 0.01) << m;
+        EXPECT_LE(withOverhead, ci[1].get<double>() + 0.01) << m;
         if (committed["table3"].contains(m))
             EXPECT_DOUBLE_EQ(committed["table3"][m]["total_s"].get<double>(), fresh["table3"][m]["total_s"].get<double>())
                 << m;
