@@ -20,6 +20,7 @@
 namespace
 {
     using namespace ompl_portfolio;
+    using test::describe;
     using test::ProcessResult;
     using test::runCli;
     using test::TempDirectory;
@@ -31,12 +32,6 @@ namespace
         return text.find(part) != std::string::npos;
     }
 
-    std::string describe(const ProcessResult &r)
-    {
-        return "exit " + std::to_string(r.exitCode) + " signal " + std::to_string(r.signal) +
-               "\nstdout: " + r.out + "\nstderr: " + r.err;
-    }
-
     void expectSuccess(const ProcessResult &r)
     {
         EXPECT_TRUE(r.exited && r.exitCode == 0) << describe(r);
@@ -44,7 +39,7 @@ namespace
 
     /// A failure as the user must see it: a non-zero exit and one line on stderr naming every
     /// one of `names`.
-    void expectOneLineError(const ProcessResult &r, const std::vector<std::string> &names)
+    void expectFailureOnOneLine(const ProcessResult &r, const std::vector<std::string> &names)
     {
         EXPECT_TRUE(r.exited) << describe(r);
         EXPECT_NE(r.exitCode, 0) << describe(r);
@@ -210,9 +205,9 @@ namespace
         // The file is a problem file: it reads back.
         EXPECT_EQ(readProblemFile(out).size(), test::lineCount(expected));
 
-        expectOneLineError(runCli({"info", db, "--export-split", "held-out", "--out", out}),
+        expectFailureOnOneLine(runCli({"info", db, "--export-split", "held-out", "--out", out}),
                            {"--export-split"});
-        expectOneLineError(runCli({"info", db, "--out", out}), {"--out", "--export-split"});
+        expectFailureOnOneLine(runCli({"info", db, "--out", out}), {"--out", "--export-split"});
     }
 
     TEST(Cli, MergedShardsEqualAnUnshardedLabelling)
@@ -265,7 +260,7 @@ namespace
         test::writeBytes(bad, lines[0].line + "\n{\"format\": \"ompl_portfolio.problem/1\", \n" +
                                   lines[2].line + "\n");
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(bad, w.db)), {bad + ":2:"});
+        expectFailureOnOneLine(runCli(labelArguments(bad, w.db)), {bad + ":2:"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -273,7 +268,7 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.dir.file("absent.jsonl"), w.db)),
+        expectFailureOnOneLine(runCli(labelArguments(w.dir.file("absent.jsonl"), w.db)),
                            {w.dir.file("absent.jsonl")});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
@@ -282,7 +277,7 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.problems);
-        expectOneLineError(runCli({"generate", "--family", "nope", "--count", "2", "--out", w.problems}),
+        expectFailureOnOneLine(runCli({"generate", "--family", "nope", "--count", "2", "--out", w.problems}),
                            {"nope", "nav2d"});
         EXPECT_EQ(test::readBytes(w.problems), before);
     }
@@ -291,7 +286,7 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--planners", "RRT,Bogus"}})),
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--planners", "RRT,Bogus"}})),
                            {"unknown planner", "Bogus"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
@@ -304,9 +299,9 @@ namespace
             raw.exec("UPDATE meta SET value = '99' WHERE key = 'schema_version'");
         }
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.problems, w.db)), {w.db, "version", "99"});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db)), {w.db, "version", "99"});
         EXPECT_EQ(test::readBytes(w.db), before);
-        expectOneLineError(runCli({"info", w.db}), {w.db, "version"});
+        expectFailureOnOneLine(runCli({"info", w.db}), {w.db, "version"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -315,7 +310,7 @@ namespace
         const Workspace w;
         const std::string notes = w.dir.file("notes.txt");
         test::writeBytes(notes, std::string(2048, 'x'));
-        expectOneLineError(runCli(labelArguments(w.problems, notes)), {notes});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, notes)), {notes});
         EXPECT_EQ(test::readBytes(notes), std::string(2048, 'x'));
     }
 
@@ -323,7 +318,7 @@ namespace
     {
         const Workspace w;
         const std::string path = "/nonexistent-dir/labels.db";
-        expectOneLineError(runCli(labelArguments(w.problems, path)), {path});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, path)), {path});
         EXPECT_FALSE(test::fileExists("/nonexistent-dir"));
     }
 
@@ -331,9 +326,9 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--shard", "3/2"}})),
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--shard", "3/2"}})),
                            {"--shard", "3/2"});
-        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--shard", "two"}})),
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--shard", "two"}})),
                            {"--shard", "two"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
@@ -342,7 +337,7 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--timeout", "-1"}})), {"--timeout"});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--timeout", "-1"}})), {"--timeout"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -350,7 +345,7 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--runs", "0"}})), {"--runs"});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--runs", "0"}})), {"--runs"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -360,7 +355,7 @@ namespace
         // contract: one line naming the option.
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--runs", "abc"}})), {"--runs", "abc"});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--runs", "abc"}})), {"--runs", "abc"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -368,7 +363,7 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli(labelArguments(w.problems, w.db, {{"--timeout", "0.5"}})),
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--timeout", "0.5"}})),
                            {w.db, "--timeout"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
@@ -383,7 +378,7 @@ namespace
             raw.exec("UPDATE runs SET wall_s = wall_s + 0.5");
         }
         const std::string before = test::readBytes(w.db), inputBefore = test::readBytes(conflicting);
-        expectOneLineError(runCli({"merge", "--out", w.db, conflicting}), {conflicting});
+        expectFailureOnOneLine(runCli({"merge", "--out", w.db, conflicting}), {conflicting});
         EXPECT_EQ(test::readBytes(w.db), before);
         EXPECT_EQ(test::readBytes(conflicting), inputBefore);
     }
@@ -392,7 +387,7 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectOneLineError(runCli({"merge", "--out", w.db, w.dir.file("absent.db")}),
+        expectFailureOnOneLine(runCli({"merge", "--out", w.db, w.dir.file("absent.db")}),
                            {w.dir.file("absent.db")});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
@@ -400,7 +395,7 @@ namespace
     TEST(Cli, InfoOnMissingDatabase)
     {
         const TempDirectory dir;
-        expectOneLineError(runCli({"info", dir.file("absent.db")}), {dir.file("absent.db")});
+        expectFailureOnOneLine(runCli({"info", dir.file("absent.db")}), {dir.file("absent.db")});
         EXPECT_FALSE(test::fileExists(dir.file("absent.db")));
     }
 
@@ -416,10 +411,10 @@ namespace
             EXPECT_TRUE(test::fileExists(dir.file(std::string("nav2d/") + file))) << file;
         EXPECT_TRUE(contains(test::readBytes(dir.file("nav2d/problem.cfg")), "name = " + id + "\n"));
 
-        expectOneLineError(
+        expectFailureOnOneLine(
             runCli({"export-meshes", "--problems", problems, "--id", "no-such-id", "--out", dir.file("x")}),
             {"no-such-id", problems});
-        expectOneLineError(runCli({"export-meshes", "--out", dir.file("x")}), {"--window-room"});
+        expectFailureOnOneLine(runCli({"export-meshes", "--out", dir.file("x")}), {"--window-room"});
         expectSuccess(runCli({"export-meshes", "--window-room", "--out", dir.file("room")}));
         EXPECT_TRUE(test::fileExists(dir.file("room/world.obj")));
     }

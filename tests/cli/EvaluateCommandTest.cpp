@@ -18,6 +18,8 @@
 namespace
 {
     using namespace ompl_portfolio;
+    using test::describe;
+    using test::expectOneLineError;
     using test::ProcessResult;
     using test::runCli;
     using test::TempDirectory;
@@ -25,21 +27,6 @@ namespace
     const std::string kSource = OMPL_PORTFOLIO_SOURCE_DIR;
     const std::string kDb = kSource + "/data/nav2d/labels.db";
     const std::string kTrees = kSource + "/models/nav2d_trees.json";
-
-    std::string describe(const ProcessResult &r)
-    {
-        return "exit " + std::to_string(r.exitCode) + "\nstdout: " + r.out.substr(0, 2000) +
-               "\nstderr: " + r.err;
-    }
-
-    void expectOneLineError(const ProcessResult &r, const std::vector<std::string> &names)
-    {
-        EXPECT_TRUE(r.exited && r.exitCode == 1) << describe(r);
-        EXPECT_EQ(test::lineCount(r.err), 1U) << describe(r);
-        for (const std::string &name : names)
-            EXPECT_NE(r.err.find(name), std::string::npos)
-                << "stderr does not name '" << name << "': " << r.err;
-    }
 
     /// A database of `count` generated problems, each planner run once in 0.1 s.
     void makeDatabase(const std::string &path, int count, const std::vector<std::string> &planners)

@@ -17,6 +17,8 @@
 namespace
 {
     using namespace ompl_portfolio;
+    using test::describe;
+    using test::expectOneLineError;
     using test::ProcessResult;
     using test::runCli;
     using test::TempDirectory;
@@ -26,21 +28,6 @@ namespace
     const std::string kGnn = kSource + "/models/nav2d_gnn_regress.json";
     const std::string kTrees = kSource + "/models/nav2d_trees.json";
     const std::string kId = "nav2d-s2026-000000";
-
-    std::string describe(const ProcessResult &r)
-    {
-        return "exit " + std::to_string(r.exitCode) + "\nstdout: " + r.out.substr(0, 2000) +
-               "\nstderr: " + r.err;
-    }
-
-    void expectOneLineError(const ProcessResult &r, const std::vector<std::string> &names)
-    {
-        EXPECT_TRUE(r.exited && r.exitCode == 1) << describe(r);
-        EXPECT_EQ(test::lineCount(r.err), 1U) << describe(r);
-        for (const std::string &name : names)
-            EXPECT_NE(r.err.find(name), std::string::npos)
-                << "stderr does not name '" << name << "': " << r.err;
-    }
 
     std::size_t obstaclesOf(const std::string &id)
     {

@@ -16,17 +16,12 @@ namespace
 {
     namespace test = ompl_portfolio::test;
     using test::ChildProcess;
+    using test::describe;
     using test::ProcessResult;
     using test::TempDirectory;
 
     constexpr int kRuns = 6;
     const std::vector<std::string> kPlanners{"RRTConnect", "RRT"};
-
-    std::string describe(const ProcessResult &r)
-    {
-        return "exit " + std::to_string(r.exitCode) + " signal " + std::to_string(r.signal) +
-               "\nstdout: " + r.out + "\nstderr: " + r.err;
-    }
 
     /// A labelling job on `problems` generated problems. The machine decides how long it takes,
     /// so a test that finds it too short to interrupt asks for a bigger one.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "cli/Subprocess.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -117,5 +119,19 @@ namespace ompl_portfolio::test
     {
         const auto newlines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
         return newlines + (!text.empty() && text.back() != '\n' ? 1 : 0);
+    }
+
+    std::string describe(const ProcessResult &r)
+    {
+        return "exit " + std::to_string(r.exitCode) + " signal " + std::to_string(r.signal) +
+               "\nstdout: " + r.out.substr(0, 2000) + "\nstderr: " + r.err;
+    }
+
+    void expectOneLineError(const ProcessResult &r, const std::vector<std::string> &names)
+    {
+        EXPECT_TRUE(r.exited && r.exitCode == 1) << describe(r);
+        EXPECT_EQ(lineCount(r.err), 1U) << describe(r);
+        for (const std::string &name : names)
+            EXPECT_NE(r.err.find(name), std::string::npos) << "stderr does not name '" << name << "': " << r.err;
     }
 } // namespace ompl_portfolio::test

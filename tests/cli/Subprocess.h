@@ -56,4 +56,10 @@ namespace ompl_portfolio::test
 
     /// Number of '\n'-terminated lines; a trailing unterminated fragment counts as a line.
     std::size_t lineCount(const std::string &text);
+
+    /// How a run ended and what it printed, for failure messages (stdout cut at 2000 characters).
+    std::string describe(const ProcessResult &r);
+
+    /// A failed command's contract: exit code 1 and one line on stderr naming each of `names`.
+    void expectOneLineError(const ProcessResult &r, const std::vector<std::string> &names);
 } // namespace ompl_portfolio::test
