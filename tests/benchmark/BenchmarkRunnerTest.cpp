@@ -2,6 +2,7 @@
 #include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
+#include "support/ErrorOf.h"
 #include "support/Problems.h"
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
@@ -19,18 +20,7 @@ using namespace ompl_portfolio;
 
 namespace
 {
-    std::string errorOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const Error &e)
-        {
-            return e.what();
-        }
-        return "no error";
-    }
+    using test::errorOf;
 
     class BenchmarkRunnerTest : public ::testing::Test
     {

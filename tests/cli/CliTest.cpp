@@ -206,7 +206,7 @@ namespace
         EXPECT_EQ(readProblemFile(out).size(), test::lineCount(expected));
 
         expectFailureOnOneLine(runCli({"info", db, "--export-split", "held-out", "--out", out}),
-                           {"--export-split"});
+                               {"--export-split"});
         expectFailureOnOneLine(runCli({"info", db, "--out", out}), {"--out", "--export-split"});
     }
 
@@ -269,7 +269,7 @@ namespace
         const Workspace w;
         const std::string before = test::readBytes(w.db);
         expectFailureOnOneLine(runCli(labelArguments(w.dir.file("absent.jsonl"), w.db)),
-                           {w.dir.file("absent.jsonl")});
+                               {w.dir.file("absent.jsonl")});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -278,7 +278,7 @@ namespace
         const Workspace w;
         const std::string before = test::readBytes(w.problems);
         expectFailureOnOneLine(runCli({"generate", "--family", "nope", "--count", "2", "--out", w.problems}),
-                           {"nope", "nav2d"});
+                               {"nope", "nav2d"});
         EXPECT_EQ(test::readBytes(w.problems), before);
     }
 
@@ -287,7 +287,7 @@ namespace
         const Workspace w;
         const std::string before = test::readBytes(w.db);
         expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--planners", "RRT,Bogus"}})),
-                           {"unknown planner", "Bogus"});
+                               {"unknown planner", "Bogus"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -327,9 +327,9 @@ namespace
         const Workspace w;
         const std::string before = test::readBytes(w.db);
         expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--shard", "3/2"}})),
-                           {"--shard", "3/2"});
+                               {"--shard", "3/2"});
         expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--shard", "two"}})),
-                           {"--shard", "two"});
+                               {"--shard", "two"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -337,7 +337,8 @@ namespace
     {
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--timeout", "-1"}})), {"--timeout"});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--timeout", "-1"}})),
+                               {"--timeout"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -355,7 +356,8 @@ namespace
         // contract: one line naming the option.
         const Workspace w;
         const std::string before = test::readBytes(w.db);
-        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--runs", "abc"}})), {"--runs", "abc"});
+        expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--runs", "abc"}})),
+                               {"--runs", "abc"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -364,7 +366,7 @@ namespace
         const Workspace w;
         const std::string before = test::readBytes(w.db);
         expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--timeout", "0.5"}})),
-                           {w.db, "--timeout"});
+                               {w.db, "--timeout"});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 
@@ -388,7 +390,7 @@ namespace
         const Workspace w;
         const std::string before = test::readBytes(w.db);
         expectFailureOnOneLine(runCli({"merge", "--out", w.db, w.dir.file("absent.db")}),
-                           {w.dir.file("absent.db")});
+                               {w.dir.file("absent.db")});
         EXPECT_EQ(test::readBytes(w.db), before);
     }
 

@@ -257,8 +257,9 @@ TEST(EvaluateCommand, ExecutionWithAPlannerTheEvaluationDoesNotKnow)
 TEST(EvaluateCommand, ValidationSplitScoresTheValidationProblems)
 {
     TempDirectory dir;
-    const ProcessResult r = runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", dir.file("v"), "--json",
-                                    "--split", "validation", "--resamples", "20", "--timing-repetitions", "1"});
+    const ProcessResult r =
+        runCli({"evaluate", "--db", kDb, "--models", kTrees, "--out", dir.file("v"), "--json", "--split",
+                "validation", "--resamples", "20", "--timing-repetitions", "1"});
     ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
     const auto j = nlohmann::json::parse(r.out);
     // The shipped split has 164 validation problems and 385 test problems.
@@ -273,19 +274,21 @@ TEST(EnsembleCommand, CombinesRegressorsAndRejectsAClassifierByName)
     const std::string gnn = kSource + "/models/nav2d_gnn_regress.json", out = dir.file("e.json");
     const ProcessResult r = runCli({"ensemble", "--models", gnn + "," + kTrees, "--out", out});
     ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
-    const ProcessResult p =
-        runCli({"predict", "--model", out, "--problems", kSource + "/benchmark_configs/nav2d/heldout_problems.jsonl",
-                "--json"});
+    const ProcessResult p = runCli({"predict", "--model", out, "--problems",
+                                    kSource + "/benchmark_configs/nav2d/heldout_problems.jsonl", "--json"});
     ASSERT_TRUE(p.exited && p.exitCode == 0) << describe(p);
     EXPECT_EQ(test::lineCount(p.out), 385U);
 
     // A classifier's scores are not log times: averaging them with a regressor's is an error.
     const std::string classifier = dir.file("classify.json");
-    const ProcessResult t = runCli({"train", "--db", kDb, "--out", classifier, "--task", "classify", "--epochs", "1"});
+    const ProcessResult t =
+        runCli({"train", "--db", kDb, "--out", classifier, "--task", "classify", "--epochs", "1"});
     ASSERT_TRUE(t.exited && t.exitCode == 0) << describe(t);
-    expectOneLineError(runCli({"ensemble", "--models", gnn + "," + classifier, "--out", dir.file("bad.json")}),
-                       {classifier, "classifier"});
-    expectOneLineError(runCli({"ensemble", "--models", gnn, "--out", dir.file("one.json")}), {"at least two"});
+    expectOneLineError(
+        runCli({"ensemble", "--models", gnn + "," + classifier, "--out", dir.file("bad.json")}),
+        {classifier, "classifier"});
+    expectOneLineError(runCli({"ensemble", "--models", gnn, "--out", dir.file("one.json")}),
+                       {"at least two"});
 }
 
 // The acceptance rule of the committed report: a fresh run of its command (here with the three
@@ -298,12 +301,18 @@ TEST(EvaluateCommand, CommittedReportMatchesAFreshRun)
     TempDirectory dir;
     const ProcessResult r =
         runCli({"evaluate", "--db", kDb, "--models",
-                kSource + "/models/nav2d_gnn_regress.json," + kSource + "/models/nav2d_gnn_trees_ensemble.json," + kTrees,
+                kSource + "/models/nav2d_gnn_regress.json," + kSource +
+                    "/models/nav2d_gnn_trees_ensemble.json," + kTrees,
                 "--out", dir.file("fresh"), "--json", "--execution", results + "/execution"});
     ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
     const auto fresh = nlohmann::json::parse(r.out);
-    const std::vector<std::string> methods{"Perfect (VBS)", "SBS (RRTConnect)", "nav2d_gnn_regress",
-                                           "nav2d_gnn_trees_ensemble", "nav2d_trees", "Least obstacles", "Random"};
+    const std::vector<std::string> methods{"Perfect (VBS)",
+                                           "SBS (RRTConnect)",
+                                           "nav2d_gnn_regress",
+                                           "nav2d_gnn_trees_ensemble",
+                                           "nav2d_trees",
+                                           "Least obstacles",
+                                           "Random"};
     for (const std::string &m : methods)
     {
         ASSERT_TRUE(committed["table1"].contains(m)) << m;
@@ -317,13 +326,15 @@ TEST(EvaluateCommand, CommittedReportMatchesAFreshRun)
         EXPECT_GE(withOverhead, ci[0].get<double>() - 0.01) << m;
         EXPECT_LE(withOverhead, ci[1].get<double>() + 0.01) << m;
         if (committed["table3"].contains(m))
-            EXPECT_DOUBLE_EQ(committed["table3"][m]["total_s"].get<double>(), fresh["table3"][m]["total_s"].get<double>())
+            EXPECT_DOUBLE_EQ(committed["table3"][m]["total_s"].get<double>(),
+                             fresh["table3"][m]["total_s"].get<double>())
                 << m;
     }
     for (const auto &[planner, row] : committed["table2"].items())
         for (const std::string &m : methods)
             if (row.contains(m))
-                EXPECT_DOUBLE_EQ(row[m]["total_s"].get<double>(), fresh["table2"][planner][m]["total_s"].get<double>())
+                EXPECT_DOUBLE_EQ(row[m]["total_s"].get<double>(),
+                                 fresh["table2"][planner][m]["total_s"].get<double>())
                     << planner << " " << m;
     for (const auto &[method, row] : committed["execution"].items())
         for (const char *field : {"wall_s", "cpu_s", "solved_fraction"})

@@ -132,6 +132,7 @@ namespace ompl_portfolio::test
         EXPECT_TRUE(r.exited && r.exitCode == 1) << describe(r);
         EXPECT_EQ(lineCount(r.err), 1U) << describe(r);
         for (const std::string &name : names)
-            EXPECT_NE(r.err.find(name), std::string::npos) << "stderr does not name '" << name << "': " << r.err;
+            EXPECT_NE(r.err.find(name), std::string::npos)
+                << "stderr does not name '" << name << "': " << r.err;
     }
 } // namespace ompl_portfolio::test

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/eval/ExecutionResults.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "support/ErrorOf.h"
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
 
@@ -14,18 +15,7 @@ using namespace ompl_portfolio;
 
 namespace
 {
-    std::string errorOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const Error &e)
-        {
-            return e.what();
-        }
-        return "no error";
-    }
+    using test::errorOf;
 
     /// The tables of ompl_benchmark_statistics that the reader uses, with the columns it reads.
     void createTables(test::SqliteConnection &db, bool cpuColumn = true)
