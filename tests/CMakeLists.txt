@@ -108,3 +108,13 @@ target_sources(test_core PRIVATE core/SvgTest.cpp)
 target_sources(test_scene PRIVATE scene/SceneSvgTest.cpp)
 target_sources(test_eval PRIVATE eval/SvgPlotTest.cpp eval/ObstacleAblationTest.cpp eval/EvaluationPlotsTest.cpp)
 target_sources(test_cli PRIVATE cli/ExplainCommandTest.cpp)
+
+# Repository checks (tests/repo/): every linked or loaded library comes from a package that
+# scripts/deps installs; no scratch output or oversized file is committed.
+find_program(OMPL_PORTFOLIO_BASH bash REQUIRED)
+add_test(NAME PackageOwnership
+  COMMAND ${OMPL_PORTFOLIO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/repo/package_ownership.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(PackageOwnership PROPERTIES TIMEOUT 300)
+add_test(NAME RepositoryHygiene
+  COMMAND ${OMPL_PORTFOLIO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/repo/repository_hygiene.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(RepositoryHygiene PROPERTIES SKIP_RETURN_CODE 77)
