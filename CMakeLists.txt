@@ -88,6 +88,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/label/DatasetSummary.cpp
   src/ompl_portfolio/label/RuntimeLabeller.cpp
   src/ompl_portfolio/label/WorkerPool.cpp
+  src/ompl_portfolio/label/ShardCompleteness.cpp
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
   src/ompl_portfolio/nn/GnnModel.cpp
@@ -139,6 +140,7 @@ add_executable(ompl_portfolio_cli
   src/cli/GenerateCommand.cpp
   src/cli/LabelCommand.cpp
   src/cli/MergeCommand.cpp
+  src/cli/CheckCommand.cpp
   src/cli/InfoCommand.cpp
   src/cli/TrainCommand.cpp
   src/cli/PredictCommand.cpp

@@ -9,6 +9,7 @@ namespace ompl_portfolio::cli
     void addGenerateCommand(CLI::App &app);
     void addLabelCommand(CLI::App &app);
     void addMergeCommand(CLI::App &app);
+    void addCheckCommand(CLI::App &app);
     void addInfoCommand(CLI::App &app);
     void addTrainCommand(CLI::App &app);
     void addPredictCommand(CLI::App &app);

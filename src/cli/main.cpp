@@ -18,6 +18,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addGenerateCommand(app);
     ompl_portfolio::cli::addLabelCommand(app);
     ompl_portfolio::cli::addMergeCommand(app);
+    ompl_portfolio::cli::addCheckCommand(app);
     ompl_portfolio::cli::addInfoCommand(app);
     ompl_portfolio::cli::addTrainCommand(app);
     ompl_portfolio::cli::addPredictCommand(app);
