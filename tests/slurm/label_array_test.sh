@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# Opt-in test of scripts/slurm-label on a real Slurm cluster (scripts/test --slurm starts one
+# with scripts/slurm-local): a small problem set labelled as an array of 4 shards, one task
+# killed mid-run with `scancel --signal=KILL` and requeued, the merge checked against a
+# single-process run of the same command: same problems, planners, run indices and seeds, no
+# run missing, none twice.
+#
+#   tests/slurm/label_array_test.sh BINARY      (SLURM_CONF must point at a running cluster)
+#
+# Sizes: SLURM_TEST_PROBLEMS (32), SLURM_TEST_RUNS (10), SLURM_TEST_TIMEOUT (0.5) s.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+binary="$(readlink -f "${1:?usage: $0 BINARY}")"
+me="slurm test"
+fail() {
+    echo "$me: FAIL: $*" >&2
+    echo "$me: files kept in $tmp" >&2
+    exit 1
+}
+note() { echo "$me: $*" >&2; }
+now() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
+
+problems_count="${SLURM_TEST_PROBLEMS:-32}"
+runs="${SLURM_TEST_RUNS:-10}"
+timeout="${SLURM_TEST_TIMEOUT:-0.5}"
+planners="RRTConnect,RRT"
+shards=4
+throttle=2
+killed_task=1
+
+tmp="$(mktemp -d /tmp/ompl_portfolio-slurm-test.XXXXXX)"
+out="$tmp/job"
+scratch="$tmp/scratch"
+mkdir -p "$scratch"
+state_of() { scontrol show job "$1" -o 2>/dev/null | sed -n 's/.* JobState=\([A-Z_]*\) .*/\1/p' | head -1; }
+runs_in() { [[ -f "$1" ]] && sqlite3 -readonly "$1" "SELECT count(*) FROM runs" 2>/dev/null || echo 0; }
+
+"$binary" generate --count "$problems_count" --seed 16 --out "$tmp/problems.jsonl" >/dev/null
+label_options=(--planners "$planners" --runs "$runs" --timeout "$timeout")
+expected_runs=$((problems_count * 2 * runs))
+
+# --- the cluster run ----------------------------------------------------------------------
+start="$(now)"
+read -r array_id merge_id < <("$root/scripts/slurm-label" submit --problems "$tmp/problems.jsonl" --out "$out" \
+    --shards "$shards" --throttle "$throttle" --cpus 1 --scratch "$scratch" --checkpoint-every 2 \
+    --binary "$binary" "${label_options[@]}")
+note "array job $array_id, merge job $merge_id"
+
+# Kill task 1 once its live database holds some runs but not all of its shard.
+shard_db="$scratch/ompl_portfolio-$array_id-$killed_task/shard-$((killed_task + 1))-of-$shards.db"
+deadline=$((SECONDS + 300))
+at_kill=0
+while :; do
+    ((SECONDS < deadline)) || fail "task $killed_task did not start labelling within 300 s"
+    at_kill="$(runs_in "$shard_db")"
+    ((at_kill >= 2)) && break
+    [[ "$(state_of "${array_id}_$killed_task")" == COMPLETED ]] && fail "task $killed_task finished before it could be killed; make the test larger"
+    sleep 0.1
+done
+scancel --signal=KILL "${array_id}_$killed_task"
+kill_time="$(now)"
+for _ in $(seq 50); do
+    state="$(state_of "${array_id}_$killed_task")"
+    [[ "$state" != RUNNING && "$state" != COMPLETING ]] && break
+    sleep 0.2
+done
+at_kill="$(runs_in "$shard_db")"
+note "killed task $killed_task with scancel --signal=KILL: state $state, $at_kill runs in its database"
+[[ "$state" == CANCELLED || "$state" == FAILED ]] || fail "killed task is $state, not CANCELLED/FAILED"
+
+# Let the other tasks finish; the merge job must not run, and a merge now must refuse.
+deadline=$((SECONDS + 600))
+for t in $(seq 0 $((shards - 1))); do
+    ((t == killed_task)) && continue
+    while [[ "$(state_of "${array_id}_$t")" != COMPLETED ]]; do
+        ((SECONDS < deadline)) || fail "task $t did not complete"
+        s="$(state_of "${array_id}_$t")"
+        [[ "$s" == FAILED || "$s" == CANCELLED || "$s" == TIMEOUT ]] && fail "task $t ended $s (log: $out/logs/task-$t.log)"
+        sleep 0.5
+    done
+done
+merge_state="$(state_of "$merge_id")"
+[[ "$merge_state" == PENDING ]] || fail "merge job is $merge_state while a task is missing"
+if "$root/scripts/slurm-label" --out "$out" merge >"$tmp/refused.txt" 2>&1; then
+    fail "merge accepted a missing shard: $(cat "$tmp/refused.txt")"
+fi
+grep -q "refusing to merge: 1 of $shards shards are not complete" "$tmp/refused.txt" ||
+    fail "merge refusal does not count the missing shard: $(cat "$tmp/refused.txt")"
+grep -q "missing shard $((killed_task + 1))/$shards (task $killed_task" "$tmp/refused.txt" ||
+    fail "merge refusal does not name shard $((killed_task + 1))/$shards: $(cat "$tmp/refused.txt")"
+refusal="$(grep 'missing shard' "$tmp/refused.txt" | sed 's/^ *//')"
+note "merge refused: $refusal"
+"$root/scripts/slurm-label" --out "$out" merge --partial >"$tmp/partial.txt" 2>&1 || fail "partial merge failed: $(cat "$tmp/partial.txt")"
+[[ -f "$out/labels.partial.db" ]] || fail "partial merge wrote no labels.partial.db"
+note "partial merge while the shard is missing: $(runs_in "$out/labels.partial.db") runs of $expected_runs"
+
+# Requeue the killed task; it continues its shard and the merge job follows.
+"$root/scripts/slurm-label" --out "$out" requeue "$killed_task" 2>&1 | sed "s/^/$me: /" >&2
+# shellcheck source=/dev/null
+source "$out/job/ids" # the merge job id, if requeue had to submit a new one
+deadline=$((SECONDS + 600))
+while :; do
+    state="$(state_of "$merge_id")"
+    [[ "$state" == COMPLETED ]] && break
+    [[ "$state" == FAILED || "$state" == CANCELLED || "$state" == TIMEOUT ]] &&
+        fail "merge job ended $state: $(cat "$out"/logs/merge-*.log)"
+    ((SECONDS < deadline)) || fail "merge job did not run within 600 s (state $state)"
+    sleep 0.5
+done
+cluster_wall="$(elapsed "$start" "$(now)")"
+grep -q "resuming with" "$out/logs/task-$killed_task.log" ||
+    fail "the requeued task did not resume: $(cat "$out/logs/task-$killed_task.log")"
+resumed="$(sed -n 's/.*resuming with \([0-9]*\) runs already labelled.*/\1/p' "$out/logs/task-$killed_task.log" | tail -1)"
+((resumed >= at_kill && resumed > 0)) || fail "requeued task resumed with $resumed runs, the kill left $at_kill"
+note "requeued task resumed with $resumed runs already labelled"
+[[ -f "$out/labels.db" ]] || fail "no merged $out/labels.db"
+
+# --- the single-process run of the same command --------------------------------------------
+start="$(now)"
+"$binary" label --problems "$out/problems.jsonl" --db "$tmp/single.db" "${label_options[@]}" --jobs 2 --progress none >/dev/null
+single_wall="$(elapsed "$start" "$(now)")"
+
+# --- the comparison -----------------------------------------------------------------------
+"$binary" check --problems "$out/problems.jsonl" --db "$out/labels.db" "${label_options[@]}" >/dev/null ||
+    fail "merged database is not complete"
+keys() { sqlite3 -readonly "$1" "SELECT problem_id, planner, run_index, seed FROM runs ORDER BY 1, 2, 3"; }
+keys "$out/labels.db" >"$tmp/merged.keys"
+keys "$tmp/single.db" >"$tmp/single.keys"
+merged_count="$(wc -l <"$tmp/merged.keys")"
+distinct="$(cut -d'|' -f1-3 "$tmp/merged.keys" | sort -u | wc -l)"
+((merged_count == expected_runs)) || fail "merged database has $merged_count runs, expected $expected_runs"
+((distinct == merged_count)) || fail "merged database has a run twice"
+cmp -s "$tmp/merged.keys" "$tmp/single.keys" ||
+    fail "merged and single-process runs differ: $(diff "$tmp/merged.keys" "$tmp/single.keys" | head -5)"
+problems_merged="$(sqlite3 -readonly "$out/labels.db" "SELECT group_concat(problem_id || line, '') FROM (SELECT * FROM problems ORDER BY problem_id)")"
+problems_single="$(sqlite3 -readonly "$tmp/single.db" "SELECT group_concat(problem_id || line, '') FROM (SELECT * FROM problems ORDER BY problem_id)")"
+[[ "$problems_merged" == "$problems_single" ]] || fail "merged and single-process problems differ"
+same_outcome="$(sqlite3 -readonly "$out/labels.db" "ATTACH '$tmp/single.db' AS s; SELECT count(*) FROM runs r JOIN s.runs t USING (problem_id, planner, run_index) WHERE r.status = t.status")"
+
+cluster_rate="$(awk -v n="$expected_runs" -v t="$cluster_wall" 'BEGIN { printf "%.1f", n / t }')"
+single_rate="$(awk -v n="$expected_runs" -v t="$single_wall" 'BEGIN { printf "%.1f", n / t }')"
+echo "$me: PASS: $problems_count problems x 2 planners ($planners) x $runs runs, timeout $timeout s = $expected_runs runs"
+echo "$me:   cluster: $shards array tasks (1 CPU each, at most $throttle at once) + merge job: ${cluster_wall} s wall from submit to merged, $cluster_rate runs/s (including the kill, the refused merge and the requeue)"
+echo "$me:   kill + requeue: task $killed_task killed by scancel --signal=KILL with $at_kill runs stored; merge refused ($refusal); requeued, resumed with $resumed runs, completed; merge job ran"
+echo "$me:   single process (--jobs 2): ${single_wall} s, $single_rate runs/s"
+echo "$me:   merged == single process: $merged_count runs, the same (problem, planner, run index, seed) and problem lines, none missing, none twice; the same status in $same_outcome of $expected_runs runs"
+rm -rf "$tmp"
