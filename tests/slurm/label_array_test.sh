@@ -96,8 +96,12 @@ note "merge refused: $refusal"
 [[ -f "$out/labels.partial.db" ]] || fail "partial merge wrote no labels.partial.db"
 note "partial merge while the shard is missing: $(runs_in "$out/labels.partial.db") runs of $expected_runs"
 
-# Requeue the killed task; it continues its shard and the merge job follows.
-"$root/scripts/slurm-label" --out "$out" requeue "$killed_task" 2>&1 | sed "s/^/$me: /" >&2
+# Requeue what failed (found by the script: the killed task); it continues its shard and the
+# merge job follows.
+"$root/scripts/slurm-label" --out "$out" requeue >"$tmp/requeue.txt" 2>&1 || fail "requeue failed: $(cat "$tmp/requeue.txt")"
+sed "s/^/$me: /" "$tmp/requeue.txt" >&2
+grep -q "requeued task ${array_id}_$killed_task " "$tmp/requeue.txt" || fail "requeue did not find task $killed_task"
+[[ "$(grep -c "requeued task" "$tmp/requeue.txt")" == 1 ]] || fail "requeue requeued more than the killed task"
 # shellcheck source=/dev/null
 source "$out/job/ids" # the merge job id, if requeue had to submit a new one
 deadline=$((SECONDS + 600))
@@ -117,6 +121,23 @@ resumed="$(sed -n 's/.*resuming with \([0-9]*\) runs already labelled.*/\1/p' "$
 note "requeued task resumed with $resumed runs already labelled"
 [[ -f "$out/labels.db" ]] || fail "no merged $out/labels.db"
 
+# --- the same array without a kill, for the figures -----------------------------------------
+start="$(now)"
+read -r clean_array clean_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/problems.jsonl" \
+    --out "$tmp/clean" --shards "$shards" --throttle "$throttle" --cpus 1 --scratch "$scratch" \
+    --binary "$binary" "${label_options[@]}" 2>/dev/null)
+deadline=$((SECONDS + 600))
+while [[ "$(state_of "$clean_merge")" != COMPLETED ]]; do
+    ((SECONDS < deadline)) || fail "the array without a kill did not finish within 600 s"
+    s="$(state_of "$clean_merge")"
+    [[ "$s" == PENDING || "$s" == RUNNING || "$s" == COMPLETING || "$s" == CONFIGURING ]] ||
+        fail "merge job $clean_merge of the array without a kill ended $s"
+    sleep 0.5
+done
+clean_wall="$(elapsed "$start" "$(now)")"
+task_seconds="$(for t in $(seq 0 $((shards - 1))); do scontrol show job "${clean_array}_$t" -o |
+    sed -n 's/.* RunTime=\([0-9:]*\) .*/\1/p'; done | awk -F: '{ s += $1 * 3600 + $2 * 60 + $3 } END { print s }')"
+
 # --- the single-process run of the same command --------------------------------------------
 start="$(now)"
 "$binary" label --problems "$out/problems.jsonl" --db "$tmp/single.db" "${label_options[@]}" --jobs 2 --progress none >/dev/null
@@ -128,6 +149,8 @@ single_wall="$(elapsed "$start" "$(now)")"
 keys() { sqlite3 -readonly "$1" "SELECT problem_id, planner, run_index, seed FROM runs ORDER BY 1, 2, 3"; }
 keys "$out/labels.db" >"$tmp/merged.keys"
 keys "$tmp/single.db" >"$tmp/single.keys"
+keys "$tmp/clean/labels.db" >"$tmp/clean.keys"
+cmp -s "$tmp/clean.keys" "$tmp/single.keys" || fail "the array without a kill and the single process differ"
 merged_count="$(wc -l <"$tmp/merged.keys")"
 distinct="$(cut -d'|' -f1-3 "$tmp/merged.keys" | sort -u | wc -l)"
 ((merged_count == expected_runs)) || fail "merged database has $merged_count runs, expected $expected_runs"
@@ -144,6 +167,8 @@ single_rate="$(awk -v n="$expected_runs" -v t="$single_wall" 'BEGIN { printf "%.
 echo "$me: PASS: $problems_count problems x 2 planners ($planners) x $runs runs, timeout $timeout s = $expected_runs runs"
 echo "$me:   cluster: $shards array tasks (1 CPU each, at most $throttle at once) + merge job: ${cluster_wall} s wall from submit to merged, $cluster_rate runs/s (including the kill, the refused merge and the requeue)"
 echo "$me:   kill + requeue: task $killed_task killed by scancel --signal=KILL with $at_kill runs stored; merge refused ($refusal); requeued, resumed with $resumed runs, completed; merge job ran"
+clean_rate="$(awk -v n="$expected_runs" -v t="$clean_wall" 'BEGIN { printf "%.1f", n / t }')"
+echo "$me:   the same array without a kill: ${clean_wall} s wall from submit to merged, $clean_rate runs/s (tasks ran ${task_seconds} s in all)"
 echo "$me:   single process (--jobs 2): ${single_wall} s, $single_rate runs/s"
 echo "$me:   merged == single process: $merged_count runs, the same (problem, planner, run index, seed) and problem lines, none missing, none twice; the same status in $same_outcome of $expected_runs runs"
 rm -rf "$tmp"
