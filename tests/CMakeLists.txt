@@ -41,6 +41,12 @@ target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:om
   OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_cli ompl_portfolio_cli)
 
+# scripts/slurm-label without a cluster: options, configs, the sbatch scripts, and its array
+# tasks and merge run by hand (tests/slurm/label_array_test.sh is the opt-in real-cluster test).
+add_test(NAME SlurmLabelScript
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_label_script_test.sh $<TARGET_FILE:ompl_portfolio_cli>)
+set_tests_properties(SlurmLabelScript PROPERTIES TIMEOUT 300)
+
 ompl_portfolio_add_test(test_scene
   SOURCES scene/OccupancyGridTest.cpp)
 
