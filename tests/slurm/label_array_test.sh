@@ -60,7 +60,7 @@ while :; do
     sleep 0.1
 done
 scancel --signal=KILL "${array_id}_$killed_task"
-kill_time="$(now)"
+kill_at="$(elapsed "$start" "$(now)")"
 for _ in $(seq 50); do
     state="$(state_of "${array_id}_$killed_task")"
     [[ "$state" != RUNNING && "$state" != COMPLETING ]] && break
@@ -98,6 +98,7 @@ note "partial merge while the shard is missing: $(runs_in "$out/labels.partial.d
 
 # Requeue what failed (found by the script: the killed task); it continues its shard and the
 # merge job follows.
+requeue_at="$(elapsed "$start" "$(now)")"
 "$root/scripts/slurm-label" --out "$out" requeue >"$tmp/requeue.txt" 2>&1 || fail "requeue failed: $(cat "$tmp/requeue.txt")"
 sed "s/^/$me: /" "$tmp/requeue.txt" >&2
 grep -q "requeued task ${array_id}_$killed_task " "$tmp/requeue.txt" || fail "requeue did not find task $killed_task"
@@ -166,7 +167,7 @@ cluster_rate="$(awk -v n="$expected_runs" -v t="$cluster_wall" 'BEGIN { printf "
 single_rate="$(awk -v n="$expected_runs" -v t="$single_wall" 'BEGIN { printf "%.1f", n / t }')"
 echo "$me: PASS: $problems_count problems x 2 planners ($planners) x $runs runs, timeout $timeout s = $expected_runs runs"
 echo "$me:   cluster: $shards array tasks (1 CPU each, at most $throttle at once) + merge job: ${cluster_wall} s wall from submit to merged, $cluster_rate runs/s (including the kill, the refused merge and the requeue)"
-echo "$me:   kill + requeue: task $killed_task killed by scancel --signal=KILL with $at_kill runs stored; merge refused ($refusal); requeued, resumed with $resumed runs, completed; merge job ran"
+echo "$me:   kill + requeue: task $killed_task killed by scancel --signal=KILL at ${kill_at} s with $at_kill runs stored; merge refused ($refusal); requeued at ${requeue_at} s once the other tasks were done, resumed with $resumed runs, completed; merge job ran"
 clean_rate="$(awk -v n="$expected_runs" -v t="$clean_wall" 'BEGIN { printf "%.1f", n / t }')"
 echo "$me:   the same array without a kill: ${clean_wall} s wall from submit to merged, $clean_rate runs/s (tasks ran ${task_seconds} s in all)"
 echo "$me:   single process (--jobs 2): ${single_wall} s, $single_rate runs/s"
