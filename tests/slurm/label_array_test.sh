@@ -8,6 +8,7 @@
 #   tests/slurm/label_array_test.sh BINARY      (SLURM_CONF must point at a running cluster)
 #
 # Sizes: SLURM_TEST_PROBLEMS (32), SLURM_TEST_RUNS (10), SLURM_TEST_TIMEOUT (0.5) s.
+# SLURM_TEST_TIME_LIMIT=1 adds a job whose time limit is too short (about 4 minutes more).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -172,4 +173,34 @@ clean_rate="$(awk -v n="$expected_runs" -v t="$clean_wall" 'BEGIN { printf "%.1f
 echo "$me:   the same array without a kill: ${clean_wall} s wall from submit to merged, $clean_rate runs/s (tasks ran ${task_seconds} s in all)"
 echo "$me:   single process (--jobs 2): ${single_wall} s, $single_rate runs/s"
 echo "$me:   merged == single process: $merged_count runs, the same (problem, planner, run index, seed) and problem lines, none missing, none twice; the same status in $same_outcome of $expected_runs runs"
+
+# --- optional: a time limit that is too short (SLURM_TEST_TIME_LIMIT=1, ~4 more minutes) ------
+if [[ "${SLURM_TEST_TIME_LIMIT:-0}" == 1 ]]; then
+    # One shard, a 2-minute limit and --requeue-before 105: USR1 comes 15 s into each attempt,
+    # the task checkpoints and requeues itself (Slurm holds it ~2 minutes), the next attempt
+    # resumes; the merge job (afterok on the array) still runs.
+    "$binary" generate --count 16 --seed 16 --out "$tmp/limit.jsonl" >/dev/null
+    start="$(now)"
+    read -r limit_array limit_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/limit.jsonl" \
+        --out "$tmp/limit" --shards 1 --cpus 1 --time 2 --requeue-before 105 --checkpoint-every 5 \
+        --scratch "$scratch" --binary "$binary" "${label_options[@]}" 2>/dev/null)
+    deadline=$((SECONDS + 900))
+    while [[ "$(state_of "$limit_merge")" != COMPLETED ]]; do
+        ((SECONDS < deadline)) || fail "the time-limited job did not finish within 900 s"
+        s="$(state_of "$limit_merge")"
+        [[ "$s" == PENDING || "$s" == RUNNING || "$s" == COMPLETING || "$s" == CONFIGURING ]] ||
+            fail "merge job $limit_merge of the time-limited job ended $s"
+        sleep 1
+    done
+    limit_wall="$(elapsed "$start" "$(now)")"
+    log="$tmp/limit/logs/task-0.log"
+    requeues="$(grep -c "time limit near: requeueing this task" "$log" || true)"
+    ((requeues >= 1)) || fail "the time-limited task never requeued itself: $(cat "$log")"
+    grep -q "resuming with" "$log" || fail "the requeued task did not resume: $(cat "$log")"
+    "$binary" label --problems "$tmp/limit/problems.jsonl" --db "$tmp/limit-single.db" "${label_options[@]}" --jobs 2 \
+        --progress none >/dev/null
+    cmp -s <(keys "$tmp/limit/labels.db") <(keys "$tmp/limit-single.db") ||
+        fail "the time-limited job's runs differ from a single process"
+    echo "$me:   time limit: 1 task with --time 2 --requeue-before 105 requeued itself $requeues times, resumed each time, merged in ${limit_wall} s; the same $(keys "$tmp/limit/labels.db" | wc -l) runs and seeds as a single process"
+fi
 rm -rf "$tmp"
