@@ -30,15 +30,22 @@ ompl_portfolio_add_test(test_problems
 
 ompl_portfolio_add_test(test_label
   SOURCES label/LabelDatabaseTest.cpp label/DatasetSummaryTest.cpp label/RuntimeLabellerTest.cpp
+          label/ShardCompletenessTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 ompl_portfolio_add_test(test_cli
   SOURCES cli/Subprocess.cpp cli/CliTest.cpp cli/KillResumeTest.cpp cli/BenchmarkCommandTest.cpp
-          cli/EvaluateCommandTest.cpp
+          cli/EvaluateCommandTest.cpp cli/CheckCommandTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>"
   OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_cli ompl_portfolio_cli)
+
+# scripts/slurm-label without a cluster: options, configs, the sbatch scripts, and its array
+# tasks and merge run by hand (tests/slurm/label_array_test.sh is the opt-in real-cluster test).
+add_test(NAME SlurmLabelScript
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_label_script_test.sh $<TARGET_FILE:ompl_portfolio_cli>)
+set_tests_properties(SlurmLabelScript PROPERTIES TIMEOUT 300)
 
 ompl_portfolio_add_test(test_scene
   SOURCES scene/OccupancyGridTest.cpp)
