@@ -202,11 +202,45 @@ namespace
         }
     }
 
+    TEST(MeshValidityChecker, AnOffCentreRobotIsPlacedByItsVertexCentreAsInOmplApp)
+    {
+        // A wall 0.2 thick across y = 0, and a 0.5 cube robot written at [10, 10.5] x [0, 0.5] x [0, 0.5]
+        // (vertex centre (10.25, 0.25, 0.25)). A pose places the centre, so at the origin the cube
+        // spans y in [-0.25, 0.25] and crosses the wall; placed "as written" it would be 10 away.
+        TempDirectory dir;
+        writeObj(dir.file("wall.obj"), {{Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0, 0.2, 2.0), 0.0}});
+        writeObj(dir.file("cube.obj"),
+                 {{Eigen::Vector3d(10.25, 0.25, 0.25), Eigen::Vector3d(0.5, 0.5, 0.5), 0.0}});
+        RigidBodyProblem problem;
+        problem.worldMesh = dir.file("wall.obj");
+        problem.robotMesh = dir.file("cube.obj");
+        problem.se3 = true;
+        problem.start.position = Eigen::Vector3d(0, 2, 0);
+        problem.goal.position = Eigen::Vector3d(0, -2, 0);
+        problem.volume = Eigen::AlignedBox3d(Eigen::Vector3d(-20, -5, -5), Eigen::Vector3d(20, 5, 5));
+        const RigidBodyPlanningContext context = makeRigidBodyContext(problem);
+        const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+        EXPECT_FALSE(se3Valid(context, Eigen::Vector3d(0, 0, 0), identity));
+        EXPECT_FALSE(se3Valid(context, Eigen::Vector3d(0, 0.3, 0), identity));  // 0.05 into the wall
+        EXPECT_TRUE(se3Valid(context, Eigen::Vector3d(0, 0.4, 0), identity));   // 0.05 before it
+        EXPECT_TRUE(se3Valid(context, Eigen::Vector3d(-10.25, 0, 0), identity)); // as written: in the wall
+        // Turning about the centre: 90 degrees about x keeps the cube where it is.
+        EXPECT_TRUE(se3Valid(context, Eigen::Vector3d(0, 0.4, 0),
+                             Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))));
+
+        // The scene the portfolio sees has the robot's box centred on the pose too.
+        const Scene scene = makeMeshSceneProvider(problem)->sceneFor(*context.pdef);
+        ASSERT_FALSE(scene.objects.empty());
+        expectNear(scene.objects.front().pose.position, Eigen::Vector3d(0, 2, 0));
+        expectNear(scene.objects.front().extents, Eigen::Vector3d(0.5, 0.5, 0.5));
+    }
+
     TEST(MeshScene, RobotObjectIsItsBoundingBoxPlacedByTheState)
     {
         TempDirectory dir;
         RigidBodyProblem problem = wallProblem(dir);
-        // A robot mesh whose box centre is 0.1 ahead of the robot frame's origin.
+        // A robot mesh written 0.1 ahead of its file's origin: as in OMPL.app the robot frame is
+        // its vertex centre, so the box sits on the pose.
         writeObj(dir.file("offset.obj"),
                  {{Eigen::Vector3d(0.1, 0.0, 0.0), Eigen::Vector3d(0.1, 0.03, 0.2), 0.0}});
         problem.robotMesh = dir.file("offset.obj");
@@ -214,7 +248,7 @@ namespace
         const Scene scene = makeMeshSceneProvider(problem)->sceneFor(*makeRigidBodyContext(problem).pdef);
         ASSERT_EQ(scene.objects.size(), 3U);
         const WorkspaceObject &start = scene.objects.front();
-        expectNear(start.pose.position, Eigen::Vector3d(0.2, 0.4, 0.0));
+        expectNear(start.pose.position, Eigen::Vector3d(0.2, 0.3, 0.0));
         EXPECT_NEAR(start.pose.yaw(), M_PI / 2, 1e-12);
         expectNear(start.extents, Eigen::Vector3d(0.1, 0.03, 0.0));
         EXPECT_EQ(scene.objects[1].name, "box0/0");

@@ -157,11 +157,130 @@ namespace
         ASSERT_EQ(objects.size(), 2U);
         EXPECT_EQ(objects[0].name, "left/0");
         EXPECT_EQ(objects[1].name, "right/0");
-        // Z_UP is kept as written, not turned to Assimp's Y up.
-        expectVectorNear(objects[0].pose.position, Eigen::Vector3d(5.5, 0.5, 0.5));
-        expectVectorNear(objects[1].pose.position, Eigen::Vector3d(0.5, 7.5, 0.5));
+        // Z_UP turned into Assimp's Y up, as OMPL.app reads it: (x, y, z) -> (x, z, -y).
+        expectVectorNear(objects[0].pose.position, Eigen::Vector3d(5.5, 0.5, -0.5));
+        expectVectorNear(objects[1].pose.position, Eigen::Vector3d(0.5, 0.5, -7.5));
         expectVectorNear(objects[0].extents, Eigen::Vector3d(1.0, 1.0, 1.0));
         EXPECT_EQ(loadMesh(dir.file("tets.dae"))->num_tris, 8);
+    }
+
+    /// A COLLADA file with one triangle (1, 2, 3), (4, 2, 3), (1, 5, 3) under `upAxis` and `unit`
+    /// metres per file unit.
+    std::string oneTriangleDae(const std::string &upAxis, const std::string &unit = "1")
+    {
+        return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="u" meter=")" +
+               unit + R"("/><up_axis>)" + upAxis + R"(</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri" name="tri">
+      <mesh>
+        <source id="tri-positions">
+          <float_array id="tri-positions-array" count="9">1 2 3 4 2 3 1 5 3</float_array>
+          <technique_common>
+            <accessor source="#tri-positions-array" count="3" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id="tri-vertices"><input semantic="POSITION" source="#tri-positions"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#tri-vertices" offset="0"/><p>0 1 2</p></triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene" name="scene"><node id="n" name="n"><instance_geometry url="#tri"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+    }
+
+    /// The mesh's vertices in triangle order.
+    std::vector<Eigen::Vector3d> cornersOf(const TriangleMesh &mesh)
+    {
+        std::vector<Eigen::Vector3d> corners;
+        for (const auto &t : mesh.triangles)
+            for (int i : t)
+                corners.push_back(mesh.vertices[static_cast<std::size_t>(i)]);
+        return corners;
+    }
+
+    TEST(MeshLoader, ColladaUpAxisIsAppliedAsAssimpAppliesIt)
+    {
+        TempDirectory dir;
+        writeBytes(dir.file("z.dae"), oneTriangleDae("Z_UP"));
+        writeBytes(dir.file("y.dae"), oneTriangleDae("Y_UP"));
+        writeBytes(dir.file("cm.dae"), oneTriangleDae("Y_UP", "0.01"));
+        // Y_UP is Assimp's own frame: as written.
+        const auto y = cornersOf(readTriangleMesh(dir.file("y.dae")));
+        ASSERT_EQ(y.size(), 3u);
+        expectVectorNear(y[0], Eigen::Vector3d(1, 2, 3));
+        expectVectorNear(y[1], Eigen::Vector3d(4, 2, 3));
+        expectVectorNear(y[2], Eigen::Vector3d(1, 5, 3));
+        // Z_UP: the file's z becomes y, its y becomes -z (a rotation of -90 degrees about x).
+        const auto z = cornersOf(readTriangleMesh(dir.file("z.dae")));
+        ASSERT_EQ(z.size(), 3u);
+        expectVectorNear(z[0], Eigen::Vector3d(1, 3, -2));
+        expectVectorNear(z[1], Eigen::Vector3d(4, 3, -2));
+        expectVectorNear(z[2], Eigen::Vector3d(1, 3, -5));
+        // The unit scales to metres.
+        const auto cm = cornersOf(readTriangleMesh(dir.file("cm.dae")));
+        ASSERT_EQ(cm.size(), 3u);
+        expectVectorNear(cm[1], Eigen::Vector3d(0.04, 0.02, 0.03), 1e-8);
+        // Workspace objects are in the same frame.
+        const auto objects = loadMeshObjects(dir.file("z.dae"), ObjectKind::Obstacle);
+        ASSERT_EQ(objects.size(), 1u);
+        expectVectorNear(objects[0].pose.position, Eigen::Vector3d(2.5, 3.0, -3.5));
+    }
+
+    /// A square pyramid: base [0, 2] x [0, 2] at z = 0 (two triangles), apex (1, 1, 4), shifted by
+    /// `offset`. Written as OBJ with 5 shared vertices and no normals.
+    std::string pyramidObj(const Eigen::Vector3d &offset)
+    {
+        const double corners[5][3] = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {1, 1, 4}};
+        std::string text;
+        char line[128];
+        for (const auto &c : corners)
+        {
+            std::snprintf(line, sizeof line, "v %g %g %g\n", c[0] + offset.x(), c[1] + offset.y(),
+                          c[2] + offset.z());
+            text += line;
+        }
+        return text + "f 1 3 2\nf 1 4 3\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\n";
+    }
+
+    TEST(MeshLoader, RobotCentreIsTheMeanOfTheJoinedVerticesAsOmplAppComputesIt)
+    {
+        TempDirectory dir;
+        writeBytes(dir.file("pyramid.obj"), pyramidObj(Eigen::Vector3d(10, -3, 0.5)));
+        // By hand: faces get their own normals and vertices are joined only where position and
+        // normal agree. A base corner lies on the base and on two sides (3 vertices), the apex on
+        // four sides (4): 16 vertices, the apex 4 times. Mean of z: (4 x 4) / 16 = 1 above the
+        // base; of x and y the base's middle (1, 1). Not the bounding box centre (z = 2) and not
+        // the mean of the 5 distinct corners (z = 0.8).
+        const RobotMesh robot = readRobotMesh(dir.file("pyramid.obj"), false);
+        expectVectorNear(robot.centre, Eigen::Vector3d(11, -2, 1.5));
+        const Eigen::AlignedBox3d box = robot.mesh.bounds();
+        expectVectorNear(box.min(), Eigen::Vector3d(-1, -1, -1));
+        expectVectorNear(box.max(), Eigen::Vector3d(1, 1, 3));
+        EXPECT_EQ(robot.mesh.triangles.size(), 6u);
+        // Planar problems shift in x and y only.
+        const RobotMesh planar = readRobotMesh(dir.file("pyramid.obj"), true);
+        expectVectorNear(planar.centre, Eigen::Vector3d(11, -2, 0));
+        expectVectorNear(planar.mesh.bounds().min(), Eigen::Vector3d(-1, -1, 0.5));
+    }
+
+    TEST(MeshLoader, RobotCentreOfAZUpColladaFileIsInTheTurnedFrame)
+    {
+        TempDirectory dir;
+        writeBytes(dir.file("z.dae"), oneTriangleDae("Z_UP"));
+        // Vertices (1, 3, -2), (4, 3, -2), (1, 3, -5): one face, one normal, 3 vertices.
+        const RobotMesh robot = readRobotMesh(dir.file("z.dae"), false);
+        expectVectorNear(robot.centre, Eigen::Vector3d(2, 3, -3));
+        const auto corners = cornersOf(robot.mesh);
+        ASSERT_EQ(corners.size(), 3u);
+        expectVectorNear(corners[0], Eigen::Vector3d(-1, 0, 1));
     }
 
     /// The Error's message for loading `path`, or "" if it loads.

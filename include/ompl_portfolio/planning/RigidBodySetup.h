@@ -53,7 +53,8 @@ namespace ompl_portfolio
     };
 
     /// SE(2) (x, y of the volume) or SE(3) space with the problem's volume as bounds, the mesh
-    /// validity checker over the loaded meshes, the problem's motion resolution if it has one,
+    /// validity checker over the meshes placed as OMPL.app places them (readTriangleMesh's frame,
+    /// the robot centred by readRobotMesh), the problem's motion resolution if it has one,
     /// and a problem definition with its start and goal. Throws Error for an empty volume, a
     /// zero SE(3) rotation axis, a resolution outside (0, 1] or a mesh that does not load.
     RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem);

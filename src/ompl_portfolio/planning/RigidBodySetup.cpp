@@ -88,7 +88,8 @@ namespace ompl_portfolio
     RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem)
     {
         checkProblem(problem);
-        const auto robot = loadMesh(problem.robotMesh);
+        // As OMPL.app: the robot's frame is centred on its vertices, the world stays as read.
+        const auto robot = toBvh(readRobotMesh(problem.robotMesh, !problem.se3).mesh);
         const auto world = loadMesh(problem.worldMesh);
 
         ompl::base::StateSpacePtr space;
@@ -148,6 +149,6 @@ namespace ompl_portfolio
     {
         return std::make_shared<RigidBodySceneProvider>(
             problem.se3, problem.volume, loadMeshObjects(problem.worldMesh, ObjectKind::Obstacle),
-            robotBodyOf(readTriangleMesh(problem.robotMesh)));
+            robotBodyOf(readRobotMesh(problem.robotMesh, !problem.se3).mesh));
     }
 } // namespace ompl_portfolio

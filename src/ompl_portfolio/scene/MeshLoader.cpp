@@ -60,17 +60,30 @@ namespace ompl_portfolio
             return extension.empty() ? extension : extension.substr(1);
         }
 
-        /// Every node that references meshes, with its meshes in the file frame.
-        std::vector<NodeMesh> readNodeMeshes(const std::string &path)
+        /// OMPL.app's post-processing (`RigidBodyGeometry::addRobotMesh` / `setEnvironmentMesh`):
+        /// the vertices of the processed meshes decide the robot's centre, so the steps must be
+        /// the same. ValidateDataStructure changes nothing; it turns a malformed file into an error.
+        constexpr unsigned kOmplAppSteps = aiProcess_GenNormals | aiProcess_Triangulate |
+                                           aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                           aiProcess_OptimizeGraph | aiProcess_ValidateDataStructure;
+
+        /// A file as Assimp reads it with OMPL.app's settings (COLLADA up axis applied), or
+        /// without OptimizeGraph to keep the nodes that name workspace objects.
+        struct ImportedMesh
+        {
+            std::vector<NodeMesh> nodes;    ///< every node that references triangles
+            Eigen::Vector3d vertexSum{Eigen::Vector3d::Zero()}; ///< over every mesh's vertices
+            std::size_t vertexCount = 0;
+        };
+
+        ImportedMesh importMesh(const std::string &path, bool keepNodes)
         {
             // Read the bytes ourselves so a missing or unreadable file gets the project's message.
             const std::string bytes = readFile(path, "mesh");
             Assimp::Importer importer;
-            // Coordinates as written: Assimp would otherwise turn Z_UP COLLADA files to Y up.
-            importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-            const aiScene *scene = importer.ReadFileFromMemory(
-                bytes.data(), bytes.size(), aiProcess_Triangulate | aiProcess_ValidateDataStructure,
-                extensionOf(path).c_str());
+            const unsigned steps = keepNodes ? kOmplAppSteps & ~unsigned(aiProcess_OptimizeGraph) : kOmplAppSteps;
+            const aiScene *scene =
+                importer.ReadFileFromMemory(bytes.data(), bytes.size(), steps, extensionOf(path).c_str());
             if (scene == nullptr)
             {
                 std::string reason = importer.GetErrorString();
@@ -87,7 +100,7 @@ namespace ompl_portfolio
             if (scene->mRootNode == nullptr)
                 throw Error("mesh '" + path + "': no scene graph");
 
-            std::vector<NodeMesh> nodes;
+            ImportedMesh imported;
             const std::string stem = std::filesystem::path(path).stem().string();
             std::function<void(const aiNode &, const Eigen::Affine3d &)> visit =
                 [&](const aiNode &node, const Eigen::Affine3d &parent)
@@ -99,26 +112,49 @@ namespace ompl_portfolio
                     entry.name =
                         node.mName.length > 0 && &node != scene->mRootNode ? node.mName.C_Str() : stem;
                     for (unsigned i = 0; i < node.mNumMeshes; ++i)
-                        entry.mesh.append(trianglesOf(*scene->mMeshes[node.mMeshes[i]]), transform);
+                    {
+                        const aiMesh &mesh = *scene->mMeshes[node.mMeshes[i]];
+                        entry.mesh.append(trianglesOf(mesh), transform);
+                        // As upstream's sceneCenter: every vertex of every mesh, whatever its primitives.
+                        for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+                            imported.vertexSum += transform * Eigen::Vector3d(mesh.mVertices[v].x,
+                                                                              mesh.mVertices[v].y,
+                                                                              mesh.mVertices[v].z);
+                        imported.vertexCount += mesh.mNumVertices;
+                    }
                     if (!entry.mesh.empty())
-                        nodes.push_back(std::move(entry));
+                        imported.nodes.push_back(std::move(entry));
                 }
                 for (unsigned i = 0; i < node.mNumChildren; ++i)
                     visit(*node.mChildren[i], transform);
             };
             visit(*scene->mRootNode, Eigen::Affine3d::Identity());
-            if (nodes.empty())
+            if (imported.nodes.empty())
                 throw Error("mesh '" + path + "': no triangles");
-            return nodes;
+            return imported;
         }
     } // namespace
 
     TriangleMesh readTriangleMesh(const std::string &path)
     {
         TriangleMesh all;
-        for (const NodeMesh &node : readNodeMeshes(path))
+        for (const NodeMesh &node : importMesh(path, false).nodes)
             all.append(node.mesh);
         return all;
+    }
+
+    RobotMesh readRobotMesh(const std::string &path, bool planar)
+    {
+        const ImportedMesh imported = importMesh(path, false);
+        RobotMesh robot;
+        robot.centre = imported.vertexSum / static_cast<double>(imported.vertexCount);
+        if (planar)
+            robot.centre.z() = 0.0;
+        TriangleMesh all;
+        for (const NodeMesh &node : imported.nodes)
+            all.append(node.mesh);
+        robot.mesh = all.transformed(Eigen::Affine3d(Eigen::Translation3d(-robot.centre)));
+        return robot;
     }
 
     std::shared_ptr<const MeshBvh> loadMesh(const std::string &path)
@@ -129,7 +165,7 @@ namespace ompl_portfolio
     std::vector<WorkspaceObject> loadMeshObjects(const std::string &path, ObjectKind kind)
     {
         std::vector<WorkspaceObject> objects;
-        for (const NodeMesh &node : readNodeMeshes(path))
+        for (const NodeMesh &node : importMesh(path, true).nodes)
         {
             const std::vector<TriangleMesh> parts = node.mesh.connectedComponents();
             for (std::size_t i = 0; i < parts.size(); ++i)
