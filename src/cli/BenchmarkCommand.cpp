@@ -23,6 +23,7 @@ namespace ompl_portfolio::cli
             double timeLimit{0.0};
             bool verbose{false};
             bool plots{false};
+            bool recordInvalid{false};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -42,6 +43,9 @@ namespace ompl_portfolio::cli
         cmd->add_flag(
             "--plots", o->plots,
             "Also draw box plots of every run attribute into benchmark.pdf (ompl_benchmark_statistics -p)");
+        cmd->add_flag("--record-invalid", o->recordInvalid,
+                      "Run problems whose start or goal is invalid (in collision, outside the volume) and "
+                      "record them as unsolved, with a warning; by default they are an error before anything runs");
         cmd->add_flag("--verbose", o->verbose, "Show OMPL's informational messages");
         cmd->callback(
             [o]
@@ -67,6 +71,8 @@ namespace ompl_portfolio::cli
                     limits.runCount = o->runCount;
                 if (o->timeLimit > 0.0)
                     limits.timeLimitSeconds = o->timeLimit;
+                if (o->recordInvalid)
+                    limits.invalidProblems = InvalidProblems::RecordUnsolved;
                 // Recorded beside the results, so a report of them (evaluate --execution) names it.
                 std::string command = "ompl_portfolio benchmark " + o->config + " --out " + out;
                 if (o->seed >= 0)
@@ -75,6 +81,11 @@ namespace ompl_portfolio::cli
                     command += " --run-count " + std::to_string(o->runCount);
                 if (o->timeLimit > 0.0)
                     command += " --time-limit " + ompl::toString(o->timeLimit);
+                if (o->recordInvalid)
+                    command += " --record-invalid";
+                // Mistakes surface before anything is written.
+                checkBenchmarkExperiments(experiments, planners, limits, [](const std::string &) {
+                }); // runBenchmarks checks again, and prints the warnings
                 std::error_code ec; // a directory that cannot be made fails the write below, naming it
                 std::filesystem::create_directories(out, ec);
                 writeFileAtomically((std::filesystem::path(out) / kBenchmarkCommandFile).string(),

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/benchmark/BenchmarkConfig.h"
+#include "ompl_portfolio/benchmark/BenchmarkRunner.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
@@ -317,21 +318,26 @@ problem.sampler = obstacle_based
         }
     }
 
-    TEST(BenchmarkConfig, EveryPlannerNameMapsToARegisteredPlanner)
+    TEST(BenchmarkConfig, EveryPlannerNameMapsToAPlannerTheRunnerCanMake)
     {
         std::set<std::string> cfgNames;
         for (const auto &entry : cfgPlannerNames())
         {
             EXPECT_TRUE(cfgNames.insert(entry.cfgName).second) << "duplicate " << entry.cfgName;
-            if (std::string(entry.cfgName) == "portfolio")
-                continue; // registered by the PortfolioPlanner (issue 4)
-            EXPECT_TRUE(planners().contains(entry.registryName)) << entry.registryName;
+            EXPECT_TRUE(isBenchmarkPlanner(entry.registryName)) << entry.registryName;
         }
-        // The names OMPL.app users write most.
+        // OMPL.app's names, including those of OMPL 1.5's newer planners.
         for (const char *name :
              {"rrtconnect", "rrt", "trrt", "lazyrrt", "est", "biest", "sbl", "prm", "kpiece", "bkpiece",
-              "lbkpiece", "rrtstar", "stride", "pdst", "fmt", "spars2", "aps"})
+              "lbkpiece", "rrtstar", "stride", "pdst", "fmt", "spars2", "rrtxstatic", "bitstar",
+              "abitstar", "aitstar", "sst", "anytimepathshortening", "aps", "cforest"})
             EXPECT_EQ(cfgNames.count(name), 1u) << name;
+        const BenchmarkConfig c = parseBenchmarkConfig(
+            "[problem]\nname=n\nproblems=p.jsonl\n[planner]\nBITstar=\nsst=\nAnytimePathShortening=\n", "a.cfg");
+        ASSERT_EQ(c.planners.size(), 3u);
+        EXPECT_EQ(c.planners[0].type, "BITstar");
+        EXPECT_EQ(c.planners[1].type, "SST");
+        EXPECT_EQ(c.planners[2].type, "AnytimePathShortening");
     }
 
     TEST(BenchmarkConfig, AcceptsRegisteredPlannerNames)
@@ -369,6 +375,43 @@ problem.sampler = obstacle_based
     TEST(BenchmarkConfigErrors, MinimalConfigIsValid)
     {
         EXPECT_EQ(parseError(minimalProblem + "[planner]\nrrt=\n"), "");
+    }
+
+    TEST(BenchmarkConfig, UpstreamKeysThatDoNotApplyHereAreWarnings)
+    {
+        const BenchmarkConfig c = parseBenchmarkConfig(minimalProblem +
+                                                           "statespace = dubins\nturningradius = 2\n"
+                                                           "solution_length = 10\nsampler = gaussian\n[planner]\n"
+                                                           "rrt=\nproblem.statespace = reedsshepp\n",
+                                                       "dir/bench.cfg");
+        ASSERT_EQ(c.warnings.size(), 4u);
+        EXPECT_EQ(c.warnings[0].rfind("dir/bench.cfg:10: 'statespace' is ignored", 0), 0u) << c.warnings[0];
+        EXPECT_EQ(c.warnings[1].rfind("dir/bench.cfg:11: 'turningradius'", 0), 0u) << c.warnings[1];
+        EXPECT_EQ(c.warnings[2].rfind("dir/bench.cfg:12: 'solution_length'", 0), 0u) << c.warnings[2];
+        EXPECT_EQ(c.warnings[3].rfind("dir/bench.cfg:16: 'problem.statespace'", 0), 0u) << c.warnings[3];
+        // Ignored keys are not context parameters; the sampler is.
+        ASSERT_EQ(c.problem.contextParameters.size(), 1u);
+        EXPECT_EQ(c.problem.contextParameters[0].key, "sampler");
+        EXPECT_TRUE(c.planners[0].contextParameters.empty());
+        EXPECT_TRUE(parseBenchmarkConfig(minimalProblem + "[planner]\nrrt=\n", "a").warnings.empty());
+        // A typo of them is still a typo.
+        expectError(minimalProblem + "statespac = dubins\n[planner]\nrrt=\n", 10, "did you mean 'statespace'?");
+    }
+
+    TEST(BenchmarkConfigErrors, SamplerNamesAreOmplAppsOnly)
+    {
+        for (const std::string &sampler : cfgSamplers())
+            EXPECT_EQ(parseError(minimalProblem + "sampler = " + sampler + "\n[planner]\nrrt=\n"), "") << sampler;
+        expectError(minimalProblem + "sampler = random\n[planner]\nrrt=\n", 10,
+                    "unknown sampler 'random' (known: uniform, gaussian, obstacle_based, max_clearance, bridge_test)");
+        expectError(minimalProblem + "[planner]\nprm=\nproblem.sampler = gausian\n", 12, "unknown sampler 'gausian'");
+    }
+
+    TEST(BenchmarkConfigErrors, PerPlannerSettingsCannotChangeTheProblem)
+    {
+        expectError(minimalProblem + "[planner]\nrrt=\nproblem.start.x = 3\n", 12,
+                    "'problem.start.x' cannot differ between planners");
+        expectError(minimalProblem + "[planner]\nrrt=\nproblem.control = car\n", 12, "kinodynamic");
     }
 
     TEST(BenchmarkConfigErrors, UnknownSection)
@@ -420,10 +463,15 @@ problem.sampler = obstacle_based
         expectError(minimalProblem + "[planner]\nrrt=\nrrtconect=\n", 12, "unknown planner 'rrtconect'");
         const std::string message = parseError(minimalProblem + "[planner]\nrrt=\nrrtconect=\n");
         EXPECT_NE(message.find("did you mean 'rrtconnect'?"), std::string::npos) << message;
-        EXPECT_NE(message.find("known: aps, bfmt,"), std::string::npos) << message;
+        EXPECT_NE(message.find("known: abitstar, aitstar, anytimepathshortening, aps, bfmt,"), std::string::npos)
+            << message;
         EXPECT_NE(message.find("sbl"), std::string::npos) << message;
-        // Kinodynamic-only names of upstream are not ours.
-        expectError(minimalProblem + "[planner]\nsycloprrt=\n", 11, "unknown planner 'sycloprrt'");
+        // Upstream's kinodynamic-only planners cannot run here, and the message says why.
+        expectError(minimalProblem + "[planner]\nsycloprrt=\n", 11,
+                    "planner 'sycloprrt' is one of OMPL.app's kinodynamic (control) planners");
+        expectError(minimalProblem + "[planner]\nSyclopEST=\n", 11, "kinodynamic");
+        // OMPL 1.5.2's LazyLBTRRT aborts the process (seen on nav2d problems): refused, saying why.
+        expectError(minimalProblem + "[planner]\nlazylbtrrt=\n", 11, "(OMPL's LazyLBTRRT) cannot run here");
         // A parameter of an unknown planner is reported as the unknown planner.
         expectError(minimalProblem + "[planner]\nfoo.range=1\n", 11, "unknown planner 'foo'");
     }
@@ -527,7 +575,7 @@ problem.sampler = obstacle_based
     {
         expectError(minimalProblem + "name = m\n[planner]\nrrt=\n", 10,
                     "duplicate key 'name' in [problem] (first on line 2)");
-        expectError(minimalProblem + "sampler = a\nsampler = b\n[planner]\nrrt=\n", 11,
+        expectError(minimalProblem + "sampler = gaussian\nsampler = uniform\n[planner]\nrrt=\n", 11,
                     "duplicate key 'sampler' in [problem] (first on line 10)");
         expectError(minimalProblem + "[benchmark]\nrun_count=1\n[benchmark]\nrun_count=2\n[planner]\nrrt=\n",
                     13, "duplicate key 'run_count' in [benchmark] (first on line 11)");
@@ -535,7 +583,7 @@ problem.sampler = obstacle_based
                     "duplicate key 'rrt.range' for the planner instance of line 11 (first on line 12)");
         expectError(minimalProblem + "[planner]\nrrt=\nrrt.name=a\nrrt.name=b\n", 13,
                     "duplicate key 'rrt.name'");
-        expectError(minimalProblem + "[planner]\nrrt=\nproblem.sampler=a\nproblem.sampler=b\n", 13,
+        expectError(minimalProblem + "[planner]\nrrt=\nproblem.sampler=gaussian\nproblem.sampler=uniform\n", 13,
                     "duplicate key 'problem.sampler'");
         // The same setting on two instances is no duplicate.
         EXPECT_EQ(parseError(minimalProblem + "[planner]\nrrt=\nrrt.range=1\nrrt=\nrrt.range=2\n"), "");

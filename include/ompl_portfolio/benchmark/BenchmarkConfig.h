@@ -55,7 +55,8 @@ namespace ompl_portfolio
         std::string path;                 ///< resolved against the config's directory
         std::size_t line = 0;             ///< line of `problems =`
         std::size_t first = 0;            ///< 0-based index of the first selected problem
-        std::optional<std::size_t> count; ///< at most this many problems; all remaining if unset
+        std::optional<std::size_t> count; ///< exactly this many problems; all remaining if unset
+        std::size_t countLine = 0;        ///< line of `problems.count` (0 if absent)
         std::vector<std::string> ids;     ///< if not empty: exactly these problems, in this order
         std::size_t idsLine = 0;          ///< line of `problems.ids` (0 if absent)
     };
@@ -127,6 +128,9 @@ namespace ompl_portfolio
         CfgProblem problem;
         CfgBenchmark benchmark;
         std::vector<CfgPlanner> planners;
+        /// "origin:LINE: ..." for every key OMPL.app declares that is ignored here (also logged
+        /// with OMPL_WARN by parseBenchmarkConfig).
+        std::vector<std::string> warnings;
     };
 
     /// Parse a configuration. `origin` names it in messages ("origin:LINE: what") and its
@@ -145,6 +149,14 @@ namespace ompl_portfolio
     };
 
     /// The one table of planner names accepted in `[planner]`: OMPL.app's geometric names
-    /// that exist in OMPL 1.5.2, plus project additions (`bitrrt`, `portfolio`).
+    /// that exist in OMPL 1.5.2, the lower-case class names of OMPL 1.5.2's other geometric
+    /// planners, plus project additions (`bitrrt`, `portfolio`, `race`).
     const std::vector<CfgPlannerName> &cfgPlannerNames();
+
+    /// `[problem]` keys OMPL.app declares for car-like and kinodynamic problems (`statespace`,
+    /// `turningradius`, `solution_length`): accepted with a warning, ignored.
+    const std::vector<std::string> &cfgIgnoredProblemKeys();
+
+    /// The values of `sampler` (OMPL.app's valid state samplers).
+    const std::vector<std::string> &cfgSamplers();
 } // namespace ompl_portfolio

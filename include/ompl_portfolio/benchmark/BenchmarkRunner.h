@@ -36,6 +36,9 @@ namespace ompl_portfolio
         std::string name;
         std::vector<PlannerParameter> parameters;
         std::string where;
+        /// Context parameters for this planner only (a .cfg's `problem.KEY` lines after it), set on
+        /// the experiment's space information before its runs (BenchmarkExperiment::applyPlannerContext).
+        std::vector<PlannerParameter> contextParameters;
     };
 
     /// One experiment: a problem ready for OMPL (SimpleSetup with space, validity checker, start
@@ -49,6 +52,23 @@ namespace ompl_portfolio
         std::function<std::uint64_t()> takeValidityChecks;
         /// Recorded as experiment properties (column of the experiments table), e.g. problem id.
         std::map<std::string, std::string> properties;
+        /// Where the experiment was described, for messages (e.g. the .cfg file).
+        std::string where;
+        /// What an invalid state within the bounds collides with (e.g. "'box3/0' of world.obj"),
+        /// for the error about an invalid start or goal; may be empty.
+        std::function<std::string(const ompl::base::State *)> collidesWith;
+        /// Sets the experiment's context parameters and then a planner's own on the space
+        /// information (all planners of an ompl::tools::Benchmark share one); the runner calls
+        /// it before each planner's runs when some planner has its own. May be empty.
+        std::function<void(const std::vector<PlannerParameter> &)> applyPlannerContext;
+    };
+
+    /// What runBenchmarks does with an experiment whose start or goal is invalid (in collision
+    /// or outside the bounds).
+    enum class InvalidProblems
+    {
+        Error,         ///< throw Error naming the experiment, the pose and what it collides with
+        RecordUnsolved ///< warn and run it: every planner records INVALID_START / INVALID_GOAL
     };
 
     /// Which solution paths a benchmark writes (OMPL.app's save_paths).
@@ -66,6 +86,12 @@ namespace ompl_portfolio
         unsigned runCount{10};
         bool simplify{true};
         SavedPaths savedPaths{SavedPaths::None};
+        InvalidProblems invalidProblems{InvalidProblems::Error};
+        /// One discarded solve per experiment before its recorded runs, by a fresh instance of
+        /// the first planner: the first recorded run of whichever planner is listed first would
+        /// otherwise pay for cold caches (the experiment's geometry, the allocator, lazily loaded
+        /// models).
+        bool warmUp{true};
     };
 
     /// Per planner, over every run of every experiment.
@@ -95,12 +121,28 @@ namespace ompl_portfolio
         std::map<std::string, int> winners;
     };
 
-    /// Build a planner instance for a problem: the type from planners() (or a PortfolioPlanner
-    /// using `scene`), renamed, parameters set. Throws Error "WHERE: ..." for an unknown
+    /// A planner by the name a .cfg's table maps to (cfgPlannerNames): from planners(), or, for
+    /// OMPL 1.5.2 geometric planners the registry does not hold (BITstar, SST, ... unless a plugin
+    /// registers them), OMPL's class directly. Throws Error for an unknown name.
+    ompl::base::PlannerPtr allocateBenchmarkPlanner(const std::string &type,
+                                                    const ompl::base::SpaceInformationPtr &si);
+
+    /// Whether allocateBenchmarkPlanner knows `type`.
+    bool isBenchmarkPlanner(const std::string &type);
+
+    /// Build a planner instance for a problem: the type from allocateBenchmarkPlanner (or a
+    /// PortfolioPlanner using `scene`), renamed, parameters set. Throws Error "WHERE: ..." for an unknown
     /// parameter (listing the planner's parameters) or a value the planner rejects.
     ompl::base::PlannerPtr makeBenchmarkPlanner(const PlannerInstance &instance,
                                                 const ompl::base::SpaceInformationPtr &si,
                                                 const SceneProviderPtr &scene);
+
+    /// The checks runBenchmarks makes before anything runs (see there), for a caller that wants
+    /// them before it writes anything: throws Error, or warns about invalid problems recorded as
+    /// unsolved (through `progress` if given, else OMPL_WARN).
+    void checkBenchmarkExperiments(const std::vector<BenchmarkExperiment> &experiments,
+                                   const std::vector<PlannerInstance> &planners, const BenchmarkLimits &limits,
+                                   const std::function<void(const std::string &)> &progress = {});
 
     /// Runs experiments with ompl::tools::Benchmark and writes one OMPL log per experiment to
     /// `outputDirectory`/<experiment name>.log (atomically, when the experiment is complete).
@@ -110,7 +152,12 @@ namespace ompl_portfolio
     /// event. That spans solve() and Benchmark's bookkeeping after it (planner data, solution
     /// checks and, with `simplify`, simplification), which "time REAL" leaves out.
     /// Experiments whose log already exists are skipped, so a killed benchmark resumes where it
-    /// stopped. Returns the paths of every experiment's log, done now or before.
+    /// stopped; a log written with other planners (names, in order), run count, time or memory
+    /// limit is an Error naming it (it would mix two benchmarks). Before anything runs, every
+    /// experiment is checked: a name or property with a control character is an Error (OMPL's
+    /// log is line-based), and so is an invalid start or goal unless `limits.invalidProblems` is
+    /// RecordUnsolved. With `limits.warmUp`, one discarded solve per experiment precedes its runs.
+    /// Returns the paths of every experiment's log, done now or before.
     std::vector<std::string> runBenchmarks(const std::vector<BenchmarkExperiment> &experiments,
                                            const std::vector<PlannerInstance> &planners,
                                            const BenchmarkLimits &limits, const std::string &outputDirectory,

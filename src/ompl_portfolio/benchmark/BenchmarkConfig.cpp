@@ -5,6 +5,8 @@
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
+#include <ompl/util/Console.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -18,7 +20,9 @@ namespace ompl_portfolio
     const std::vector<CfgPlannerName> &cfgPlannerNames()
     {
         // OMPL.app's geometric planner names (its KNOWN_PLANNERS) whose planners exist in OMPL
-        // 1.5.2, then the project's additions. Targets are names in planners().
+        // 1.5.2, the lower-case class names of the other OMPL 1.5.2 geometric planners that run
+        // on any geometric problem, then the project's additions. Targets are names that
+        // allocateBenchmarkPlanner knows (planners(), or OMPL's class directly).
         static const std::vector<CfgPlannerName> table{
             {"rrt", "RRT"},
             {"rrtconnect", "RRTConnect"},
@@ -26,6 +30,10 @@ namespace ompl_portfolio
             {"rrtstar", "RRTstar"},
             {"lbtrrt", "LBTRRT"},
             {"trrt", "TRRT"},
+            {"rrtxstatic", "RRTXstatic"},
+            {"sorrtstar", "SORRTstar"},
+            {"informedrrtstar", "InformedRRTstar"},
+            {"rrtsharp", "RRTsharp"},
             {"est", "EST"},
             {"biest", "BiEST"},
             {"projest", "ProjEST"},
@@ -43,6 +51,11 @@ namespace ompl_portfolio
             {"pdst", "PDST"},
             {"fmt", "FMT"},
             {"bfmt", "BFMT"},
+            {"bitstar", "BITstar"},
+            {"abitstar", "ABITstar"},
+            {"aitstar", "AITstar"},
+            {"sst", "SST"},
+            {"anytimepathshortening", "AnytimePathShortening"},
             {"aps", "AnytimePathShortening"},
             {"cforest", "CForest"},
             // project additions
@@ -51,6 +64,20 @@ namespace ompl_portfolio
             {"race", "Race"},
         };
         return table;
+    }
+
+    const std::vector<std::string> &cfgIgnoredProblemKeys()
+    {
+        // Declared by OMPL.app's ompl_benchmark for its car-like and control problems.
+        static const std::vector<std::string> keys{"statespace", "turningradius", "solution_length"};
+        return keys;
+    }
+
+    const std::vector<std::string> &cfgSamplers()
+    {
+        static const std::vector<std::string> names{"uniform", "gaussian", "obstacle_based", "max_clearance",
+                                                    "bridge_test"};
+        return names;
     }
 
     namespace
@@ -284,6 +311,13 @@ namespace ompl_portfolio
                     throw at(number,
                              "'control' (kinodynamic planning) is not supported; only geometric SE2/SE3 "
                              "problems are");
+                if (contains(cfgIgnoredProblemKeys(), key))
+                {
+                    ignored(key, number);
+                    return;
+                }
+                if (key == "sampler")
+                    checkSampler(value, number);
                 for (const auto &prefix : reservedPrefixes)
                     if (startsWith(key, prefix) || key + "." == prefix)
                     {
@@ -296,7 +330,10 @@ namespace ompl_portfolio
                                              (close.empty() ? " (known: " + joined(family) + ")"
                                                             : " (did you mean '" + close + "'?)"));
                     }
-                const std::string close = closestKey(key, problemKeys);
+                std::vector<std::string> known = problemKeys;
+                known.insert(known.end(), cfgIgnoredProblemKeys().begin(), cfgIgnoredProblemKeys().end());
+                known.push_back("sampler");
+                const std::string close = key == "sampler" ? "" : closestKey(key, known);
                 if (!close.empty())
                     throw at(number,
                              "unknown key '" + key + "' in [problem] (did you mean '" + close + "'?)");
@@ -324,6 +361,15 @@ namespace ompl_portfolio
             std::string plannerType(const std::string &name, std::size_t number) const
             {
                 const std::string l = lower(name);
+                if (l == "lazylbtrrt")
+                    throw at(number, "planner '" + name +
+                                         "' (OMPL's LazyLBTRRT) cannot run here: Debian's OMPL 1.5.2 build aborts "
+                                         "the process in it (assertion 'v != source_->getId()' in "
+                                         "LPAstarOnGraph.h:103) within a few nav2d solves");
+                if (l == "sycloprrt" || l == "syclopest")
+                    throw at(number, "planner '" + name +
+                                         "' is one of OMPL.app's kinodynamic (control) planners; only "
+                                         "geometric planning runs here");
                 for (const auto &entry : cfgPlannerNames())
                     if (l == entry.cfgName)
                         return entry.registryName;
@@ -362,6 +408,19 @@ namespace ompl_portfolio
                     if (rest == "objective" || rest == "objective.threshold" || rest == "threshold")
                         throw at(number, "'" + key + "' cannot differ between planners; set '" + rest +
                                              "' in [problem]");
+                    if (rest == "control")
+                        throw at(number, "'" + key + "' (kinodynamic planning) is not supported; only "
+                                                     "geometric SE2/SE3 problems are");
+                    if (contains(cfgIgnoredProblemKeys(), rest))
+                    {
+                        ignored(key, number);
+                        return;
+                    }
+                    if (contains(problemKeys, rest))
+                        throw at(number, "'" + key + "' cannot differ between planners; set '" + rest +
+                                             "' in [problem]");
+                    if (rest == "sampler")
+                        checkSampler(value, number);
                     CfgPlanner &instance = instances[lastInstance_];
                     for (const auto &p : instance.contextParameters)
                         if (p.key == rest)
@@ -373,6 +432,11 @@ namespace ompl_portfolio
                 }
 
                 const std::string type = plannerType(head, number);
+                if (rest.empty() && (type == "BITstar" || type == "ABITstar"))
+                    config_.warnings.push_back(
+                        origin_ + ":" + std::to_string(number) + ": OMPL 1.5.2's " + type +
+                        " can ignore the time limit on SE(2) problems (seen: endless informed sampling, "
+                        "PathLengthDirectInfSampler, on nav2d problems); a benchmark of it may not finish");
                 if (rest.empty())
                 {
                     // A new instance; the value is ignored, as upstream.
@@ -411,6 +475,21 @@ namespace ompl_portfolio
                                              std::to_string(instance.line) + " (first on line " +
                                              std::to_string(p.line) + ")");
                 instance.parameters.push_back(CfgSetting{rest, value, number});
+            }
+
+            /// A key OMPL.app declares that means nothing for geometric rigid-body planning here.
+            void ignored(const std::string &key, std::size_t number)
+            {
+                config_.warnings.push_back(origin_ + ":" + std::to_string(number) + ": '" + key +
+                                           "' is ignored: OMPL.app uses it for car-like and kinodynamic "
+                                           "problems, which do not run here");
+            }
+
+            void checkSampler(const std::string &value, std::size_t number) const
+            {
+                if (!contains(cfgSamplers(), value))
+                    throw at(number,
+                             "unknown sampler '" + value + "' (known: " + joined(cfgSamplers()) + ")");
             }
 
             const Entry *find(const std::map<std::string, Entry> &entries, const std::string &key) const
@@ -534,6 +613,7 @@ namespace ompl_portfolio
                 if (n != nullptr)
                 {
                     selection.count = count(*n, "problems.count");
+                    selection.countLine = n->line;
                     if (*selection.count == 0)
                         throw at(n->line, "'problems.count' must be positive");
                 }
@@ -715,7 +795,10 @@ namespace ompl_portfolio
 
     BenchmarkConfig parseBenchmarkConfig(const std::string &text, const std::string &origin)
     {
-        return Parser(origin).parse(text);
+        BenchmarkConfig config = Parser(origin).parse(text);
+        for (const std::string &warning : config.warnings)
+            OMPL_WARN("%s", warning.c_str());
+        return config;
     }
 
     BenchmarkConfig loadBenchmarkConfig(const std::string &path)

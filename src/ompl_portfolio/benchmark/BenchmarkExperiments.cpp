@@ -12,7 +12,20 @@
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/BridgeTestValidStateSampler.h>
+#include <ompl/base/samplers/GaussianValidStateSampler.h>
+#include <ompl/base/samplers/MaximizeClearanceValidStateSampler.h>
+#include <ompl/base/samplers/ObstacleBasedValidStateSampler.h>
+#include <ompl/base/samplers/UniformValidStateSampler.h>
 
+#include "ompl_portfolio/nn/RuntimePredictor.h"
+#include "ompl_portfolio/planning/PortfolioPlanner.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -54,8 +67,12 @@ namespace ompl_portfolio
             if (file.first >= records.size())
                 throw Error(at(config, file.line) + file.path + " has " + std::to_string(records.size()) +
                             " problems; the selection starts at index " + std::to_string(file.first));
-            const std::size_t end =
-                file.count ? std::min(records.size(), file.first + *file.count) : records.size();
+            if (file.count && *file.count > records.size() - file.first)
+                throw Error(at(config, file.countLine) + "'problems.count' is " + std::to_string(*file.count) +
+                            " but " + file.path + " has " + std::to_string(records.size() - file.first) +
+                            " problems from index " + std::to_string(file.first) + " (of " +
+                            std::to_string(records.size()) + ")");
+            const std::size_t end = file.count ? file.first + *file.count : records.size();
             for (std::size_t i = file.first; i < end; ++i)
                 selected.push_back(records[i].problem);
             return selected;
@@ -120,6 +137,31 @@ namespace ompl_portfolio
                     experimentOf(cfg.name, context, makeMeshSceneProvider(problem));
                 experiment.properties["world"] = std::filesystem::path(cfg.world).filename().string();
                 experiment.properties["robot"] = std::filesystem::path(cfg.robot).filename().string();
+                experiment.where = config.origin;
+                experiment.collidesWith = [problem](const ompl::base::State *state)
+                {
+                    // Only asked about an invalid start or goal: load the parts then.
+                    const auto robot = toBvh(readRobotMesh(problem.robotMesh, !problem.se3).mesh);
+                    const Eigen::Isometry3d pose = rigidBodyPose(state, problem.se3);
+                    const std::string file = std::filesystem::path(problem.worldMesh).filename().string();
+                    std::string hits;
+                    std::size_t count = 0;
+                    for (const WorkspaceObject &part : loadMeshObjects(problem.worldMesh, ObjectKind::Obstacle))
+                    {
+                        fcl::CollisionResultd result;
+                        fcl::collide(robot.get(), pose, part.geometry.get(),
+                                     fcl::Transform3d(Eigen::Translation3d(part.pose.position)),
+                                     fcl::CollisionRequestd(), result);
+                        if (!result.isCollision())
+                            continue;
+                        if (++count <= 3)
+                            hits += (hits.empty() ? "" : ", ") + std::string("'") + part.name + "'";
+                    }
+                    if (count == 0)
+                        return std::string();
+                    return hits + (count > 3 ? " and " + std::to_string(count - 3) + " more parts" : "") +
+                           " of " + file;
+                };
                 return experiment;
             }
             catch (const Error &e)
@@ -128,37 +170,132 @@ namespace ompl_portfolio
             }
         }
 
-        void applyProblemSettings(const BenchmarkConfig &config, BenchmarkExperiment &experiment)
+        ompl::base::ValidStateSamplerAllocator samplerAllocator(const std::string &name)
         {
-            const ompl::base::SpaceInformationPtr &si = experiment.setup->getSpaceInformation();
-            for (const CfgSetting &setting : config.problem.contextParameters)
+            namespace ob = ompl::base;
+            if (name == "gaussian")
+                return [](const ob::SpaceInformation *si) { return std::make_shared<ob::GaussianValidStateSampler>(si); };
+            if (name == "obstacle_based")
+                return [](const ob::SpaceInformation *si)
+                { return std::make_shared<ob::ObstacleBasedValidStateSampler>(si); };
+            if (name == "max_clearance")
+                return [](const ob::SpaceInformation *si)
+                { return std::make_shared<ob::MaximizeClearanceValidStateSampler>(si); };
+            if (name == "bridge_test")
+                return [](const ob::SpaceInformation *si)
+                { return std::make_shared<ob::BridgeTestValidStateSampler>(si); };
+            if (name == "uniform")
+                return [](const ob::SpaceInformation *si) { return std::make_shared<ob::UniformValidStateSampler>(si); };
+            throw Error("unknown sampler '" + name + "'");
+        }
+
+        /// One context parameter (`sampler` or a name in the space information's ParamSet) on `si`.
+        void setContextParameter(ompl::base::SpaceInformation &si, const PlannerParameter &setting)
+        {
+            const std::string where = setting.where.empty() ? "" : setting.where + ": ";
+            if (setting.name == "sampler")
             {
-                if (!si->params().hasParam(setting.key))
-                {
-                    std::vector<std::string> known;
-                    si->params().getParamNames(known);
-                    std::string list;
-                    for (const std::string &name : known)
-                        list += (list.empty() ? "" : ", ") + name;
-                    throw Error(at(config, setting.line) + "unknown problem setting '" + setting.key +
-                                "' (known: " + list + ")");
-                }
-                bool accepted = false;
                 try
                 {
-                    accepted = si->params().setParam(setting.key, setting.value);
+                    si.setValidStateSamplerAllocator(samplerAllocator(setting.value));
                 }
-                catch (const std::exception &)
+                catch (const Error &e)
                 {
+                    throw Error(where + e.what());
                 }
-                if (!accepted)
-                    throw Error(at(config, setting.line) + "invalid value '" + setting.value + "' for " +
-                                setting.key);
+                return;
             }
-            // The space derives its longest valid segment (and more) from these settings in
-            // setup(), which has run already: run it again or they would have no effect.
-            if (!config.problem.contextParameters.empty())
-                si->setup();
+            if (!si.params().hasParam(setting.name))
+            {
+                std::vector<std::string> known;
+                si.params().getParamNames(known);
+                known.push_back("sampler");
+                std::string list;
+                for (const std::string &name : known)
+                    list += (list.empty() ? "" : ", ") + name;
+                throw Error(where + "unknown problem setting '" + setting.name + "' (known: " + list + ")");
+            }
+            bool accepted = false;
+            try
+            {
+                accepted = si.params().setParam(setting.name, setting.value);
+            }
+            catch (const std::exception &)
+            {
+            }
+            if (!accepted)
+                throw Error(where + "invalid value '" + setting.value + "' for " + setting.name);
+        }
+
+        /// A portfolio's `model`, resolved against the configuration's directory like every other
+        /// path of it, and loaded once here: a model that does not load is an error at its line,
+        /// not a warning followed by runs of some fallback.
+        std::string checkedModelPath(const BenchmarkConfig &config, const CfgSetting &setting)
+        {
+            const std::filesystem::path value(setting.value);
+            const std::string path = value.is_absolute() || config.directory.empty()
+                                         ? value.lexically_normal().string()
+                                         : (std::filesystem::path(config.directory) / value).lexically_normal().string();
+            try
+            {
+                loadPredictor(path);
+            }
+            catch (const std::exception &e)
+            {
+                throw Error(at(config, setting.line) + "portfolio model '" + setting.value + "' does not load: " +
+                            e.what());
+            }
+            return path;
+        }
+
+        std::vector<PlannerParameter> tagged(const BenchmarkConfig &config, const std::vector<CfgSetting> &settings)
+        {
+            std::vector<PlannerParameter> result;
+            for (const CfgSetting &setting : settings)
+                result.push_back({setting.key, setting.value, config.origin + ":" + std::to_string(setting.line)});
+            return result;
+        }
+
+        /// The experiment's context: [problem]'s parameters, then a planner's own `problem.*` ones.
+        /// Keys only some planners set go back to the space's defaults for the others.
+        void applyProblemSettings(const BenchmarkConfig &config, BenchmarkExperiment &experiment)
+        {
+            const ompl::base::SpaceInformationPtr si = experiment.setup->getSpaceInformation();
+            std::map<std::string, std::string> defaults; // keys some planner overrides
+            for (const CfgPlanner &planner : config.planners)
+                for (const CfgSetting &setting : planner.contextParameters)
+                {
+                    std::string value;
+                    if (setting.key != "sampler" && si->params().hasParam(setting.key))
+                        si->params().getParam(setting.key, value);
+                    defaults.emplace(setting.key, value);
+                }
+            const std::vector<PlannerParameter> base = tagged(config, config.problem.contextParameters);
+            experiment.applyPlannerContext = [si, base, defaults](const std::vector<PlannerParameter> &own)
+            {
+                for (const auto &d : defaults)
+                {
+                    if (d.first == "sampler")
+                        si->clearValidStateSamplerAllocator();
+                    else if (si->params().hasParam(d.first))
+                        si->params().setParam(d.first, d.second);
+                }
+                for (const PlannerParameter &setting : base)
+                    setContextParameter(*si, setting);
+                for (const PlannerParameter &setting : own)
+                    setContextParameter(*si, setting);
+                // The space derives its longest valid segment (and more) from these settings in
+                // setup(), which has run already: run it again or they would have no effect.
+                if (!base.empty() || !defaults.empty())
+                    si->setup();
+            };
+            // Every planner's settings are checked now, before anything runs; the last call
+            // leaves [problem]'s.
+            for (const CfgPlanner &planner : config.planners)
+                if (!planner.contextParameters.empty())
+                    experiment.applyPlannerContext(tagged(config, planner.contextParameters));
+            experiment.applyPlannerContext({});
+
             if (auto *region = dynamic_cast<ompl::base::GoalRegion *>(experiment.setup->getGoal().get()))
                 region->setThreshold(config.problem.goalThreshold);
             if (config.problem.objective)
@@ -183,23 +320,37 @@ namespace ompl_portfolio
                                                       RigidBodySceneProvider::forProblem(problem));
         experiment.properties["problem_id"] = problem.id;
         experiment.properties["family"] = problem.family;
+        experiment.collidesWith = [problem](const ompl::base::State *state)
+        {
+            const auto *se2 = state->as<ompl::base::SE2StateSpace::StateType>();
+            const OrientedBox2D block =
+                problem.robotAt(PlanarPose{se2->getX(), se2->getY(), se2->getYaw()}).toOrientedBox();
+            std::string hits;
+            for (std::size_t i = 0; i < problem.obstacles.size(); ++i)
+            {
+                const PlanarBox &box = problem.obstacles[i];
+                if (!block.intersects(box.toOrientedBox()))
+                    continue;
+                char text[160];
+                std::snprintf(text, sizeof text, "obstacle %zu (centre %.6g, %.6g, size %.6g x %.6g)", i, box.pose.x,
+                              box.pose.y, box.width, box.height);
+                hits += (hits.empty() ? "" : ", ") + std::string(text);
+            }
+            return hits;
+        };
         return experiment;
     }
 
     std::vector<BenchmarkExperiment> experimentsOf(const BenchmarkConfig &config)
     {
-        for (const CfgPlanner &planner : config.planners)
-            if (!planner.contextParameters.empty())
-                throw Error(
-                    at(config, planner.contextParameters.front().line) +
-                    "per-planner problem settings are not supported (all planners of an experiment share "
-                    "one space); set '" +
-                    planner.contextParameters.front().key + "' in [problem]");
         std::vector<BenchmarkExperiment> experiments;
         if (config.problem.problems)
         {
             for (const Nav2dProblem &problem : selectedProblems(config, *config.problem.problems))
+            {
                 experiments.push_back(nav2dExperiment(problem));
+                experiments.back().where = config.origin + " (" + config.problem.problems->path + ")";
+            }
         }
         else
             experiments.push_back(meshExperiment(config));
@@ -218,8 +369,14 @@ namespace ompl_portfolio
             instance.name = planner.label == planner.type ? "" : planner.label;
             instance.where = config.origin + ":" + std::to_string(planner.line);
             for (const CfgSetting &setting : planner.parameters)
-                instance.parameters.push_back(
-                    {setting.key, setting.value, config.origin + ":" + std::to_string(setting.line)});
+            {
+                PlannerParameter parameter{setting.key, setting.value,
+                                           config.origin + ":" + std::to_string(setting.line)};
+                if (planner.type == kPortfolioPlannerName && setting.key == "model" && !setting.value.empty())
+                    parameter.value = checkedModelPath(config, setting);
+                instance.parameters.push_back(std::move(parameter));
+            }
+            instance.contextParameters = tagged(config, planner.contextParameters);
             instances.push_back(std::move(instance));
         }
         return instances;

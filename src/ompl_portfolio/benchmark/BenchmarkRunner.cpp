@@ -8,12 +8,27 @@
 
 #include "../core/SqliteStatement.h"
 
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/String.h>
 
+#include <ompl/util/Console.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -96,7 +111,276 @@ namespace ompl_portfolio
                     last = line;
             return last;
         }
+
+        template <typename P> PlannerFactory factoryOf()
+        {
+            return [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
+            { return std::make_shared<P>(si); };
+        }
+
+        /// An OMPL planner without its progress properties. OMPL 1.5.2's informed-trees planners
+        /// read their graph in those getters without a lock, and ompl::tools::Benchmark calls them
+        /// from its progress thread while the planner grows the graph: BIT* on the SE(3) window room
+        /// died of SIGSEGV (NearestNeighborsGNAT::list from BITstar::currentVertexProgressProperty)
+        /// in 1 of 5 benchmarks of 2 runs.
+        template <typename P> class WithoutProgressProperties : public P
+        {
+        public:
+            explicit WithoutProgressProperties(const ompl::base::SpaceInformationPtr &si) : P(si)
+            {
+                this->plannerProgressProperties_.clear();
+            }
+        };
+
+        /// Planners the benchmark always makes itself: the informed-trees planners, safely.
+        const std::map<std::string, PlannerFactory> &safeOmplPlanners()
+        {
+            namespace og = ompl::geometric;
+            static const std::map<std::string, PlannerFactory> table{
+                {"BITstar", factoryOf<WithoutProgressProperties<og::BITstar>>()},
+                {"ABITstar", factoryOf<WithoutProgressProperties<og::ABITstar>>()},
+                {"AITstar", factoryOf<WithoutProgressProperties<og::AITstar>>()},
+            };
+            return table;
+        }
+
+        /// OMPL 1.5.2 geometric planners a .cfg can name that planners() does not hold (the
+        /// extra_planners plugin registers some of them; then its factory is used).
+        const std::map<std::string, PlannerFactory> &omplOnlyPlanners()
+        {
+            namespace og = ompl::geometric;
+            static const std::map<std::string, PlannerFactory> table{
+                {"RRTXstatic", factoryOf<og::RRTXstatic>()},
+                {"SORRTstar", factoryOf<og::SORRTstar>()},
+                {"InformedRRTstar", factoryOf<og::InformedRRTstar>()},
+                {"RRTsharp", factoryOf<og::RRTsharp>()},
+                {"SST", factoryOf<og::SST>()},
+            };
+            return table;
+        }
+
+        /// `text` with control characters shown as C escapes, for messages about them.
+        std::string escaped(const std::string &text)
+        {
+            std::string out;
+            for (unsigned char c : text)
+            {
+                if (c == '\n')
+                    out += "\\n";
+                else if (c == '\r')
+                    out += "\\r";
+                else if (c == '\t')
+                    out += "\\t";
+                else if (c < 0x20 || c == 0x7f)
+                {
+                    char hex[8];
+                    std::snprintf(hex, sizeof hex, "\\x%02x", c);
+                    out += hex;
+                }
+                else
+                    out += static_cast<char>(c);
+            }
+            return out;
+        }
+
+        bool hasControlCharacter(const std::string &text)
+        {
+            return std::any_of(text.begin(), text.end(),
+                               [](unsigned char c) { return c < 0x20 || c == 0x7f; });
+        }
+
+        /// A value OMPL's line-based log (and ompl_benchmark_statistics) can hold.
+        void checkLogText(const std::string &experiment, const std::string &what, const std::string &text)
+        {
+            if (hasControlCharacter(text))
+                throw Error("experiment '" + escaped(experiment) + "': " + what + " '" + escaped(text) +
+                            "' contains a control character, which OMPL's line-based benchmark log cannot hold");
+            if (text.find("; ") != std::string::npos)
+                throw Error("experiment '" + escaped(experiment) + "': " + what + " '" + text +
+                            "' contains '; ', the separator of OMPL's benchmark log");
+        }
+
+        std::string number(double value)
+        {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.6g", value);
+            return text;
+        }
+
+        /// A state as a .cfg gives a pose: SE(2) x, y, theta; SE(3) x, y, z and theta about an axis.
+        std::string poseText(const ompl::base::StateSpace &space, const ompl::base::State *state)
+        {
+            if (dynamic_cast<const ompl::base::SE2StateSpace *>(&space) != nullptr)
+            {
+                const auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
+                return "x = " + number(s->getX()) + ", y = " + number(s->getY()) + ", theta = " + number(s->getYaw());
+            }
+            if (dynamic_cast<const ompl::base::SE3StateSpace *>(&space) != nullptr)
+            {
+                const auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
+                const auto &r = s->rotation();
+                const Eigen::AngleAxisd rotation(Eigen::Quaterniond(r.w, r.x, r.y, r.z));
+                return "x = " + number(s->getX()) + ", y = " + number(s->getY()) + ", z = " + number(s->getZ()) +
+                       ", theta = " + number(rotation.angle()) + " about (" + number(rotation.axis().x()) + ", " +
+                       number(rotation.axis().y()) + ", " + number(rotation.axis().z()) + ")";
+            }
+            std::vector<double> values;
+            space.copyToReals(values, state);
+            std::string text;
+            for (double v : values)
+                text += (text.empty() ? "" : ", ") + number(v);
+            return "(" + text + ")";
+        }
+
+        /// Which position coordinate of an SE(2) / SE(3) state is outside the space's bounds.
+        std::string outOfBounds(const ompl::base::StateSpace &space, const ompl::base::State *state)
+        {
+            const ompl::base::RealVectorBounds *bounds = nullptr;
+            std::vector<double> position;
+            if (const auto *se2 = dynamic_cast<const ompl::base::SE2StateSpace *>(&space))
+            {
+                bounds = &se2->getBounds();
+                const auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
+                position = {s->getX(), s->getY()};
+            }
+            else if (const auto *se3 = dynamic_cast<const ompl::base::SE3StateSpace *>(&space))
+            {
+                bounds = &se3->getBounds();
+                const auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
+                position = {s->getX(), s->getY(), s->getZ()};
+            }
+            if (bounds == nullptr)
+                return "outside the state space's bounds";
+            for (std::size_t i = 0; i < position.size(); ++i)
+                if (!(position[i] >= bounds->low[i] && position[i] <= bounds->high[i]))
+                    return std::string("outside the volume: ") + "xyz"[i] + " = " + number(position[i]) +
+                           " is not in [" + number(bounds->low[i]) + ", " + number(bounds->high[i]) + "]";
+            return "outside the state space's bounds";
+        }
+
+        /// "" if the experiment's start and goal states are valid, else what is wrong with the
+        /// first invalid one.
+        std::string invalidEndpoint(const BenchmarkExperiment &experiment)
+        {
+            const ompl::base::SpaceInformationPtr &si = experiment.setup->getSpaceInformation();
+            const ompl::base::ProblemDefinitionPtr &pdef = experiment.setup->getProblemDefinition();
+            std::vector<std::pair<std::string, const ompl::base::State *>> states;
+            for (unsigned i = 0; i < pdef->getStartStateCount(); ++i)
+                states.emplace_back(pdef->getStartStateCount() > 1 ? "start " + std::to_string(i) : "start",
+                                    pdef->getStartState(i));
+            if (const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef->getGoal().get()))
+                states.emplace_back("goal", goal->getState());
+            for (const auto &named : states)
+            {
+                const ompl::base::State *state = named.second;
+                std::string reason;
+                if (!si->satisfiesBounds(state))
+                    reason = outOfBounds(*si->getStateSpace(), state);
+                else if (!si->isValid(state))
+                {
+                    const std::string hit = experiment.collidesWith ? experiment.collidesWith(state) : "";
+                    reason = hit.empty() ? "in collision" : "in collision with " + hit;
+                }
+                if (!reason.empty())
+                    return "invalid " + named.first + " (" + poseText(*si->getStateSpace(), state) + "): " + reason;
+            }
+            return "";
+        }
+
+        /// What an existing log was made with, read from its header (OMPL's log format).
+        struct LogHeader
+        {
+            double seconds = 0.0;
+            double megabytes = 0.0;
+            long runs = -1;
+            std::vector<std::string> planners;
+        };
+
+        LogHeader readLogHeader(const std::string &path)
+        {
+            std::ifstream in(path);
+            LogHeader header;
+            std::string line;
+            long plannersLeft = -1;
+            bool nameNext = false;
+            auto endsWith = [](const std::string &s, const std::string &suffix)
+            { return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0; };
+            while (std::getline(in, line))
+            {
+                if (nameNext)
+                {
+                    header.planners.push_back(line);
+                    nameNext = false;
+                    --plannersLeft;
+                    continue;
+                }
+                if (plannersLeft < 0)
+                {
+                    if (endsWith(line, " seconds per run"))
+                        header.seconds = std::atof(line.c_str());
+                    else if (endsWith(line, " MB per run"))
+                        header.megabytes = std::atof(line.c_str());
+                    else if (endsWith(line, " runs per planner"))
+                        header.runs = std::atol(line.c_str());
+                    else if (endsWith(line, " planners") && header.runs >= 0)
+                    {
+                        plannersLeft = std::atol(line.c_str());
+                        nameNext = plannersLeft > 0;
+                    }
+                }
+                else if (line == "." && plannersLeft > 0)
+                    nameNext = true;
+            }
+            return header;
+        }
+
+        bool sameLimit(double a, double b)
+        {
+            return std::fabs(a - b) <= 1e-5 * std::max(std::fabs(a), std::fabs(b));
+        }
+
+        /// Throws if the log at `path` was made by another benchmark than this one.
+        void checkKeptLog(const std::string &path, const std::vector<std::string> &plannerNames,
+                          const BenchmarkLimits &limits)
+        {
+            const LogHeader header = readLogHeader(path);
+            std::vector<std::string> expected;
+            for (const std::string &name : plannerNames)
+                expected.push_back("geometric_" + name); // Benchmark's prefix
+            if (header.planners == expected && header.runs == static_cast<long>(limits.runCount) &&
+                sameLimit(header.seconds, limits.timeLimitSeconds) && sameLimit(header.megabytes, limits.memoryLimitMb))
+                return;
+            std::vector<std::string> found;
+            for (const std::string &name : header.planners)
+                found.push_back(name.rfind("geometric_", 0) == 0 ? name.substr(10) : name);
+            throw Error(path + ": kept log was written with " + std::to_string(header.runs) + " runs per planner, " +
+                        number(header.seconds) + " s, " + number(header.megabytes) + " MB and planners " +
+                        joined(found) + "; this benchmark has " + std::to_string(limits.runCount) + " runs, " +
+                        number(limits.timeLimitSeconds) + " s, " + number(limits.memoryLimitMb) + " MB and " +
+                        joined(plannerNames) +
+                        ": use another --out, or remove the log to run the experiment again");
+        }
     } // namespace
+
+    ompl::base::PlannerPtr allocateBenchmarkPlanner(const std::string &type,
+                                                    const ompl::base::SpaceInformationPtr &si)
+    {
+        auto safe = safeOmplPlanners().find(type);
+        if (safe != safeOmplPlanners().end())
+            return safe->second(si);
+        if (!planners().contains(type))
+        {
+            auto it = omplOnlyPlanners().find(type);
+            if (it != omplOnlyPlanners().end())
+                return it->second(si);
+        }
+        return planners().get(type)(si); // throws for an unknown name, listing the known ones
+    }
+
+    bool isBenchmarkPlanner(const std::string &type)
+    {
+        return planners().contains(type) || omplOnlyPlanners().count(type) > 0 || safeOmplPlanners().count(type) > 0;
+    }
 
     ompl::base::PlannerPtr makeBenchmarkPlanner(const PlannerInstance &instance,
                                                 const ompl::base::SpaceInformationPtr &si,
@@ -113,7 +397,7 @@ namespace ompl_portfolio
                 planner = portfolio;
             }
             else
-                planner = planners().get(instance.type)(si);
+                planner = allocateBenchmarkPlanner(instance.type, si);
         }
         catch (const Error &e)
         {
@@ -148,41 +432,69 @@ namespace ompl_portfolio
         return planner;
     }
 
+    void checkBenchmarkExperiments(const std::vector<BenchmarkExperiment> &experiments,
+                                   const std::vector<PlannerInstance> &planners, const BenchmarkLimits &limits,
+                                   const std::function<void(const std::string &)> &progress)
+    {
+        if (planners.empty())
+            throw Error("a benchmark needs at least one planner");
+        // Everything that can be wrong with an experiment is found before anything runs.
+        std::set<std::string> fileNames;
+        for (const BenchmarkExperiment &experiment : experiments)
+        {
+            checkLogText(experiment.name, "name", experiment.name);
+            for (const auto &property : experiment.properties)
+            {
+                checkLogText(experiment.name, "property name", property.first);
+                checkLogText(experiment.name, "property '" + property.first + "'", property.second);
+            }
+            if (!fileNames.insert(fileNameOf(experiment.name)).second)
+                throw Error("two experiments are named '" + experiment.name + "'");
+            const std::string invalid = invalidEndpoint(experiment);
+            if (invalid.empty())
+                continue;
+            const std::string message = (experiment.where.empty() ? "" : experiment.where + ": ") + "problem '" +
+                                        experiment.name + "': " + invalid;
+            if (limits.invalidProblems == InvalidProblems::Error)
+                throw Error(message + " (to run it anyway and record it as unsolved: --record-invalid)");
+            if (progress)
+                progress("warning: " + message + "; recorded as unsolved");
+            else
+                OMPL_WARN("%s; recorded as unsolved", message.c_str());
+        }
+        for (const PlannerInstance &instance : planners)
+            for (const PlannerParameter &parameter : instance.contextParameters)
+                checkLogText(instance.where, "context parameter '" + parameter.name + "'", parameter.value);
+
+    }
+
     std::vector<std::string> runBenchmarks(const std::vector<BenchmarkExperiment> &experiments,
                                            const std::vector<PlannerInstance> &planners,
                                            const BenchmarkLimits &limits, const std::string &outputDirectory,
                                            const std::function<void(const std::string &)> &progress)
     {
-        if (planners.empty())
-            throw Error("a benchmark needs at least one planner");
+        checkBenchmarkExperiments(experiments, planners, limits, progress);
         std::error_code ec;
         fs::create_directories(outputDirectory, ec);
         if (ec)
             throw Error(outputDirectory + ": cannot create the output directory: " + ec.message());
 
-        std::set<std::string> fileNames;
         std::vector<std::string> logs;
         for (std::size_t e = 0; e < experiments.size(); ++e)
         {
             const BenchmarkExperiment &experiment = experiments[e];
             const std::string fileName = fileNameOf(experiment.name);
-            if (!fileNames.insert(fileName).second)
-                throw Error("two experiments are named '" + experiment.name + "'");
             const std::string log = (fs::path(outputDirectory) / (fileName + ".log")).string();
             logs.push_back(log);
             const std::string counter =
                 "[" + std::to_string(e + 1) + "/" + std::to_string(experiments.size()) + "] ";
-            if (fs::exists(log))
-            {
-                if (progress)
-                    progress(counter + experiment.name + ": kept " + log);
-                continue;
-            }
 
             ompl::tools::Benchmark benchmark(*experiment.setup, experiment.name);
             for (const auto &property : experiment.properties)
                 benchmark.addExperimentParameter(property.first, "VARCHAR(128)", property.second);
             std::set<std::string> plannerNames;
+            std::vector<std::string> orderedNames;
+            std::vector<ompl::base::PlannerPtr> instances;
             for (const PlannerInstance &instance : planners)
             {
                 ompl::base::PlannerPtr planner =
@@ -191,8 +503,60 @@ namespace ompl_portfolio
                 if (!plannerNames.insert(planner->getName()).second)
                     throw Error((instance.where.empty() ? "" : instance.where + ": ") +
                                 "two planners are named '" + planner->getName() + "'; rename one");
-                benchmark.addPlanner(planner);
+                checkLogText(experiment.name, "planner name", planner->getName());
+                orderedNames.push_back(planner->getName());
+                instances.push_back(planner);
             }
+            if (fs::exists(log))
+            {
+                checkKeptLog(log, orderedNames, limits);
+                if (progress)
+                    progress(counter + experiment.name + ": kept " + log);
+                continue;
+            }
+            for (const ompl::base::PlannerPtr &planner : instances)
+                benchmark.addPlanner(planner);
+
+            // A planner with its own context parameters gets them for its runs; the others get
+            // the experiment's (Benchmark runs one planner's runs after the other).
+            const bool ownContexts =
+                experiment.applyPlannerContext &&
+                std::any_of(planners.begin(), planners.end(),
+                            [](const PlannerInstance &p) { return !p.contextParameters.empty(); });
+            auto applyContextOf = [&](std::size_t index)
+            {
+                if (ownContexts)
+                    experiment.applyPlannerContext(planners[index].contextParameters);
+            };
+            if (ownContexts)
+                benchmark.setPlannerSwitchEvent(
+                    [&](const ompl::base::PlannerPtr &planner)
+                    {
+                        for (std::size_t i = 0; i < instances.size(); ++i)
+                            if (instances[i] == planner)
+                                applyContextOf(i);
+                    });
+
+            if (limits.warmUp)
+            {
+                // Discarded: warms the caches the first recorded run would otherwise fill.
+                applyContextOf(0);
+                try
+                {
+                    ompl::base::PlannerPtr warm =
+                        makeBenchmarkPlanner(planners[0], experiment.setup->getSpaceInformation(), experiment.scene);
+                    warm->setProblemDefinition(experiment.setup->getProblemDefinition());
+                    warm->setup();
+                    warm->solve(limits.timeLimitSeconds);
+                }
+                catch (const std::exception &e)
+                {
+                    // The recorded runs will meet (and record) the same failure.
+                    OMPL_WARN("%s: warm-up solve failed: %s", experiment.name.c_str(), e.what());
+                }
+                experiment.setup->getProblemDefinition()->clearSolutionPaths();
+            }
+
             double cpuAtStart = 0.0;
             benchmark.setPreRunEvent(
                 [&](const ompl::base::PlannerPtr &)
@@ -421,12 +785,17 @@ namespace ompl_portfolio
                           s.meanSelectionMicros, s.p99SelectionMicros, s.meanChildrenRun);
             out << line;
             // Against the fastest planner that is not a portfolio: what a user would otherwise pick.
+            // A ratio with a planner that solved nothing compares time limits, not planners.
             const PlannerSummary *best = nullptr;
             for (const PlannerSummary &other : summaries)
-                if (other.chosen.empty() && !other.race &&
+                if (other.chosen.empty() && !other.race && other.solved > 0 &&
                     (best == nullptr || other.totalSeconds < best->totalSeconds))
                     best = &other;
-            if (best != nullptr && best->totalSeconds > 0.0)
+            if (s.solved == 0)
+                out << s.planner << " solved no run: no ratio to the other planners\n";
+            else if (best == nullptr)
+                out << s.planner << ": no single planner solved a run: no ratio\n";
+            else if (best->totalSeconds > 0.0)
             {
                 std::snprintf(line, sizeof line,
                               "%s total %.3f s = %.3f x the best single planner (%s, %.3f s)\n",
