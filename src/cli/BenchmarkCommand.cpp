@@ -24,6 +24,7 @@ namespace ompl_portfolio::cli
             bool verbose{false};
             bool plots{false};
             bool recordInvalid{false};
+            bool noWarmUp{false};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -46,6 +47,9 @@ namespace ompl_portfolio::cli
         cmd->add_flag("--record-invalid", o->recordInvalid,
                       "Run problems whose start or goal is invalid (in collision, outside the volume) and "
                       "record them as unsolved, with a warning; by default they are an error before anything runs");
+        cmd->add_flag("--no-warm-up", o->noWarmUp,
+                      "Skip the discarded warm-up solve before each experiment's runs (then the first planner "
+                      "listed pays for cold caches in its first run)");
         cmd->add_flag("--verbose", o->verbose, "Show OMPL's informational messages");
         cmd->callback(
             [o]
@@ -73,6 +77,7 @@ namespace ompl_portfolio::cli
                     limits.timeLimitSeconds = o->timeLimit;
                 if (o->recordInvalid)
                     limits.invalidProblems = InvalidProblems::RecordUnsolved;
+                limits.warmUp = !o->noWarmUp;
                 // Recorded beside the results, so a report of them (evaluate --execution) names it.
                 std::string command = "ompl_portfolio benchmark " + o->config + " --out " + out;
                 if (o->seed >= 0)
@@ -83,6 +88,8 @@ namespace ompl_portfolio::cli
                     command += " --time-limit " + ompl::toString(o->timeLimit);
                 if (o->recordInvalid)
                     command += " --record-invalid";
+                if (o->noWarmUp)
+                    command += " --no-warm-up";
                 // Mistakes surface before anything is written.
                 checkBenchmarkExperiments(experiments, planners, limits, [](const std::string &) {
                 }); // runBenchmarks checks again, and prints the warnings
