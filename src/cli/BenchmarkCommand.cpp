@@ -44,12 +44,14 @@ namespace ompl_portfolio::cli
         cmd->add_flag(
             "--plots", o->plots,
             "Also draw box plots of every run attribute into benchmark.pdf (ompl_benchmark_statistics -p)");
-        cmd->add_flag("--record-invalid", o->recordInvalid,
-                      "Run problems whose start or goal is invalid (in collision, outside the volume) and "
-                      "record them as unsolved, with a warning; by default they are an error before anything runs");
-        cmd->add_flag("--no-warm-up", o->noWarmUp,
-                      "Skip the discarded warm-up solve before each experiment's runs (then the first planner "
-                      "listed pays for cold caches in its first run)");
+        cmd->add_flag(
+            "--record-invalid", o->recordInvalid,
+            "Run problems whose start or goal is invalid (in collision, outside the volume) and "
+            "record them as unsolved, with a warning; by default they are an error before anything runs");
+        cmd->add_flag(
+            "--no-warm-up", o->noWarmUp,
+            "Skip the discarded warm-up solve before each experiment's runs (then the first planner "
+            "listed pays for cold caches in its first run)");
         cmd->add_flag("--verbose", o->verbose, "Show OMPL's informational messages");
         cmd->callback(
             [o]
@@ -91,8 +93,9 @@ namespace ompl_portfolio::cli
                 if (o->noWarmUp)
                     command += " --no-warm-up";
                 // Mistakes surface before anything is written.
-                checkBenchmarkExperiments(experiments, planners, limits, [](const std::string &) {
-                }); // runBenchmarks checks again, and prints the warnings
+                checkBenchmarkExperiments(
+                    experiments, planners, limits,
+                    [](const std::string &) {}); // runBenchmarks checks again, and prints the warnings
                 std::error_code ec; // a directory that cannot be made fails the write below, naming it
                 std::filesystem::create_directories(out, ec);
                 writeFileAtomically((std::filesystem::path(out) / kBenchmarkCommandFile).string(),

@@ -327,13 +327,22 @@ problem.sampler = obstacle_based
             EXPECT_TRUE(isBenchmarkPlanner(entry.registryName)) << entry.registryName;
         }
         // OMPL.app's names, including those of OMPL 1.5's newer planners.
-        for (const char *name :
-             {"rrtconnect", "rrt", "trrt", "lazyrrt", "est", "biest", "sbl", "prm", "kpiece", "bkpiece",
-              "lbkpiece", "rrtstar", "stride", "pdst", "fmt", "spars2", "rrtxstatic", "bitstar",
-              "abitstar", "aitstar", "sst", "anytimepathshortening", "aps", "cforest"})
+        for (const char *name : {"rrtconnect", "rrt",
+                                 "trrt",       "lazyrrt",
+                                 "est",        "biest",
+                                 "sbl",        "prm",
+                                 "kpiece",     "bkpiece",
+                                 "lbkpiece",   "rrtstar",
+                                 "stride",     "pdst",
+                                 "fmt",        "spars2",
+                                 "rrtxstatic", "bitstar",
+                                 "abitstar",   "aitstar",
+                                 "sst",        "anytimepathshortening",
+                                 "aps",        "cforest"})
             EXPECT_EQ(cfgNames.count(name), 1u) << name;
         const BenchmarkConfig c = parseBenchmarkConfig(
-            "[problem]\nname=n\nproblems=p.jsonl\n[planner]\nBITstar=\nsst=\nAnytimePathShortening=\n", "a.cfg");
+            "[problem]\nname=n\nproblems=p.jsonl\n[planner]\nBITstar=\nsst=\nAnytimePathShortening=\n",
+            "a.cfg");
         ASSERT_EQ(c.planners.size(), 3u);
         EXPECT_EQ(c.planners[0].type, "BITstar");
         EXPECT_EQ(c.planners[1].type, "SST");
@@ -379,11 +388,11 @@ problem.sampler = obstacle_based
 
     TEST(BenchmarkConfig, UpstreamKeysThatDoNotApplyHereAreWarnings)
     {
-        const BenchmarkConfig c = parseBenchmarkConfig(minimalProblem +
-                                                           "statespace = dubins\nturningradius = 2\n"
-                                                           "solution_length = 10\nsampler = gaussian\n[planner]\n"
-                                                           "rrt=\nproblem.statespace = reedsshepp\n",
-                                                       "dir/bench.cfg");
+        const BenchmarkConfig c =
+            parseBenchmarkConfig(minimalProblem + "statespace = dubins\nturningradius = 2\n"
+                                                  "solution_length = 10\nsampler = gaussian\n[planner]\n"
+                                                  "rrt=\nproblem.statespace = reedsshepp\n",
+                                 "dir/bench.cfg");
         ASSERT_EQ(c.warnings.size(), 4u);
         EXPECT_EQ(c.warnings[0].rfind("dir/bench.cfg:10: 'statespace' is ignored", 0), 0u) << c.warnings[0];
         EXPECT_EQ(c.warnings[1].rfind("dir/bench.cfg:11: 'turningradius'", 0), 0u) << c.warnings[1];
@@ -395,16 +404,20 @@ problem.sampler = obstacle_based
         EXPECT_TRUE(c.planners[0].contextParameters.empty());
         EXPECT_TRUE(parseBenchmarkConfig(minimalProblem + "[planner]\nrrt=\n", "a").warnings.empty());
         // A typo of them is still a typo.
-        expectError(minimalProblem + "statespac = dubins\n[planner]\nrrt=\n", 10, "did you mean 'statespace'?");
+        expectError(minimalProblem + "statespac = dubins\n[planner]\nrrt=\n", 10,
+                    "did you mean 'statespace'?");
     }
 
     TEST(BenchmarkConfigErrors, SamplerNamesAreOmplAppsOnly)
     {
         for (const std::string &sampler : cfgSamplers())
-            EXPECT_EQ(parseError(minimalProblem + "sampler = " + sampler + "\n[planner]\nrrt=\n"), "") << sampler;
+            EXPECT_EQ(parseError(minimalProblem + "sampler = " + sampler + "\n[planner]\nrrt=\n"), "")
+                << sampler;
         expectError(minimalProblem + "sampler = random\n[planner]\nrrt=\n", 10,
-                    "unknown sampler 'random' (known: uniform, gaussian, obstacle_based, max_clearance, bridge_test)");
-        expectError(minimalProblem + "[planner]\nprm=\nproblem.sampler = gausian\n", 12, "unknown sampler 'gausian'");
+                    "unknown sampler 'random' (known: uniform, gaussian, obstacle_based, max_clearance, "
+                    "bridge_test)");
+        expectError(minimalProblem + "[planner]\nprm=\nproblem.sampler = gausian\n", 12,
+                    "unknown sampler 'gausian'");
     }
 
     TEST(BenchmarkConfigErrors, PerPlannerSettingsCannotChangeTheProblem)
@@ -463,7 +476,8 @@ problem.sampler = obstacle_based
         expectError(minimalProblem + "[planner]\nrrt=\nrrtconect=\n", 12, "unknown planner 'rrtconect'");
         const std::string message = parseError(minimalProblem + "[planner]\nrrt=\nrrtconect=\n");
         EXPECT_NE(message.find("did you mean 'rrtconnect'?"), std::string::npos) << message;
-        EXPECT_NE(message.find("known: abitstar, aitstar, anytimepathshortening, aps, bfmt,"), std::string::npos)
+        EXPECT_NE(message.find("known: abitstar, aitstar, anytimepathshortening, aps, bfmt,"),
+                  std::string::npos)
             << message;
         EXPECT_NE(message.find("sbl"), std::string::npos) << message;
         // Upstream's kinodynamic-only planners cannot run here, and the message says why.
@@ -583,8 +597,8 @@ problem.sampler = obstacle_based
                     "duplicate key 'rrt.range' for the planner instance of line 11 (first on line 12)");
         expectError(minimalProblem + "[planner]\nrrt=\nrrt.name=a\nrrt.name=b\n", 13,
                     "duplicate key 'rrt.name'");
-        expectError(minimalProblem + "[planner]\nrrt=\nproblem.sampler=gaussian\nproblem.sampler=uniform\n", 13,
-                    "duplicate key 'problem.sampler'");
+        expectError(minimalProblem + "[planner]\nrrt=\nproblem.sampler=gaussian\nproblem.sampler=uniform\n",
+                    13, "duplicate key 'problem.sampler'");
         // The same setting on two instances is no duplicate.
         EXPECT_EQ(parseError(minimalProblem + "[planner]\nrrt=\nrrt.range=1\nrrt=\nrrt.range=2\n"), "");
     }

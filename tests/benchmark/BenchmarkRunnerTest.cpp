@@ -238,7 +238,8 @@ namespace
     void registerCountingPlanner()
     {
         if (!planners().contains("Counting"))
-            planners().add("Counting", [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
+            planners().add("Counting",
+                           [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
                            { return std::make_shared<CountingPlanner>(si); });
     }
 
@@ -277,10 +278,11 @@ TEST_F(BenchmarkRunnerTest, EveryCfgPlannerNameRunsInABenchmark)
     EXPECT_EQ(db.integer("SELECT count(*) FROM runs"), static_cast<long long>(all.size()));
     // Every planner ran (none crashed), including the OMPL 1.5 planners outside planners().
     EXPECT_EQ(db.integer("SELECT count(*) FROM runs WHERE status = 7"), 0); // PlannerStatus::CRASH
-    for (const char *name : {"geometric_AITstar", "geometric_SST", "geometric_RRTXstatic", "geometric_SORRTstar",
-                             "geometric_APS"})
+    for (const char *name : {"geometric_AITstar", "geometric_SST", "geometric_RRTXstatic",
+                             "geometric_SORRTstar", "geometric_APS"})
         EXPECT_EQ(db.integer("SELECT count(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE "
-                             "p.name = '" + std::string(name) + "'"),
+                             "p.name = '" +
+                             std::string(name) + "'"),
                   1)
             << name;
 }
@@ -304,9 +306,11 @@ TEST_F(BenchmarkRunnerTest, APlannersOwnContextParametersApplyToItsRunsOnly)
 
     // The sampler follows the planner, and goes back to OMPL's default for the others.
     experiments[0].applyPlannerContext(instances[1].contextParameters);
-    EXPECT_NE(dynamic_cast<ompl::base::GaussianValidStateSampler *>(si->allocValidStateSampler().get()), nullptr);
+    EXPECT_NE(dynamic_cast<ompl::base::GaussianValidStateSampler *>(si->allocValidStateSampler().get()),
+              nullptr);
     experiments[0].applyPlannerContext(instances[2].contextParameters);
-    EXPECT_NE(dynamic_cast<ompl::base::UniformValidStateSampler *>(si->allocValidStateSampler().get()), nullptr);
+    EXPECT_NE(dynamic_cast<ompl::base::UniformValidStateSampler *>(si->allocValidStateSampler().get()),
+              nullptr);
 
     // Benchmark records the space information's parameters per planner: RRT ran with its own.
     const BenchmarkLimits quick{0.5, 4096.0, 1, false};
@@ -321,14 +325,16 @@ TEST_F(BenchmarkRunnerTest, APlannersOwnContextParametersApplyToItsRunsOnly)
             << commonPropertiesOf(log, other);
 
     // A bad per-planner value is found before anything runs, at its line.
-    const BenchmarkConfig bad = parseBenchmarkConfig("[problem]\nname = n\nproblems = p.jsonl\n[planner]\nrrt =\n"
-                                                     "problem.longest_valid_segment_fraction = far\n",
-                                                     dir.file("bad.cfg"));
+    const BenchmarkConfig bad =
+        parseBenchmarkConfig("[problem]\nname = n\nproblems = p.jsonl\n[planner]\nrrt =\n"
+                             "problem.longest_valid_segment_fraction = far\n",
+                             dir.file("bad.cfg"));
     EXPECT_EQ(errorOf([&] { experimentsOf(bad); }),
               dir.file("bad.cfg") + ":6: invalid value 'far' for longest_valid_segment_fraction");
     const BenchmarkConfig unknown = parseBenchmarkConfig(
         "[problem]\nname = n\nproblems = p.jsonl\n[planner]\nrrt =\nproblem.speed = 3\n", dir.file("u.cfg"));
-    EXPECT_EQ(errorOf([&] { experimentsOf(unknown); }).rfind(dir.file("u.cfg") + ":6: unknown problem setting 'speed'", 0),
+    EXPECT_EQ(errorOf([&] { experimentsOf(unknown); })
+                  .rfind(dir.file("u.cfg") + ":6: unknown problem setting 'speed'", 0),
               0u);
 }
 
@@ -336,13 +342,16 @@ TEST_F(BenchmarkRunnerTest, SamplerSetsOmplsValidStateSampler)
 {
     writeProblemFile(dir.file("p.jsonl"), {test::easyProblem("easy")});
     const std::vector<std::pair<std::string, std::function<bool(ompl::base::ValidStateSampler *)>>> samplers{
-        {"uniform", [](auto *s) { return dynamic_cast<ompl::base::UniformValidStateSampler *>(s) != nullptr; }},
-        {"gaussian", [](auto *s) { return dynamic_cast<ompl::base::GaussianValidStateSampler *>(s) != nullptr; }},
+        {"uniform",
+         [](auto *s) { return dynamic_cast<ompl::base::UniformValidStateSampler *>(s) != nullptr; }},
+        {"gaussian",
+         [](auto *s) { return dynamic_cast<ompl::base::GaussianValidStateSampler *>(s) != nullptr; }},
         {"obstacle_based",
          [](auto *s) { return dynamic_cast<ompl::base::ObstacleBasedValidStateSampler *>(s) != nullptr; }},
-        {"max_clearance",
-         [](auto *s) { return dynamic_cast<ompl::base::MaximizeClearanceValidStateSampler *>(s) != nullptr; }},
-        {"bridge_test", [](auto *s) { return dynamic_cast<ompl::base::BridgeTestValidStateSampler *>(s) != nullptr; }}};
+        {"max_clearance", [](auto *s)
+         { return dynamic_cast<ompl::base::MaximizeClearanceValidStateSampler *>(s) != nullptr; }},
+        {"bridge_test",
+         [](auto *s) { return dynamic_cast<ompl::base::BridgeTestValidStateSampler *>(s) != nullptr; }}};
     ASSERT_EQ(samplers.size(), cfgSamplers().size());
     for (const auto &sampler : samplers)
     {
@@ -350,7 +359,8 @@ TEST_F(BenchmarkRunnerTest, SamplerSetsOmplsValidStateSampler)
             "[problem]\nname = n\nproblems = p.jsonl\nsampler = " + sampler.first + "\n[planner]\nprm =\n",
             dir.file("bench.cfg"));
         const auto experiments = experimentsOf(config);
-        EXPECT_TRUE(sampler.second(experiments[0].setup->getSpaceInformation()->allocValidStateSampler().get()))
+        EXPECT_TRUE(
+            sampler.second(experiments[0].setup->getSpaceInformation()->allocValidStateSampler().get()))
             << sampler.first;
     }
 }
@@ -361,17 +371,20 @@ TEST_F(BenchmarkRunnerTest, AnInvalidStartIsAnErrorNamingTheProblemThePoseAndThe
     blocked.start = PlanarPose{0.45, 0.2, 0.0}; // inside the lower barrier piece
     Nav2dProblem outside = test::easyProblem("outside");
     outside.goal = PlanarPose{1.5, 0.5, 0.0};
-    std::vector<BenchmarkExperiment> three{experiments[0], nav2dExperiment(blocked), nav2dExperiment(outside)};
+    std::vector<BenchmarkExperiment> three{experiments[0], nav2dExperiment(blocked),
+                                           nav2dExperiment(outside)};
     three[1].where = "bench.cfg";
-    EXPECT_EQ(errorOf([&] { runBenchmarks(three, planners, limits, dir.file("out")); }),
-              "bench.cfg: problem 'blocked': invalid start (x = 0.45, y = 0.2, theta = 0): in collision with "
-              "obstacle 0 (centre 0.45, 0.075, size 0.04 x 0.55) (to run it anyway and record it as unsolved: "
-              "--record-invalid)");
+    EXPECT_EQ(
+        errorOf([&] { runBenchmarks(three, planners, limits, dir.file("out")); }),
+        "bench.cfg: problem 'blocked': invalid start (x = 0.45, y = 0.2, theta = 0): in collision with "
+        "obstacle 0 (centre 0.45, 0.075, size 0.04 x 0.55) (to run it anyway and record it as unsolved: "
+        "--record-invalid)");
     // Nothing ran, not even the valid first experiment.
     EXPECT_FALSE(test::fileExists(dir.file("out")));
-    EXPECT_EQ(errorOf([&] { runBenchmarks({three[2]}, planners, limits, dir.file("out")); }),
-              "problem 'outside': invalid goal (x = 1.5, y = 0.5, theta = 0): outside the volume: x = 1.5 is not "
-              "in [0, 0.9] (to run it anyway and record it as unsolved: --record-invalid)");
+    EXPECT_EQ(
+        errorOf([&] { runBenchmarks({three[2]}, planners, limits, dir.file("out")); }),
+        "problem 'outside': invalid goal (x = 1.5, y = 0.5, theta = 0): outside the volume: x = 1.5 is not "
+        "in [0, 0.9] (to run it anyway and record it as unsolved: --record-invalid)");
 
     // Asked for, it is recorded as unsolved by every planner, with a warning.
     BenchmarkLimits record = limits;
@@ -381,7 +394,8 @@ TEST_F(BenchmarkRunnerTest, AnInvalidStartIsAnErrorNamingTheProblemThePoseAndThe
     const auto logs = runBenchmarks({three[1]}, {planners[1], planners[2]}, record, dir.file("out"),
                                     [&](const std::string &m) { messages.push_back(m); });
     ASSERT_FALSE(messages.empty());
-    EXPECT_EQ(messages[0].rfind("warning: bench.cfg: problem 'blocked': invalid start", 0), 0u) << messages[0];
+    EXPECT_EQ(messages[0].rfind("warning: bench.cfg: problem 'blocked': invalid start", 0), 0u)
+        << messages[0];
     writeStatisticsDatabase(logs, dir.file("out/benchmark.db"));
     test::SqliteConnection db(dir.file("out/benchmark.db"), true);
     EXPECT_EQ(db.integer("SELECT count(*) FROM runs WHERE solved = 0"), 2);
@@ -401,28 +415,35 @@ TEST_F(BenchmarkRunnerTest, AKeptLogFromAnotherBenchmarkIsRefused)
 
     BenchmarkLimits moreRuns = limits;
     moreRuns.runCount = 3;
-    EXPECT_EQ(errorOf([&] { runBenchmarks({experiments[0]}, {planners[1]}, moreRuns, dir.file("out")); }),
-              dir.file("out/easy-1.log") +
-                  ": kept log was written with 2 runs per planner, 2 s, 4096 MB and planners RRTConnect; this "
-                  "benchmark has 3 runs, 2 s, 4096 MB and RRTConnect: use another --out, or remove the log to run "
-                  "the experiment again");
+    EXPECT_EQ(
+        errorOf([&] { runBenchmarks({experiments[0]}, {planners[1]}, moreRuns, dir.file("out")); }),
+        dir.file("out/easy-1.log") +
+            ": kept log was written with 2 runs per planner, 2 s, 4096 MB and planners RRTConnect; this "
+            "benchmark has 3 runs, 2 s, 4096 MB and RRTConnect: use another --out, or remove the log to run "
+            "the experiment again");
     BenchmarkLimits longer = limits;
     longer.timeLimitSeconds = 3.0;
     EXPECT_NE(errorOf([&] { runBenchmarks({experiments[0]}, {planners[1]}, longer, dir.file("out")); })
                   .find("kept log was written with 2 runs per planner, 2 s,"),
               std::string::npos);
-    EXPECT_NE(errorOf([&] { runBenchmarks({experiments[0]}, {planners[1], planners[2]}, limits, dir.file("out")); })
-                  .find("planners RRTConnect; this benchmark has 2 runs, 2 s, 4096 MB and RRTConnect, RRT-short"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(
+            [&] {
+                runBenchmarks({experiments[0]}, {planners[1], planners[2]}, limits, dir.file("out"));
+            })
+            .find("planners RRTConnect; this benchmark has 2 runs, 2 s, 4096 MB and RRTConnect, RRT-short"),
+        std::string::npos);
     EXPECT_EQ(test::readBytes(dir.file("out/easy-1.log")), before);
 }
 
 TEST_F(BenchmarkRunnerTest, AnIdWithAControlCharacterIsRefusedBeforeAnythingRuns)
 {
-    const std::vector<BenchmarkExperiment> bad{experiments[0], nav2dExperiment(test::easyProblem("two\nlines"))};
-    EXPECT_EQ(errorOf([&] { runBenchmarks(bad, planners, limits, dir.file("out")); }),
-              "experiment 'two\\nlines': name 'two\\nlines' contains a control character, which OMPL's line-based "
-              "benchmark log cannot hold");
+    const std::vector<BenchmarkExperiment> bad{experiments[0],
+                                               nav2dExperiment(test::easyProblem("two\nlines"))};
+    EXPECT_EQ(
+        errorOf([&] { runBenchmarks(bad, planners, limits, dir.file("out")); }),
+        "experiment 'two\\nlines': name 'two\\nlines' contains a control character, which OMPL's line-based "
+        "benchmark log cannot hold");
     EXPECT_FALSE(test::fileExists(dir.file("out")));
     BenchmarkExperiment separator = nav2dExperiment(test::easyProblem("a; b"));
     EXPECT_NE(errorOf([&] { runBenchmarks({separator}, planners, limits, dir.file("out")); }).find("'; '"),
@@ -451,9 +472,10 @@ TEST(BenchmarkExperiments, ProblemsCountBeyondTheFileIsAnError)
 {
     test::TempDirectory dir;
     writeProblemFile(dir.file("p.jsonl"), {test::easyProblem("a"), test::easyProblem("b")});
-    const BenchmarkConfig config = parseBenchmarkConfig(
-        "[problem]\nname = n\nproblems = p.jsonl\nproblems.first = 1\nproblems.count = 1000\n[planner]\nrrt =\n",
-        dir.file("bench.cfg"));
+    const BenchmarkConfig config =
+        parseBenchmarkConfig("[problem]\nname = n\nproblems = p.jsonl\nproblems.first = 1\nproblems.count = "
+                             "1000\n[planner]\nrrt =\n",
+                             dir.file("bench.cfg"));
     EXPECT_EQ(errorOf([&] { experimentsOf(config); }),
               dir.file("bench.cfg") + ":5: 'problems.count' is 1000 but " + dir.file("p.jsonl") +
                   " has 1 problems from index 1 (of 2)");
@@ -470,8 +492,8 @@ TEST(BenchmarkExperiments, APortfolioModelIsFoundBesideTheConfigAndMustLoad)
     test::writeBytes(dir.file("configs/models/m.json"), defaultModelText());
     test::writeBytes(dir.file("configs/models/broken.json"), "{\"format\": \"ompl_portfolio.model/1\"");
     const std::string head = "[problem]\nname = n\nproblems = p.jsonl\n[planner]\nportfolio =\n";
-    const BenchmarkConfig good = parseBenchmarkConfig(head + "portfolio.model = models/m.json\n",
-                                                      dir.file("configs/bench.cfg"));
+    const BenchmarkConfig good =
+        parseBenchmarkConfig(head + "portfolio.model = models/m.json\n", dir.file("configs/bench.cfg"));
     const auto instances = plannerInstancesOf(good);
     ASSERT_EQ(instances[0].parameters.size(), 1u);
     EXPECT_EQ(instances[0].parameters[0].value, dir.file("configs/models/m.json"));
@@ -481,7 +503,8 @@ TEST(BenchmarkExperiments, APortfolioModelIsFoundBesideTheConfigAndMustLoad)
         const BenchmarkConfig config =
             parseBenchmarkConfig(head + "portfolio.model = " + bad + "\n", dir.file("configs/bench.cfg"));
         const std::string message = errorOf([&] { plannerInstancesOf(config); });
-        EXPECT_EQ(message.rfind(dir.file("configs/bench.cfg") + ":6: portfolio model '" + bad + "' does not load: ", 0),
+        EXPECT_EQ(message.rfind(
+                      dir.file("configs/bench.cfg") + ":6: portfolio model '" + bad + "' does not load: ", 0),
                   0u)
             << message;
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
@@ -513,7 +536,8 @@ TEST(BenchmarkSummary, NoRatioOverPlannersThatSolvedNothing)
     connect.solved = 1;
     connect.totalSeconds = 0.5;
     const std::string some = summaryTable({portfolio, rrt, connect});
-    EXPECT_NE(some.find("= 2.000 x the best single planner (geometric_RRTConnect, 0.500 s)"), std::string::npos)
+    EXPECT_NE(some.find("= 2.000 x the best single planner (geometric_RRTConnect, 0.500 s)"),
+              std::string::npos)
         << some;
 }
 
@@ -524,7 +548,8 @@ namespace
     {
         std::string positions, indices;
         for (const Eigen::Vector3d &v : mesh.vertices)
-            positions += std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + " ";
+            positions +=
+                std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + " ";
         for (const auto &t : mesh.triangles)
             indices += std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + " ";
         const std::string n = std::to_string(mesh.vertices.size());
@@ -536,12 +561,13 @@ namespace
     <source id="g-p"><float_array id="g-a" count=")" +
                std::to_string(3 * mesh.vertices.size()) + R"(">)" + positions + R"(</float_array>
       <technique_common><accessor source="#g-a" count=")" +
-               n + R"(" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common>
+               n +
+               R"(" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common>
     </source>
     <vertices id="g-v"><input semantic="POSITION" source="#g-p"/></vertices>
     <triangles count=")" +
-               std::to_string(mesh.triangles.size()) + R"("><input semantic="VERTEX" source="#g-v" offset="0"/><p>)" +
-               indices + R"(</p></triangles>
+               std::to_string(mesh.triangles.size()) +
+               R"("><input semantic="VERTEX" source="#g-v" offset="0"/><p>)" + indices + R"(</p></triangles>
   </mesh></geometry></library_geometries>
   <library_visual_scenes><visual_scene id="s" name="s"><node id="slab" name="slab"><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
   <scene><instance_visual_scene url="#s"/></scene>
@@ -556,20 +582,23 @@ TEST(BenchmarkExperiments, MeshProblemsMeanWhatTheyMeanInOmplApp)
     // it, z becomes y: the slab spans y in [0, 1] and z in [-5, 5]. The robot is a 0.5 cube written
     // far from its file's origin, at [20, 20.5] x [0, 0.5]^2; a pose places its vertex centre.
     test::TempDirectory dir;
-    test::writeBytes(dir.file("world.dae"),
-                     colladaOf(boxMesh({Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(10, 10, 1), 0.0}), "Z_UP"));
-    writeObj(dir.file("robot.obj"), {{Eigen::Vector3d(20.25, 0.25, 0.25), Eigen::Vector3d(0.5, 0.5, 0.5), 0.0}});
+    test::writeBytes(
+        dir.file("world.dae"),
+        colladaOf(boxMesh({Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(10, 10, 1), 0.0}), "Z_UP"));
+    writeObj(dir.file("robot.obj"),
+             {{Eigen::Vector3d(20.25, 0.25, 0.25), Eigen::Vector3d(0.5, 0.5, 0.5), 0.0}});
     auto config = [&](double startY)
     {
-        return parseBenchmarkConfig("[problem]\nname = slab\nworld = world.dae\nrobot = robot.obj\n"
-                                    "start.x = 0\nstart.y = " +
-                                        std::to_string(startY) +
-                                        "\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 0\nstart.axis.y = 0\n"
-                                        "start.axis.z = 1\ngoal.x = 0\ngoal.y = -3\ngoal.z = 0\ngoal.theta = 0\n"
-                                        "goal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
-                                        "volume.min.x = -30\nvolume.min.y = -6\nvolume.min.z = -6\n"
-                                        "volume.max.x = 30\nvolume.max.y = 6\nvolume.max.z = 6\n[planner]\nrrt =\n",
-                                    dir.file("slab.cfg"));
+        return parseBenchmarkConfig(
+            "[problem]\nname = slab\nworld = world.dae\nrobot = robot.obj\n"
+            "start.x = 0\nstart.y = " +
+                std::to_string(startY) +
+                "\nstart.z = 0\nstart.theta = 0\nstart.axis.x = 0\nstart.axis.y = 0\n"
+                "start.axis.z = 1\ngoal.x = 0\ngoal.y = -3\ngoal.z = 0\ngoal.theta = 0\n"
+                "goal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
+                "volume.min.x = -30\nvolume.min.y = -6\nvolume.min.z = -6\n"
+                "volume.max.x = 30\nvolume.max.y = 6\nvolume.max.z = 6\n[planner]\nrrt =\n",
+            dir.file("slab.cfg"));
     };
     const std::vector<PlannerInstance> rrt{{"RRT", "", {}, ""}};
     // Above the slab (y = 3): valid. With the file's z kept as written, the cube would cross the
@@ -579,8 +608,9 @@ TEST(BenchmarkExperiments, MeshProblemsMeanWhatTheyMeanInOmplApp)
     // x = 20, far from the slab.
     const std::string message =
         errorOf([&] { checkBenchmarkExperiments(experimentsOf(config(1.0)), rrt, BenchmarkLimits{}); });
-    EXPECT_EQ(message.rfind(dir.file("slab.cfg") + ": problem 'slab': invalid start (x = 0, y = 1, z = 0, theta = 0 "
-                                                   "about (1, 0, 0)): in collision with 'slab/0' of world.dae",
+    EXPECT_EQ(message.rfind(dir.file("slab.cfg") +
+                                ": problem 'slab': invalid start (x = 0, y = 1, z = 0, theta = 0 "
+                                "about (1, 0, 0)): in collision with 'slab/0' of world.dae",
                             0),
               0u)
         << message;

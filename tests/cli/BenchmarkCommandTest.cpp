@@ -119,22 +119,26 @@ TEST(BenchmarkCommand, AnInvalidStartStopsTheBenchmarkUnlessItIsRecordedAsUnsolv
     problem.obstacles.push_back(PlanarBox{PlanarPose{0.45, 0.45, 0.0}, 0.3, 0.04});
     writeProblemFile(dir.file("p.jsonl"), {problem});
     const std::string cfg = dir.file("bench.cfg");
-    test::writeBytes(cfg, "[problem]\nname = n\nproblems = p.jsonl\n[benchmark]\ntime_limit = 0.2\nrun_count = 1\n"
-                          "[planner]\nportfolio =\nrrtconnect =\n");
-    const std::string error = cfg + " (" + dir.file("p.jsonl") +
-                              "): problem 'walled-in': invalid start (x = 0.45, y = 0.45, theta = 0): in collision "
-                              "with obstacle 0 (centre 0.45, 0.45, size 0.3 x 0.04) (to run it anyway and record it "
-                              "as unsolved: --record-invalid)";
+    test::writeBytes(cfg,
+                     "[problem]\nname = n\nproblems = p.jsonl\n[benchmark]\ntime_limit = 0.2\nrun_count = 1\n"
+                     "[planner]\nportfolio =\nrrtconnect =\n");
+    const std::string error =
+        cfg + " (" + dir.file("p.jsonl") +
+        "): problem 'walled-in': invalid start (x = 0.45, y = 0.45, theta = 0): in collision "
+        "with obstacle 0 (centre 0.45, 0.45, size 0.3 x 0.04) (to run it anyway and record it "
+        "as unsolved: --record-invalid)";
     expectOneLineError(test::runCli({"benchmark", cfg, "--out", dir.file("out")}), error);
     EXPECT_FALSE(test::fileExists(dir.file("out"))); // nothing written
 
     const test::ProcessResult recorded =
         test::runCli({"benchmark", cfg, "--out", dir.file("out"), "--record-invalid"});
     ASSERT_EQ(recorded.exitCode, 0) << recorded.err;
-    EXPECT_NE(recorded.out.find("warning: " + cfg + " (" + dir.file("p.jsonl") + "): problem 'walled-in': invalid start"),
+    EXPECT_NE(recorded.out.find("warning: " + cfg + " (" + dir.file("p.jsonl") +
+                                "): problem 'walled-in': invalid start"),
               std::string::npos)
         << recorded.out;
-    EXPECT_NE(recorded.out.find("geometric_Portfolio solved no run: no ratio"), std::string::npos) << recorded.out;
+    EXPECT_NE(recorded.out.find("geometric_Portfolio solved no run: no ratio"), std::string::npos)
+        << recorded.out;
     EXPECT_EQ(recorded.out.find(" x the best"), std::string::npos) << recorded.out;
     test::SqliteConnection db(dir.file("out/benchmark.db"), true);
     EXPECT_EQ(db.integer("SELECT count(*) FROM runs WHERE solved = 0"), 2);
@@ -149,9 +153,11 @@ TEST(BenchmarkCommand, AnIdWithAnEscapedNewlineIsRefusedBeforeAnythingRuns)
     writeProblemFile(dir.file("p.jsonl"), {problem});
     ASSERT_NE(test::readBytes(dir.file("p.jsonl")).find("two\\nlines"), std::string::npos); // escaped in JSON
     const std::string cfg = dir.file("bench.cfg");
-    test::writeBytes(cfg, "[problem]\nname = n\nproblems = p.jsonl\n[benchmark]\nrun_count = 1\n[planner]\nrrt =\n");
-    expectOneLineError(test::runCli({"benchmark", cfg, "--out", dir.file("out")}),
-                       "experiment 'two\\nlines': name 'two\\nlines' contains a control character, which OMPL's "
-                       "line-based benchmark log cannot hold");
+    test::writeBytes(
+        cfg, "[problem]\nname = n\nproblems = p.jsonl\n[benchmark]\nrun_count = 1\n[planner]\nrrt =\n");
+    expectOneLineError(
+        test::runCli({"benchmark", cfg, "--out", dir.file("out")}),
+        "experiment 'two\\nlines': name 'two\\nlines' contains a control character, which OMPL's "
+        "line-based benchmark log cannot hold");
     EXPECT_FALSE(test::fileExists(dir.file("out")));
 }

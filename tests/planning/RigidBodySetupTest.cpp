@@ -221,8 +221,8 @@ namespace
         const RigidBodyPlanningContext context = makeRigidBodyContext(problem);
         const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
         EXPECT_FALSE(se3Valid(context, Eigen::Vector3d(0, 0, 0), identity));
-        EXPECT_FALSE(se3Valid(context, Eigen::Vector3d(0, 0.3, 0), identity));  // 0.05 into the wall
-        EXPECT_TRUE(se3Valid(context, Eigen::Vector3d(0, 0.4, 0), identity));   // 0.05 before it
+        EXPECT_FALSE(se3Valid(context, Eigen::Vector3d(0, 0.3, 0), identity));   // 0.05 into the wall
+        EXPECT_TRUE(se3Valid(context, Eigen::Vector3d(0, 0.4, 0), identity));    // 0.05 before it
         EXPECT_TRUE(se3Valid(context, Eigen::Vector3d(-10.25, 0, 0), identity)); // as written: in the wall
         // Turning about the centre: 90 degrees about x keeps the cube where it is.
         EXPECT_TRUE(se3Valid(context, Eigen::Vector3d(0, 0.4, 0),

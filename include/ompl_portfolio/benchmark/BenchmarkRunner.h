@@ -38,7 +38,7 @@ namespace ompl_portfolio
         std::string where;
         /// Context parameters for this planner only (a .cfg's `problem.KEY` lines after it), set on
         /// the experiment's space information before its runs (BenchmarkExperiment::applyPlannerContext).
-        std::vector<PlannerParameter> contextParameters;
+        std::vector<PlannerParameter> contextParameters{};
     };
 
     /// One experiment: a problem ready for OMPL (SimpleSetup with space, validity checker, start
@@ -141,7 +141,8 @@ namespace ompl_portfolio
     /// them before it writes anything: throws Error, or warns about invalid problems recorded as
     /// unsolved (through `progress` if given, else OMPL_WARN).
     void checkBenchmarkExperiments(const std::vector<BenchmarkExperiment> &experiments,
-                                   const std::vector<PlannerInstance> &planners, const BenchmarkLimits &limits,
+                                   const std::vector<PlannerInstance> &planners,
+                                   const BenchmarkLimits &limits,
                                    const std::function<void(const std::string &)> &progress = {});
 
     /// Runs experiments with ompl::tools::Benchmark and writes one OMPL log per experiment to

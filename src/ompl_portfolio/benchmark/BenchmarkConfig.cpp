@@ -362,10 +362,11 @@ namespace ompl_portfolio
             {
                 const std::string l = lower(name);
                 if (l == "lazylbtrrt")
-                    throw at(number, "planner '" + name +
-                                         "' (OMPL's LazyLBTRRT) cannot run here: Debian's OMPL 1.5.2 build aborts "
-                                         "the process in it (assertion 'v != source_->getId()' in "
-                                         "LPAstarOnGraph.h:103) within a few nav2d solves");
+                    throw at(number,
+                             "planner '" + name +
+                                 "' (OMPL's LazyLBTRRT) cannot run here: Debian's OMPL 1.5.2 build aborts "
+                                 "the process in it (assertion 'v != source_->getId()' in "
+                                 "LPAstarOnGraph.h:103) within a few nav2d solves");
                 if (l == "sycloprrt" || l == "syclopest")
                     throw at(number, "planner '" + name +
                                          "' is one of OMPL.app's kinodynamic (control) planners; only "
@@ -409,8 +410,9 @@ namespace ompl_portfolio
                         throw at(number, "'" + key + "' cannot differ between planners; set '" + rest +
                                              "' in [problem]");
                     if (rest == "control")
-                        throw at(number, "'" + key + "' (kinodynamic planning) is not supported; only "
-                                                     "geometric SE2/SE3 problems are");
+                        throw at(number, "'" + key +
+                                             "' (kinodynamic planning) is not supported; only "
+                                             "geometric SE2/SE3 problems are");
                     if (contains(cfgIgnoredProblemKeys(), rest))
                     {
                         ignored(key, number);

@@ -68,10 +68,10 @@ namespace ompl_portfolio
                 throw Error(at(config, file.line) + file.path + " has " + std::to_string(records.size()) +
                             " problems; the selection starts at index " + std::to_string(file.first));
             if (file.count && *file.count > records.size() - file.first)
-                throw Error(at(config, file.countLine) + "'problems.count' is " + std::to_string(*file.count) +
-                            " but " + file.path + " has " + std::to_string(records.size() - file.first) +
-                            " problems from index " + std::to_string(file.first) + " (of " +
-                            std::to_string(records.size()) + ")");
+                throw Error(at(config, file.countLine) + "'problems.count' is " +
+                            std::to_string(*file.count) + " but " + file.path + " has " +
+                            std::to_string(records.size() - file.first) + " problems from index " +
+                            std::to_string(file.first) + " (of " + std::to_string(records.size()) + ")");
             const std::size_t end = file.count ? file.first + *file.count : records.size();
             for (std::size_t i = file.first; i < end; ++i)
                 selected.push_back(records[i].problem);
@@ -146,7 +146,8 @@ namespace ompl_portfolio
                     const std::string file = std::filesystem::path(problem.worldMesh).filename().string();
                     std::string hits;
                     std::size_t count = 0;
-                    for (const WorkspaceObject &part : loadMeshObjects(problem.worldMesh, ObjectKind::Obstacle))
+                    for (const WorkspaceObject &part :
+                         loadMeshObjects(problem.worldMesh, ObjectKind::Obstacle))
                     {
                         fcl::CollisionResultd result;
                         fcl::collide(robot.get(), pose, part.geometry.get(),
@@ -174,7 +175,8 @@ namespace ompl_portfolio
         {
             namespace ob = ompl::base;
             if (name == "gaussian")
-                return [](const ob::SpaceInformation *si) { return std::make_shared<ob::GaussianValidStateSampler>(si); };
+                return [](const ob::SpaceInformation *si)
+                { return std::make_shared<ob::GaussianValidStateSampler>(si); };
             if (name == "obstacle_based")
                 return [](const ob::SpaceInformation *si)
                 { return std::make_shared<ob::ObstacleBasedValidStateSampler>(si); };
@@ -185,7 +187,8 @@ namespace ompl_portfolio
                 return [](const ob::SpaceInformation *si)
                 { return std::make_shared<ob::BridgeTestValidStateSampler>(si); };
             if (name == "uniform")
-                return [](const ob::SpaceInformation *si) { return std::make_shared<ob::UniformValidStateSampler>(si); };
+                return [](const ob::SpaceInformation *si)
+                { return std::make_shared<ob::UniformValidStateSampler>(si); };
             throw Error("unknown sampler '" + name + "'");
         }
 
@@ -233,26 +236,29 @@ namespace ompl_portfolio
         std::string checkedModelPath(const BenchmarkConfig &config, const CfgSetting &setting)
         {
             const std::filesystem::path value(setting.value);
-            const std::string path = value.is_absolute() || config.directory.empty()
-                                         ? value.lexically_normal().string()
-                                         : (std::filesystem::path(config.directory) / value).lexically_normal().string();
+            const std::string path =
+                value.is_absolute() || config.directory.empty()
+                    ? value.lexically_normal().string()
+                    : (std::filesystem::path(config.directory) / value).lexically_normal().string();
             try
             {
                 loadPredictor(path);
             }
             catch (const std::exception &e)
             {
-                throw Error(at(config, setting.line) + "portfolio model '" + setting.value + "' does not load: " +
-                            e.what());
+                throw Error(at(config, setting.line) + "portfolio model '" + setting.value +
+                            "' does not load: " + e.what());
             }
             return path;
         }
 
-        std::vector<PlannerParameter> tagged(const BenchmarkConfig &config, const std::vector<CfgSetting> &settings)
+        std::vector<PlannerParameter> tagged(const BenchmarkConfig &config,
+                                             const std::vector<CfgSetting> &settings)
         {
             std::vector<PlannerParameter> result;
             for (const CfgSetting &setting : settings)
-                result.push_back({setting.key, setting.value, config.origin + ":" + std::to_string(setting.line)});
+                result.push_back(
+                    {setting.key, setting.value, config.origin + ":" + std::to_string(setting.line)});
             return result;
         }
 
@@ -332,8 +338,8 @@ namespace ompl_portfolio
                 if (!block.intersects(box.toOrientedBox()))
                     continue;
                 char text[160];
-                std::snprintf(text, sizeof text, "obstacle %zu (centre %.6g, %.6g, size %.6g x %.6g)", i, box.pose.x,
-                              box.pose.y, box.width, box.height);
+                std::snprintf(text, sizeof text, "obstacle %zu (centre %.6g, %.6g, size %.6g x %.6g)", i,
+                              box.pose.x, box.pose.y, box.width, box.height);
                 hits += (hits.empty() ? "" : ", ") + std::string(text);
             }
             return hits;

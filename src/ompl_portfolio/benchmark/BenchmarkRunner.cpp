@@ -193,8 +193,9 @@ namespace ompl_portfolio
         void checkLogText(const std::string &experiment, const std::string &what, const std::string &text)
         {
             if (hasControlCharacter(text))
-                throw Error("experiment '" + escaped(experiment) + "': " + what + " '" + escaped(text) +
-                            "' contains a control character, which OMPL's line-based benchmark log cannot hold");
+                throw Error(
+                    "experiment '" + escaped(experiment) + "': " + what + " '" + escaped(text) +
+                    "' contains a control character, which OMPL's line-based benchmark log cannot hold");
             if (text.find("; ") != std::string::npos)
                 throw Error("experiment '" + escaped(experiment) + "': " + what + " '" + text +
                             "' contains '; ', the separator of OMPL's benchmark log");
@@ -213,16 +214,18 @@ namespace ompl_portfolio
             if (dynamic_cast<const ompl::base::SE2StateSpace *>(&space) != nullptr)
             {
                 const auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
-                return "x = " + number(s->getX()) + ", y = " + number(s->getY()) + ", theta = " + number(s->getYaw());
+                return "x = " + number(s->getX()) + ", y = " + number(s->getY()) +
+                       ", theta = " + number(s->getYaw());
             }
             if (dynamic_cast<const ompl::base::SE3StateSpace *>(&space) != nullptr)
             {
                 const auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
                 const auto &r = s->rotation();
                 const Eigen::AngleAxisd rotation(Eigen::Quaterniond(r.w, r.x, r.y, r.z));
-                return "x = " + number(s->getX()) + ", y = " + number(s->getY()) + ", z = " + number(s->getZ()) +
-                       ", theta = " + number(rotation.angle()) + " about (" + number(rotation.axis().x()) + ", " +
-                       number(rotation.axis().y()) + ", " + number(rotation.axis().z()) + ")";
+                return "x = " + number(s->getX()) + ", y = " + number(s->getY()) +
+                       ", z = " + number(s->getZ()) + ", theta = " + number(rotation.angle()) + " about (" +
+                       number(rotation.axis().x()) + ", " + number(rotation.axis().y()) + ", " +
+                       number(rotation.axis().z()) + ")";
             }
             std::vector<double> values;
             space.copyToReals(values, state);
@@ -282,7 +285,8 @@ namespace ompl_portfolio
                     reason = hit.empty() ? "in collision" : "in collision with " + hit;
                 }
                 if (!reason.empty())
-                    return "invalid " + named.first + " (" + poseText(*si->getStateSpace(), state) + "): " + reason;
+                    return "invalid " + named.first + " (" + poseText(*si->getStateSpace(), state) +
+                           "): " + reason;
             }
             return "";
         }
@@ -303,8 +307,10 @@ namespace ompl_portfolio
             std::string line;
             long plannersLeft = -1;
             bool nameNext = false;
-            auto endsWith = [](const std::string &s, const std::string &suffix)
-            { return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0; };
+            auto endsWith = [](const std::string &s, const std::string &suffix) {
+                return s.size() >= suffix.size() &&
+                       s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+            };
             while (std::getline(in, line))
             {
                 if (nameNext)
@@ -348,16 +354,17 @@ namespace ompl_portfolio
             for (const std::string &name : plannerNames)
                 expected.push_back("geometric_" + name); // Benchmark's prefix
             if (header.planners == expected && header.runs == static_cast<long>(limits.runCount) &&
-                sameLimit(header.seconds, limits.timeLimitSeconds) && sameLimit(header.megabytes, limits.memoryLimitMb))
+                sameLimit(header.seconds, limits.timeLimitSeconds) &&
+                sameLimit(header.megabytes, limits.memoryLimitMb))
                 return;
             std::vector<std::string> found;
             for (const std::string &name : header.planners)
                 found.push_back(name.rfind("geometric_", 0) == 0 ? name.substr(10) : name);
-            throw Error(path + ": kept log was written with " + std::to_string(header.runs) + " runs per planner, " +
-                        number(header.seconds) + " s, " + number(header.megabytes) + " MB and planners " +
-                        joined(found) + "; this benchmark has " + std::to_string(limits.runCount) + " runs, " +
-                        number(limits.timeLimitSeconds) + " s, " + number(limits.memoryLimitMb) + " MB and " +
-                        joined(plannerNames) +
+            throw Error(path + ": kept log was written with " + std::to_string(header.runs) +
+                        " runs per planner, " + number(header.seconds) + " s, " + number(header.megabytes) +
+                        " MB and planners " + joined(found) + "; this benchmark has " +
+                        std::to_string(limits.runCount) + " runs, " + number(limits.timeLimitSeconds) +
+                        " s, " + number(limits.memoryLimitMb) + " MB and " + joined(plannerNames) +
                         ": use another --out, or remove the log to run the experiment again");
         }
     } // namespace
@@ -379,7 +386,8 @@ namespace ompl_portfolio
 
     bool isBenchmarkPlanner(const std::string &type)
     {
-        return planners().contains(type) || omplOnlyPlanners().count(type) > 0 || safeOmplPlanners().count(type) > 0;
+        return planners().contains(type) || omplOnlyPlanners().count(type) > 0 ||
+               safeOmplPlanners().count(type) > 0;
     }
 
     ompl::base::PlannerPtr makeBenchmarkPlanner(const PlannerInstance &instance,
@@ -433,7 +441,8 @@ namespace ompl_portfolio
     }
 
     void checkBenchmarkExperiments(const std::vector<BenchmarkExperiment> &experiments,
-                                   const std::vector<PlannerInstance> &planners, const BenchmarkLimits &limits,
+                                   const std::vector<PlannerInstance> &planners,
+                                   const BenchmarkLimits &limits,
                                    const std::function<void(const std::string &)> &progress)
     {
         if (planners.empty())
@@ -453,8 +462,8 @@ namespace ompl_portfolio
             const std::string invalid = invalidEndpoint(experiment);
             if (invalid.empty())
                 continue;
-            const std::string message = (experiment.where.empty() ? "" : experiment.where + ": ") + "problem '" +
-                                        experiment.name + "': " + invalid;
+            const std::string message = (experiment.where.empty() ? "" : experiment.where + ": ") +
+                                        "problem '" + experiment.name + "': " + invalid;
             if (limits.invalidProblems == InvalidProblems::Error)
                 throw Error(message + " (to run it anyway and record it as unsolved: --record-invalid)");
             if (progress)
@@ -465,7 +474,6 @@ namespace ompl_portfolio
         for (const PlannerInstance &instance : planners)
             for (const PlannerParameter &parameter : instance.contextParameters)
                 checkLogText(instance.where, "context parameter '" + parameter.name + "'", parameter.value);
-
     }
 
     std::vector<std::string> runBenchmarks(const std::vector<BenchmarkExperiment> &experiments,
@@ -543,8 +551,8 @@ namespace ompl_portfolio
                 applyContextOf(0);
                 try
                 {
-                    ompl::base::PlannerPtr warm =
-                        makeBenchmarkPlanner(planners[0], experiment.setup->getSpaceInformation(), experiment.scene);
+                    ompl::base::PlannerPtr warm = makeBenchmarkPlanner(
+                        planners[0], experiment.setup->getSpaceInformation(), experiment.scene);
                     warm->setProblemDefinition(experiment.setup->getProblemDefinition());
                     warm->setup();
                     warm->solve(limits.timeLimitSeconds);

@@ -71,7 +71,7 @@ namespace ompl_portfolio
         /// without OptimizeGraph to keep the nodes that name workspace objects.
         struct ImportedMesh
         {
-            std::vector<NodeMesh> nodes;    ///< every node that references triangles
+            std::vector<NodeMesh> nodes;                        ///< every node that references triangles
             Eigen::Vector3d vertexSum{Eigen::Vector3d::Zero()}; ///< over every mesh's vertices
             std::size_t vertexCount = 0;
         };
@@ -81,7 +81,8 @@ namespace ompl_portfolio
             // Read the bytes ourselves so a missing or unreadable file gets the project's message.
             const std::string bytes = readFile(path, "mesh");
             Assimp::Importer importer;
-            const unsigned steps = keepNodes ? kOmplAppSteps & ~unsigned(aiProcess_OptimizeGraph) : kOmplAppSteps;
+            const unsigned steps =
+                keepNodes ? kOmplAppSteps & ~unsigned(aiProcess_OptimizeGraph) : kOmplAppSteps;
             const aiScene *scene =
                 importer.ReadFileFromMemory(bytes.data(), bytes.size(), steps, extensionOf(path).c_str());
             if (scene == nullptr)
@@ -117,9 +118,9 @@ namespace ompl_portfolio
                         entry.mesh.append(trianglesOf(mesh), transform);
                         // As upstream's sceneCenter: every vertex of every mesh, whatever its primitives.
                         for (unsigned v = 0; v < mesh.mNumVertices; ++v)
-                            imported.vertexSum += transform * Eigen::Vector3d(mesh.mVertices[v].x,
-                                                                              mesh.mVertices[v].y,
-                                                                              mesh.mVertices[v].z);
+                            imported.vertexSum +=
+                                transform * Eigen::Vector3d(mesh.mVertices[v].x, mesh.mVertices[v].y,
+                                                            mesh.mVertices[v].z);
                         imported.vertexCount += mesh.mNumVertices;
                     }
                     if (!entry.mesh.empty())
