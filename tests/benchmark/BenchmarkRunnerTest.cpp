@@ -235,8 +235,27 @@ namespace
         static inline int solves = 0;
     };
 
+    /// Takes another name in setup(), as OMPL's k-nearest BIT* does ("kBITstar").
+    class RenamingPlanner : public ompl::geometric::RRTConnect
+    {
+    public:
+        explicit RenamingPlanner(const ompl::base::SpaceInformationPtr &si) : RRTConnect(si)
+        {
+            setName("Renaming");
+        }
+        void setup() override
+        {
+            RRTConnect::setup();
+            setName("Renamed");
+        }
+    };
+
     void registerCountingPlanner()
     {
+        if (!planners().contains("Renaming"))
+            planners().add("Renaming",
+                           [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
+                           { return std::make_shared<RenamingPlanner>(si); });
         if (!planners().contains("Counting"))
             planners().add("Counting",
                            [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
@@ -434,6 +453,19 @@ TEST_F(BenchmarkRunnerTest, AKeptLogFromAnotherBenchmarkIsRefused)
             .find("planners RRTConnect; this benchmark has 2 runs, 2 s, 4096 MB and RRTConnect, RRT-short"),
         std::string::npos);
     EXPECT_EQ(test::readBytes(dir.file("out/easy-1.log")), before);
+}
+
+TEST_F(BenchmarkRunnerTest, ALogOfAPlannerThatRenamedItselfInSetupIsKept)
+{
+    registerCountingPlanner();
+    const std::vector<PlannerInstance> renaming{{"Renaming", "", {}, ""}};
+    runBenchmarks({experiments[0]}, renaming, limits, dir.file("out"));
+    ASSERT_NE(test::readBytes(dir.file("out/easy-1.log")).find("\ngeometric_Renamed\n"), std::string::npos);
+    std::vector<std::string> messages;
+    runBenchmarks({experiments[0]}, renaming, limits, dir.file("out"),
+                  [&](const std::string &m) { messages.push_back(m); });
+    ASSERT_EQ(messages.size(), 1u);
+    EXPECT_NE(messages[0].find("kept"), std::string::npos) << messages[0];
 }
 
 TEST_F(BenchmarkRunnerTest, AnIdWithAControlCharacterIsRefusedBeforeAnythingRuns)

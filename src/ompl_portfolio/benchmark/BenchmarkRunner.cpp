@@ -517,7 +517,23 @@ namespace ompl_portfolio
             }
             if (fs::exists(log))
             {
-                checkKeptLog(log, orderedNames, limits);
+                // Some planners rename themselves in setup() (OMPL's k-nearest BIT* becomes
+                // "kBITstar"), and the log has the name they ran under. These instances will not run.
+                std::vector<std::string> namesAfterSetup;
+                for (const ompl::base::PlannerPtr &planner : instances)
+                {
+                    try
+                    {
+                        planner->setProblemDefinition(experiment.setup->getProblemDefinition());
+                        planner->setup();
+                    }
+                    catch (const std::exception &)
+                    {
+                        // Its name is what it is; a planner that cannot set up here fails its runs later.
+                    }
+                    namesAfterSetup.push_back(planner->getName());
+                }
+                checkKeptLog(log, namesAfterSetup, limits);
                 if (progress)
                     progress(counter + experiment.name + ": kept " + log);
                 continue;
