@@ -82,10 +82,10 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/problems/RigidBodyProblem.cpp
   src/ompl_portfolio/problems/MeshExport.cpp
   src/ompl_portfolio/planning/PlannerRegistry.cpp
-  src/ompl_portfolio/planning/Nav2dSetup.cpp
-  src/ompl_portfolio/planning/RigidBodySetup.cpp
-  src/ompl_portfolio/label/LabelDatabase.cpp
-  src/ompl_portfolio/label/DatasetSummary.cpp
+  src/ompl_portfolio/problems/Nav2dSetup.cpp
+  src/ompl_portfolio/problems/RigidBodySetup.cpp
+  src/ompl_portfolio/dataset/LabelDatabase.cpp
+  src/ompl_portfolio/dataset/DatasetSummary.cpp
   src/ompl_portfolio/label/RuntimeLabeller.cpp
   src/ompl_portfolio/label/WorkerPool.cpp
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
@@ -96,18 +96,18 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/nn/EnsembleModel.cpp
   src/ompl_portfolio/nn/ModelDocument.cpp
   src/ompl_portfolio/nn/RuntimePredictor.cpp
-  src/ompl_portfolio/nn/RuntimeDataset.cpp
+  src/ompl_portfolio/dataset/RuntimeDataset.cpp
   src/ompl_portfolio/nn/train/TrainingLoop.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
   src/ompl_portfolio/nn/train/FcTrainer.cpp
-  src/ompl_portfolio/eval/SelectionMetrics.cpp
-  src/ompl_portfolio/eval/HeldOutMetrics.cpp
+  src/ompl_portfolio/dataset/SelectionMetrics.cpp
+  src/ompl_portfolio/nn/train/HeldOutMetrics.cpp
   src/ompl_portfolio/eval/Bootstrap.cpp
   src/ompl_portfolio/eval/PortfolioEvaluation.cpp
   src/ompl_portfolio/eval/SequenceSelection.cpp
   src/ompl_portfolio/eval/ExecutionResults.cpp
-  src/ompl_portfolio/baselines/ProblemFeatures.cpp
-  src/ompl_portfolio/baselines/TreeModel.cpp
+  src/ompl_portfolio/graph/ProblemFeatures.cpp
+  src/ompl_portfolio/nn/TreeModel.cpp
   src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
   src/ompl_portfolio/nn/DefaultModel.cpp
   src/ompl_portfolio/planning/PortfolioPlanner.cpp

@@ -29,7 +29,7 @@ ompl_portfolio_add_test(test_problems
   LIBRARIES nlohmann_json::nlohmann_json)
 
 ompl_portfolio_add_test(test_label
-  SOURCES label/LabelDatabaseTest.cpp label/DatasetSummaryTest.cpp label/RuntimeLabellerTest.cpp
+  SOURCES dataset/LabelDatabaseTest.cpp dataset/DatasetSummaryTest.cpp label/RuntimeLabellerTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 ompl_portfolio_add_test(test_cli
@@ -48,7 +48,7 @@ ompl_portfolio_add_test(test_graph
 
 ompl_portfolio_add_test(test_nn
   SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/FcNetworkTest.cpp
-          nn/FcModelTest.cpp nn/RuntimeDatasetTest.cpp
+          nn/FcModelTest.cpp dataset/RuntimeDatasetTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 # Loads the shipped models/ files (old-format compatibility).
 target_compile_definitions(test_nn PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -63,7 +63,7 @@ if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
 endif()
 
 ompl_portfolio_add_test(test_baselines
-  SOURCES baselines/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp)
+  SOURCES nn/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp)
 
 ompl_portfolio_add_test(test_benchmark
   SOURCES benchmark/BenchmarkConfigTest.cpp)
@@ -76,7 +76,7 @@ if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
 endif()
 
 ompl_portfolio_add_test(test_planning
-  SOURCES planning/PortfolioPlannerTest.cpp planning/RacePlannerTest.cpp planning/Nav2dSetupTest.cpp
+  SOURCES planning/PortfolioPlannerTest.cpp planning/RacePlannerTest.cpp problems/Nav2dSetupTest.cpp
   LIBRARIES Threads::Threads)
 
 # Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
@@ -92,13 +92,13 @@ add_dependencies(test_core ompl_portfolio_extra_planners)
 
 ompl_portfolio_add_test(test_mesh
   SOURCES scene/MeshLoaderTest.cpp scene/MeshWriterTest.cpp problems/MeshExportTest.cpp
-          planning/RigidBodySetupTest.cpp
+          problems/RigidBodySetupTest.cpp
   LIBRARIES fcl Threads::Threads)
 # Compares the committed benchmark_configs/meshes with a fresh export.
 target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 ompl_portfolio_add_test(test_eval
-  SOURCES eval/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
+  SOURCES dataset/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
           eval/SequenceSelectionTest.cpp
           eval/ExecutionResultsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)

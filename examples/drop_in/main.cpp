@@ -3,7 +3,7 @@
 // SimpleSetup, setPlanner, solve. It registers a scene provider that tells the planner where the
 // obstacles are; the runtime model is the one compiled into the library. Built against the
 // installed package by `scripts/test` (ctest PackageConsumer).
-#include <ompl_portfolio/planning/Nav2dSetup.h>
+#include <ompl_portfolio/problems/Nav2dSetup.h>
 #include <ompl_portfolio/planning/PortfolioPlanner.h>
 #include <ompl_portfolio/problems/Nav2dGenerator.h>
 #include <ompl_portfolio/scene/RigidBodySceneProvider.h>

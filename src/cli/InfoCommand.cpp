@@ -2,8 +2,8 @@
 #include "Commands.h"
 
 #include "ompl_portfolio/core/FileIO.h"
-#include "ompl_portfolio/label/DatasetSummary.h"
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/DatasetSummary.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 
 #include <cstdio>
 

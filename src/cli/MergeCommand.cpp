@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
-#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/dataset/LabelDatabase.h"
 
 #include <cstdio>
 

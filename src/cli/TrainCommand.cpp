@@ -2,7 +2,7 @@
 #include "Commands.h"
 
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/baselines/TreeModel.h"
+#include "ompl_portfolio/nn/TreeModel.h"
 #include "ompl_portfolio/nn/train/FcTrainer.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 

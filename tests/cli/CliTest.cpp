@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The ompl_portfolio program as a user runs it: real processes, exit codes and messages.
 #include "cli/Subprocess.h"
-#include "ompl_portfolio/label/DatasetSummary.h"
+#include "ompl_portfolio/dataset/DatasetSummary.h"
 #include "ompl_portfolio/label/RuntimeLabeller.h"
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "support/Problems.h"

@@ -2,7 +2,7 @@
 // A labelling job killed at any moment must leave a consistent database, and the same command
 // must then finish the job without duplicates or gaps.
 #include "cli/Subprocess.h"
-#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/dataset/LabelDatabase.h"
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 #include "ompl_portfolio/nn/FcModel.h"
 #include "ompl_portfolio/nn/train/FcTrainer.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"

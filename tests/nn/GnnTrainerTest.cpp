@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 

@@ -2,7 +2,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/nn/DefaultModel.h"
 #include "ompl_portfolio/nn/GnnModel.h"
-#include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/problems/Nav2dSetup.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 #include "support/Problems.h"

@@ -3,7 +3,7 @@
 
 #include "ompl_portfolio/benchmark/BenchmarkConfig.h"
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/problems/Nav2dSetup.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "support/Problems.h"

@@ -4,7 +4,7 @@
 #include "ompl_portfolio/eval/Bootstrap.h"
 #include "ompl_portfolio/eval/SequenceSelection.h"
 #include "ompl_portfolio/eval/ExecutionResults.h"
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <cstddef>

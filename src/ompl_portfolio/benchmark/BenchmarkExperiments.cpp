@@ -2,8 +2,8 @@
 #include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
 
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/planning/Nav2dSetup.h"
-#include "ompl_portfolio/planning/RigidBodySetup.h"
+#include "ompl_portfolio/problems/Nav2dSetup.h"
+#include "ompl_portfolio/problems/RigidBodySetup.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"

@@ -6,7 +6,7 @@
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 
-#include "../core/SqliteStatement.h"
+#include "../dataset/SqliteStatement.h"
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>

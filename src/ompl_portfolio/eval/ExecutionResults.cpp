@@ -5,7 +5,7 @@
 #include "ompl_portfolio/benchmark/BenchmarkRunner.h"
 #include "ompl_portfolio/core/Error.h"
 
-#include "../core/SqliteStatement.h"
+#include "../dataset/SqliteStatement.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/eval/EvaluationPlots.h"
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 
 #include "ExecutionJson.h"
 

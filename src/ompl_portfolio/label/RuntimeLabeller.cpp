@@ -4,7 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/label/WorkerPool.h"
-#include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/problems/Nav2dSetup.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>

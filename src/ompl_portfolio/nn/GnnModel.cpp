@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/nn/GnnModel.h"
 
-#include "ompl_portfolio/baselines/ProblemFeatures.h"
+#include "ompl_portfolio/graph/ProblemFeatures.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ModelDocument.h"

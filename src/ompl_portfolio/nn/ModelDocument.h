@@ -5,7 +5,7 @@
 // access whose errors name the file and field, and the parts every model kind writes alike.
 
 #include "ompl_portfolio/core/Hash.h"
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 
 #include <nlohmann/json.hpp>
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
-#include "ompl_portfolio/baselines/TreeModel.h"
+#include "ompl_portfolio/nn/TreeModel.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/nn/EnsembleModel.h"

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/nn/GnnModel.h"
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/nn/train/FitOptions.h"
 
 #include <vector>

@@ -2,7 +2,7 @@
 #include "ompl_portfolio/nn/train/FcTrainer.h"
 
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/eval/HeldOutMetrics.h"
+#include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 #include "ompl_portfolio/scene/OccupancyGrid.h"
 
 #include "TrainingLoop.h"

@@ -2,7 +2,7 @@
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/eval/HeldOutMetrics.h"
+#include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 
 #include "TrainingLoop.h"
 

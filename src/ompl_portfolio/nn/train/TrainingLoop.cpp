@@ -3,7 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 
 #include "../ModelDocument.h"
 

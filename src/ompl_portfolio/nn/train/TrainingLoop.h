@@ -5,7 +5,7 @@
 // targets, the loss, and the epoch loop with mini-batches, early stopping and held-out scoring.
 // A trainer supplies only how its network runs forward and backward on a range of examples.
 
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/nn/train/FitOptions.h"
 
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 
 #include "ompl_portfolio/core/Error.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/planning/RigidBodySetup.h"
+#include "ompl_portfolio/problems/RigidBodySetup.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/scene/MeshLoader.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"

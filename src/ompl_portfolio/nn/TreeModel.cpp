@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/baselines/TreeModel.h"
+#include "ompl_portfolio/nn/TreeModel.h"
 
-#include "ompl_portfolio/baselines/ProblemFeatures.h"
+#include "ompl_portfolio/graph/ProblemFeatures.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
-#include "../nn/ModelDocument.h"
-#include "ompl_portfolio/eval/HeldOutMetrics.h"
+#include "ModelDocument.h"
+#include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 
 #include <nlohmann/json.hpp>

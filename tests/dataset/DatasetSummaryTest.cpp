@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/label/DatasetSummary.h"
+#include "ompl_portfolio/dataset/DatasetSummary.h"
 
 #include "support/Problems.h"
 #include "support/TempDirectory.h"

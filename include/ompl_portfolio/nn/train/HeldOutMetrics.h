@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 
 #include <string>
 #include <vector>

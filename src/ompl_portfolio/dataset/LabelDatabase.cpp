@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/dataset/LabelDatabase.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
 
-#include "../core/SqliteStatement.h"
+#include "SqliteStatement.h"
 
 #include <sqlite3.h>
 

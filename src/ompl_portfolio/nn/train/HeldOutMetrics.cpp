@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/eval/HeldOutMetrics.h"
+#include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 
 #include "ompl_portfolio/baselines/SimpleBaselines.h"
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 
 #include <nlohmann/json.hpp>
 

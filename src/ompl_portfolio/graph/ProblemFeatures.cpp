@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/baselines/ProblemFeatures.h"
+#include "ompl_portfolio/graph/ProblemFeatures.h"
 
 #include "ompl_portfolio/core/Error.h"
 

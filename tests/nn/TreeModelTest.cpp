@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/baselines/ProblemFeatures.h"
-#include "ompl_portfolio/baselines/TreeModel.h"
+#include "ompl_portfolio/graph/ProblemFeatures.h"
+#include "ompl_portfolio/nn/TreeModel.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/problems/Nav2dSetup.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
