@@ -50,7 +50,7 @@ include(FindOMPLTarget) # wraps OMPL's variable-only config into an imported tar
 
 set(OMPL_PORTFOLIO_WARNINGS -Wall -Wextra -Wpedantic)
 
-# ---- core library ---------------------------------------------------------
+# ---- libraries -------------------------------------------------------------
 # The default runtime model is compiled into the library, so a PortfolioPlanner works without a
 # model path or installed data files.
 set(OMPL_PORTFOLIO_DEFAULT_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/models/nav2d_gnn_regress.json
@@ -63,65 +63,41 @@ add_custom_command(
   DEPENDS ${OMPL_PORTFOLIO_DEFAULT_MODEL} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the default model ${OMPL_PORTFOLIO_DEFAULT_MODEL}")
 
+# The runtime library is what a drop-in user links: scenes, graphs, model inference, the
+# PortfolioPlanner, RacePlanner, planner registry and scene providers; no SQLite, no trainers, no
+# evaluator. The tools library holds problems, data, labelling, training, evaluation and the
+# benchmark runner; the CLI links it. The include order of the layers is in CONTRIBUTING.md and
+# checked by the IncludeLayers test.
 add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/Error.cpp
   src/ompl_portfolio/core/Hash.cpp
   src/ompl_portfolio/core/FileIO.cpp
   src/ompl_portfolio/core/Plugin.cpp
+  src/ompl_portfolio/core/Svg.cpp
+  src/ompl_portfolio/geometry/OrientedBox2D.cpp
   src/ompl_portfolio/scene/Scene.cpp
   src/ompl_portfolio/scene/SceneProvider.cpp
   src/ompl_portfolio/scene/OccupancyGrid.cpp
   src/ompl_portfolio/scene/TriangleMesh.cpp
   src/ompl_portfolio/scene/MeshLoader.cpp
   src/ompl_portfolio/scene/MeshWriter.cpp
-  src/ompl_portfolio/geometry/OrientedBox2D.cpp
-  src/ompl_portfolio/problems/Nav2dProblem.cpp
-  src/ompl_portfolio/problems/Nav2dGenerator.cpp
-  src/ompl_portfolio/problems/ProblemFamily.cpp
-  src/ompl_portfolio/problems/ProblemFile.cpp
-  src/ompl_portfolio/problems/RigidBodyProblem.cpp
-  src/ompl_portfolio/problems/MeshExport.cpp
-  src/ompl_portfolio/planning/PlannerRegistry.cpp
-  src/ompl_portfolio/problems/Nav2dSetup.cpp
-  src/ompl_portfolio/problems/RigidBodySetup.cpp
-  src/ompl_portfolio/dataset/LabelDatabase.cpp
-  src/ompl_portfolio/dataset/DatasetSummary.cpp
-  src/ompl_portfolio/label/RuntimeLabeller.cpp
-  src/ompl_portfolio/label/WorkerPool.cpp
+  src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
+  src/ompl_portfolio/scene/SceneSvg.cpp
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
+  src/ompl_portfolio/graph/ProblemFeatures.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
   src/ompl_portfolio/nn/GnnModel.cpp
   src/ompl_portfolio/nn/FcNetwork.cpp
   src/ompl_portfolio/nn/FcModel.cpp
+  src/ompl_portfolio/nn/TreeModel.cpp
   src/ompl_portfolio/nn/EnsembleModel.cpp
   src/ompl_portfolio/nn/ModelDocument.cpp
   src/ompl_portfolio/nn/RuntimePredictor.cpp
-  src/ompl_portfolio/dataset/RuntimeDataset.cpp
-  src/ompl_portfolio/nn/train/TrainingLoop.cpp
-  src/ompl_portfolio/nn/train/GnnTrainer.cpp
-  src/ompl_portfolio/nn/train/FcTrainer.cpp
-  src/ompl_portfolio/dataset/SelectionMetrics.cpp
-  src/ompl_portfolio/nn/train/HeldOutMetrics.cpp
-  src/ompl_portfolio/eval/Bootstrap.cpp
-  src/ompl_portfolio/eval/PortfolioEvaluation.cpp
-  src/ompl_portfolio/eval/SequenceSelection.cpp
-  src/ompl_portfolio/eval/ExecutionResults.cpp
-  src/ompl_portfolio/graph/ProblemFeatures.cpp
-  src/ompl_portfolio/nn/TreeModel.cpp
-  src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
   src/ompl_portfolio/nn/DefaultModel.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
+  src/ompl_portfolio/planning/PlannerRegistry.cpp
   src/ompl_portfolio/planning/PortfolioPlanner.cpp
   src/ompl_portfolio/planning/RacePlanner.cpp
-  src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
-  src/ompl_portfolio/benchmark/BenchmarkExperiments.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
-  src/ompl_portfolio/benchmark/BenchmarkConfig.cpp
-  src/ompl_portfolio/baselines/SimpleBaselines.cpp
-  src/ompl_portfolio/core/Svg.cpp
-  src/ompl_portfolio/scene/SceneSvg.cpp
-  src/ompl_portfolio/eval/SvgPlot.cpp
-  src/ompl_portfolio/eval/ObstacleAblation.cpp
-  src/ompl_portfolio/eval/EvaluationPlots.cpp
 )
 add_library(ompl_portfolio::ompl_portfolio ALIAS ompl_portfolio)
 target_include_directories(ompl_portfolio PUBLIC
@@ -130,8 +106,47 @@ target_include_directories(ompl_portfolio PUBLIC
 target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
   PUBLIC ompl::ompl Eigen3::Eigen fcl
-  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp ${CMAKE_DL_LIBS})
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp ${CMAKE_DL_LIBS})
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+add_library(ompl_portfolio_tools SHARED
+  src/ompl_portfolio/problems/Nav2dProblem.cpp
+  src/ompl_portfolio/problems/Nav2dGenerator.cpp
+  src/ompl_portfolio/problems/Nav2dSetup.cpp
+  src/ompl_portfolio/problems/RigidBodyProblem.cpp
+  src/ompl_portfolio/problems/RigidBodySetup.cpp
+  src/ompl_portfolio/problems/ProblemFamily.cpp
+  src/ompl_portfolio/problems/ProblemFile.cpp
+  src/ompl_portfolio/problems/MeshExport.cpp
+  src/ompl_portfolio/dataset/LabelDatabase.cpp
+  src/ompl_portfolio/dataset/DatasetSummary.cpp
+  src/ompl_portfolio/dataset/RuntimeDataset.cpp
+  src/ompl_portfolio/dataset/SelectionMetrics.cpp
+  src/ompl_portfolio/label/RuntimeLabeller.cpp
+  src/ompl_portfolio/label/WorkerPool.cpp
+  src/ompl_portfolio/nn/train/TrainingLoop.cpp
+  src/ompl_portfolio/nn/train/GnnTrainer.cpp
+  src/ompl_portfolio/nn/train/FcTrainer.cpp
+  src/ompl_portfolio/nn/train/TreeTrainer.cpp
+  src/ompl_portfolio/nn/train/HeldOutMetrics.cpp
+  src/ompl_portfolio/baselines/SimpleBaselines.cpp
+  src/ompl_portfolio/benchmark/BenchmarkConfig.cpp
+  src/ompl_portfolio/benchmark/BenchmarkExperiments.cpp
+  src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
+  src/ompl_portfolio/eval/Bootstrap.cpp
+  src/ompl_portfolio/eval/PortfolioEvaluation.cpp
+  src/ompl_portfolio/eval/SequenceSelection.cpp
+  src/ompl_portfolio/eval/ExecutionResults.cpp
+  src/ompl_portfolio/eval/SvgPlot.cpp
+  src/ompl_portfolio/eval/ObstacleAblation.cpp
+  src/ompl_portfolio/eval/EvaluationPlots.cpp
+)
+add_library(ompl_portfolio::ompl_portfolio_tools ALIAS ompl_portfolio_tools)
+target_compile_options(ompl_portfolio_tools PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+target_link_libraries(ompl_portfolio_tools
+  PUBLIC ompl_portfolio
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api)
+set_target_properties(ompl_portfolio_tools PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- command-line program -------------------------------------------------
 add_executable(ompl_portfolio_cli
@@ -150,10 +165,10 @@ add_executable(ompl_portfolio_cli
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
-target_link_libraries(ompl_portfolio_cli PRIVATE ompl_portfolio CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ompl_portfolio_cli PRIVATE ompl_portfolio_tools CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # ---- install + CMake package ----------------------------------------------
-install(TARGETS ompl_portfolio EXPORT ompl_portfolioTargets
+install(TARGETS ompl_portfolio ompl_portfolio_tools EXPORT ompl_portfolioTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

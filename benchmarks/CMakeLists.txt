@@ -3,4 +3,4 @@ find_package(benchmark REQUIRED)
 # Inference latency: graph building and the network forward pass per 2D query.
 add_executable(bench_inference inference_benchmark.cpp)
 target_compile_options(bench_inference PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
-target_link_libraries(bench_inference PRIVATE ompl_portfolio benchmark::benchmark)
+target_link_libraries(bench_inference PRIVATE ompl_portfolio_tools benchmark::benchmark) # tools: generated problems

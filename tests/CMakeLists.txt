@@ -8,14 +8,14 @@ add_library(ompl_portfolio_test_support STATIC
 )
 target_include_directories(ompl_portfolio_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(ompl_portfolio_test_support PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(ompl_portfolio_test_support PUBLIC ompl_portfolio SQLite::SQLite3)
+target_link_libraries(ompl_portfolio_test_support PUBLIC ompl_portfolio_tools SQLite::SQLite3)
 
 # ompl_portfolio_add_test(NAME SOURCES ... [LIBRARIES ...]): one executable, one ctest entry per test.
 function(ompl_portfolio_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
-  target_link_libraries(${name} PRIVATE ompl_portfolio ompl_portfolio_test_support GTest::gtest_main ${ARG_LIBRARIES})
+  target_link_libraries(${name} PRIVATE ompl_portfolio_tools ompl_portfolio_test_support GTest::gtest_main ${ARG_LIBRARIES})
   # Generous limits: they only matter if something hangs, never for a pass.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
@@ -108,3 +108,8 @@ target_sources(test_core PRIVATE core/SvgTest.cpp)
 target_sources(test_scene PRIVATE scene/SceneSvgTest.cpp)
 target_sources(test_eval PRIVATE eval/SvgPlotTest.cpp eval/ObstacleAblationTest.cpp eval/EvaluationPlotsTest.cpp)
 target_sources(test_cli PRIVATE cli/ExplainCommandTest.cpp)
+
+# No include runs from a lower layer to a higher one (order: CONTRIBUTING.md, "Layout").
+add_executable(include_layers layers/include_layers.cpp)
+target_compile_options(include_layers PRIVATE -Wall -Wextra -Wpedantic)
+add_test(NAME IncludeLayers COMMAND include_layers ${CMAKE_SOURCE_DIR})

@@ -2,7 +2,7 @@
 #include "Commands.h"
 
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/nn/TreeModel.h"
+#include "ompl_portfolio/nn/train/TreeTrainer.h"
 #include "ompl_portfolio/nn/train/FcTrainer.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 
@@ -142,7 +142,7 @@ namespace ompl_portfolio::cli
                     TreeOptions trees;
                     trees.seed = options.seed;
                     trees.splitSeed = options.splitSeed;
-                    const TreeModel model = TreeModel::train(dataset, trees);
+                    const TreeModel model = trainTrees(dataset, trees);
                     model.save(o->out);
                     std::printf("trained gradient-boosted trees on %zu problems; wrote %s\n",
                                 dataset.problems.size(), o->out.c_str());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/graph/ProblemFeatures.h"
 #include "ompl_portfolio/nn/TreeModel.h"
+#include "ompl_portfolio/nn/train/TreeTrainer.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
@@ -70,7 +71,7 @@ TEST(ProblemFeatures, RecoverBarriersAndGapsFromTheScene)
 TEST(TreeModel, LearnsAGapRuleAndReportsHeldOutMetrics)
 {
     const RuntimeDataset d = gapDataset(300);
-    const TreeModel model = TreeModel::train(d, quick());
+    const TreeModel model = trainTrees(d, quick());
     EXPECT_NE(model.metricsJson.find("\"test_accuracy\":1.0"), std::string::npos) << model.metricsJson;
     EXPECT_NE(model.trainingJson.find("\"data_fingerprint\":\"gaps\""), std::string::npos);
 }
@@ -78,7 +79,7 @@ TEST(TreeModel, LearnsAGapRuleAndReportsHeldOutMetrics)
 TEST(TreeModel, SavedAndLoadedModelPredictsBitIdentically)
 {
     test::TempDirectory dir;
-    const TreeModel model = TreeModel::train(gapDataset(80), quick());
+    const TreeModel model = trainTrees(gapDataset(80), quick());
     model.save(dir.file("trees.json"));
     const auto loaded = loadPredictor(dir.file("trees.json"));
     ASSERT_TRUE(loaded->predictsTime());
@@ -94,12 +95,12 @@ TEST(TreeModel, SavedAndLoadedModelPredictsBitIdentically)
 TEST(TreeModel, IsDeterministicGivenItsSeeds)
 {
     const RuntimeDataset d = gapDataset(80);
-    EXPECT_EQ(TreeModel::train(d, quick()).toText(), TreeModel::train(d, quick()).toText());
+    EXPECT_EQ(trainTrees(d, quick()).toText(), trainTrees(d, quick()).toText());
 }
 
 TEST(TreeModel, CorruptedFilesAreClearErrors)
 {
-    const std::string text = TreeModel::train(gapDataset(60), quick()).toText();
+    const std::string text = trainTrees(gapDataset(60), quick()).toText();
     for (std::size_t length : {std::size_t{0}, std::size_t{10}, text.size() / 2, text.size() - 3})
         EXPECT_THROW(TreeModel::fromText(text.substr(0, length), "cut.json"), Error);
     SplitMix64 rng(5);
@@ -118,5 +119,5 @@ TEST(TreeModel, CorruptedFilesAreClearErrors)
         }
     }
     EXPECT_GT(rejected, 40);
-    EXPECT_THROW(TreeModel::train(RuntimeDataset{}, quick()), Error);
+    EXPECT_THROW(trainTrees(RuntimeDataset{}, quick()), Error);
 }

@@ -14,7 +14,7 @@ run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/drop_in" -B "${WORK_DIR}/build"
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/drop_in")
 message(STATUS "consumer: ${last_output}")
-if(NOT last_output MATCHES "nav2d-s1-000000 Exact solution by [A-Za-z]+ \\(predicted\\)")
+if(NOT last_output MATCHES "drop-in Exact solution by [A-Za-z]+ \\(predicted\\)")
   message(FATAL_ERROR "unexpected consumer output: ${last_output}")
 endif()
 file(REMOVE_RECURSE "${WORK_DIR}")

@@ -80,7 +80,7 @@ namespace
 
 TEST_F(PortfolioPlannerTest, DropInWithRegisteredBoxSceneSolvesWithThePredictedFastestChild)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     auto planner = std::make_shared<PortfolioPlanner>(context.si);
     planner->setProblemDefinition(context.pdef);
     ASSERT_EQ(planner->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
@@ -102,7 +102,7 @@ TEST_F(PortfolioPlannerTest, DropInWithRegisteredBoxSceneSolvesWithThePredictedF
 
 TEST_F(PortfolioPlannerTest, SceneFromProviderEqualsTheProblemsOwnScene)
 {
-    const Scene fromPdef = RigidBodySceneProvider::forProblem(problem)->sceneFor(*context.pdef);
+    const Scene fromPdef = makeNav2dSceneProvider(problem)->sceneFor(*context.pdef);
     const Scene own = problem.scene();
     ASSERT_EQ(fromPdef.objects.size(), own.objects.size());
     for (std::size_t i = 0; i < own.objects.size(); ++i)
@@ -116,7 +116,7 @@ TEST_F(PortfolioPlannerTest, SceneFromProviderEqualsTheProblemsOwnScene)
 
 TEST_F(PortfolioPlannerTest, PlannerDataCarriesTheDecision)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     PortfolioPlanner planner(context.si);
     planner.setProblemDefinition(context.pdef);
     ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
@@ -154,7 +154,7 @@ TEST_F(PortfolioPlannerTest, ParametersAreDeclaredTheOmplWay)
 
 TEST_F(PortfolioPlannerTest, SetupBeforeAProblemDefinitionExists)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     PortfolioPlanner planner(context.si);
     planner.setup(); // as MoveIt does: no problem definition yet
     EXPECT_EQ(planner.children().size(), 4u);
@@ -164,7 +164,7 @@ TEST_F(PortfolioPlannerTest, SetupBeforeAProblemDefinitionExists)
 
 TEST_F(PortfolioPlannerTest, ChildrenRestrictTheChoice)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     PortfolioPlanner planner(context.si);
     planner.setChildren("RRT,TRRT");
     planner.setProblemDefinition(context.pdef);
@@ -188,7 +188,7 @@ TEST_F(PortfolioPlannerTest, WithoutSceneProviderFallsBackToTheSingleBestPlanner
 
 TEST_F(PortfolioPlannerTest, UnreadableModelFallsBackAndNamesTheFile)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     test::TempDirectory dir;
     test::writeBytes(dir.file("model.json"), "{\"format\": \"ompl_portfolio.model/1\", \"kind\"");
     PortfolioPlanner planner(context.si);
@@ -205,7 +205,7 @@ TEST_F(PortfolioPlannerTest, UnreadableModelFallsBackAndNamesTheFile)
 
 TEST_F(PortfolioPlannerTest, ModelOfAnotherFeatureSchemaFallsBack)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     GnnArchitecture architecture;
     architecture.nodeFeatures = featureCount(FeatureSchema::Spatial13);
     GraphOptions spatial{FeatureSchema::Spatial13, 4};
@@ -255,7 +255,7 @@ TEST_F(PortfolioPlannerTest, GoalRegionIsNotASceneButStillSolves)
     goal = context.pdef->getGoal()->as<ompl::base::GoalState>()->getState();
     context.pdef->setGoal(std::make_shared<NearGoal>(context.si, goal));
     PortfolioPlanner planner(context.si);
-    planner.setSceneProvider(RigidBodySceneProvider::forProblem(problem));
+    planner.setSceneProvider(makeNav2dSceneProvider(problem));
     planner.setProblemDefinition(context.pdef);
     EXPECT_NE(planner.solve(5.0), ompl::base::PlannerStatus::CRASH);
     EXPECT_NE(planner.lastSelection().fallbackReason.find("single state"), std::string::npos);
@@ -269,7 +269,7 @@ TEST_F(PortfolioPlannerTest, ScheduleHandsOverToTheNextChildWhenTheFirstOverruns
         std::make_shared<FixedPredictor>(std::vector<std::string>{"RRT", "RRTConnect", "TRRT", "LazyRRT"},
                                          std::vector<double>{0.02, 0.01, 0.03, 0.04});
     PortfolioPlanner planner(blockedContext.si, predictor);
-    planner.setSceneProvider(RigidBodySceneProvider::forProblem(blocked));
+    planner.setSceneProvider(makeNav2dSceneProvider(blocked));
     planner.setScheduleFactor(2.0);
     planner.setProblemDefinition(blockedContext.pdef);
     EXPECT_NE(planner.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
@@ -284,7 +284,7 @@ TEST_F(PortfolioPlannerTest, ScheduleHandsOverToTheNextChildWhenTheFirstOverruns
         std::make_shared<FixedPredictor>(std::vector<std::string>{"RRT", "RRTConnect", "TRRT", "LazyRRT"},
                                          std::vector<double>{0.02, 0.01, 0.03, 0.5});
     PortfolioPlanner cut(blockedContext.si, lopsided);
-    cut.setSceneProvider(RigidBodySceneProvider::forProblem(blocked));
+    cut.setSceneProvider(makeNav2dSceneProvider(blocked));
     cut.setScheduleFactor(2.0);
     cut.setProblemDefinition(blockedContext.pdef);
     EXPECT_NE(cut.solve(0.5), ompl::base::PlannerStatus::EXACT_SOLUTION);
@@ -300,7 +300,7 @@ TEST_F(PortfolioPlannerTest, ScheduleHandsOverToTheNextChildWhenTheFirstOverruns
 
 TEST_F(PortfolioPlannerTest, AnAlreadyTerminatedConditionReturnsAtOnce)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     PortfolioPlanner planner(context.si);
     planner.setProblemDefinition(context.pdef);
     const auto status = planner.solve(ompl::base::plannerAlwaysTerminatingCondition());
@@ -314,7 +314,7 @@ TEST_F(PortfolioPlannerTest, AShortLimitIsHonouredAndOnlyExactSolutionsCount)
     const Nav2dProblem blocked = test::infeasibleProblem("blocked");
     Nav2dPlanningContext blockedContext = makePlanningContext(blocked);
     PortfolioPlanner planner(blockedContext.si);
-    planner.setSceneProvider(RigidBodySceneProvider::forProblem(blocked));
+    planner.setSceneProvider(makeNav2dSceneProvider(blocked));
     planner.setProblemDefinition(blockedContext.pdef);
     const ompl::time::point start = ompl::time::now();
     const auto status = planner.solve(0.1);
@@ -326,7 +326,7 @@ TEST_F(PortfolioPlannerTest, AShortLimitIsHonouredAndOnlyExactSolutionsCount)
 
 TEST_F(PortfolioPlannerTest, ClearBetweenRunsStartsAFreshChild)
 {
-    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
     PortfolioPlanner planner(context.si);
     planner.setProblemDefinition(context.pdef);
     for (int run = 0; run < 3; ++run)

@@ -39,6 +39,13 @@ namespace ompl_portfolio
     /// Throws Error if a requested planner has no runs.
     RuntimeDataset loadDataset(const LabelDatabase &db, const std::vector<std::string> &planners = {});
 
+    /// The single best solver's (SBS) planner ranking, the one definition every user shares:
+    /// planner indices by total mean time over `problems` (indices into dataset.problems), lowest
+    /// first; ties keep dataset planner order. Throws Error if `problems` is empty or holds an
+    /// index outside the dataset.
+    std::vector<std::size_t> singleBestRanking(const RuntimeDataset &dataset,
+                                               const std::vector<std::size_t> &problems);
+
     /// Problem indices of a seeded split by problem. A problem's side depends only on its id
     /// and the seed, so adding problems never moves existing ones between sides.
     struct DatasetSplit

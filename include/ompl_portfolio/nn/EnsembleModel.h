@@ -9,6 +9,8 @@
 
 namespace ompl_portfolio
 {
+    struct ModelDocument; // src/ompl_portfolio/nn/ModelDocument.h
+
     /// The mean of several regressors' predicted log times (e.g. one configuration trained with
     /// different seeds): averaging cancels part of each member's initialisation- and
     /// shuffling-dependent error, which matters most when times of different problems are
@@ -25,6 +27,8 @@ namespace ompl_portfolio
                                          const std::vector<std::string> &origins);
         static EnsembleModel load(const std::string &path);
         static EnsembleModel fromText(const std::string &text, const std::string &origin);
+        /// The same for a document parsed and checked once (loadPredictor(), an ensemble's members).
+        static EnsembleModel fromDocument(const ModelDocument &document);
         /// Write atomically (temporary file + rename).
         void save(const std::string &path) const;
         std::string toText() const;
@@ -39,6 +43,7 @@ namespace ompl_portfolio
 
     private:
         EnsembleModel() = default;
+        static EnsembleModel fromMemberDocuments(const std::vector<ModelDocument> &members);
         std::vector<std::string> memberTexts_;
         std::vector<std::unique_ptr<RuntimePredictor>> members_;
         std::string trainingJson_;

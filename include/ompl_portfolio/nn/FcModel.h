@@ -13,6 +13,8 @@
 
 namespace ompl_portfolio
 {
+    struct ModelDocument; // src/ompl_portfolio/nn/ModelDocument.h
+
     /// The paper's fully-connected baseline as a trained predictor: the scene's obstacles as an
     /// occupancy grid (occupancyGrid()) and its start and goal
     /// poses (normalisedStartGoal()) into an FcNetwork; output normalisation, planner names and
@@ -31,6 +33,8 @@ namespace ompl_portfolio
         /// corrupted, wrong format version or kind, inconsistent sizes, non-finite weights).
         static FcModel load(const std::string &path);
         static FcModel fromText(const std::string &text, const std::string &origin);
+        /// The same for a document parsed and checked once (loadPredictor(), an ensemble's members).
+        static FcModel fromDocument(const ModelDocument &document);
         /// Write atomically (temporary file + rename).
         void save(const std::string &path) const;
         std::string toText() const;

@@ -13,8 +13,10 @@
 
 namespace ompl_portfolio
 {
+    struct ModelDocument; // src/ompl_portfolio/nn/ModelDocument.h
+
     /// Per-problem inputs of the network's global branch, beside the graph. HandMade: the
-    /// tree baseline's hand-made features (baselines/ProblemFeatures.h) - scalars a graph of
+    /// tree baseline's hand-made features (graph/ProblemFeatures.h) - scalars a graph of
     /// boxes only implies (the narrowest gap on the way, how many barriers lie between start and
     /// goal) and that decide how far apart easy problems' times are.
     enum class GlobalFeatures
@@ -45,6 +47,8 @@ namespace ompl_portfolio
         /// corrupted, wrong format version, inconsistent sizes, non-finite weights).
         static GnnModel load(const std::string &path);
         static GnnModel fromText(const std::string &text, const std::string &origin);
+        /// The same for a document parsed and checked once (loadPredictor(), an ensemble's members).
+        static GnnModel fromDocument(const ModelDocument &document);
         /// Write atomically (temporary file + rename).
         void save(const std::string &path) const;
         std::string toText() const;

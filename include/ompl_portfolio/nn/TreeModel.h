@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <cstdint>
@@ -12,32 +11,28 @@
 
 namespace ompl_portfolio
 {
-    /// Gradient-boosted trees (XGBoost) setup for the classical baseline.
-    struct TreeOptions
-    {
-        int rounds{300};
-        int maxDepth{4};
-        double learningRate{0.05};
-        double subsample{0.8};
-        std::uint64_t seed{1};
-        std::uint64_t splitSeed{1};
-        double testFraction{0.2};
-        double validationFraction{0.1};
-    };
+    struct ModelDocument; // src/ompl_portfolio/nn/ModelDocument.h
+
+    struct RuntimeDataset;
+    struct TreeOptions;
+    class TreeModel;
+    /// Defined in nn/train/TreeTrainer.h (the tools library).
+    TreeModel trainTrees(const RuntimeDataset &dataset, const TreeOptions &options);
 
     /// The algorithm-selection field's strong classical baseline: per planner, a gradient-boosted
     /// tree regressor of the log mean time on handMadeFeatures(). XGBoost (Debian's
-    /// libxgboost-dev) does the boosting; see CONTRIBUTING.md for why. Trained on the same
-    /// seeded split by problem as the GNN, so their held-out metrics compare directly.
+    /// libxgboost-dev) does the boosting; see CONTRIBUTING.md for why. Trained (trainTrees()) on
+    /// the same seeded split by problem as the GNN, so their held-out metrics compare directly.
     class TreeModel : public RuntimePredictor
     {
     public:
         static constexpr const char *kFormat = "ompl_portfolio.model/1";
 
-        static TreeModel train(const RuntimeDataset &dataset, const TreeOptions &options);
         /// Throws Error naming the file and what is wrong.
         static TreeModel load(const std::string &path);
         static TreeModel fromText(const std::string &text, const std::string &origin);
+        /// The same for a document parsed and checked once (loadPredictor(), an ensemble's members).
+        static TreeModel fromDocument(const ModelDocument &document);
         void save(const std::string &path) const;
         std::string toText() const;
 
@@ -57,6 +52,7 @@ namespace ompl_portfolio
         using Booster = std::unique_ptr<void, BoosterFree>; ///< an XGBoost BoosterHandle
 
         TreeModel() = default;
+        friend TreeModel trainTrees(const RuntimeDataset &dataset, const TreeOptions &options);
 
         std::vector<std::string> planners_;
         std::vector<Booster> boosters_;        ///< one per planner

@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/geometry/OrientedBox2D.h"
 #include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -50,4 +51,8 @@ namespace ompl_portfolio
     /// SE(2) space with the problem's bounds, the block validity checker, the motion resolution
     /// above, and a problem definition with the problem's start and goal.
     Nav2dPlanningContext makePlanningContext(const Nav2dProblem &problem);
+
+    /// The scene provider of a nav2d problem: its obstacles and its block in SE(2). sceneFor()
+    /// of the problem's own start and goal equals problem.scene().
+    std::shared_ptr<RigidBodySceneProvider> makeNav2dSceneProvider(const Nav2dProblem &problem);
 } // namespace ompl_portfolio

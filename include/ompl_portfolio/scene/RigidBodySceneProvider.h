@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include "ompl_portfolio/problems/Nav2dProblem.h"
 #include "ompl_portfolio/scene/SceneProvider.h"
 
 #include <ompl/base/State.h>
@@ -28,10 +27,6 @@ namespace ompl_portfolio
         ///                body frame), extents, optional geometry; name and kind are replaced
         RigidBodySceneProvider(bool se3, const Eigen::AlignedBox3d &bounds,
                                std::vector<WorkspaceObject> world, WorkspaceObject body);
-
-        /// The obstacles and block of a nav2d problem; sceneFor() of the problem's own start
-        /// and goal equals problem.scene().
-        static std::shared_ptr<RigidBodySceneProvider> forProblem(const Nav2dProblem &problem);
 
         /// Throws Error if the space is not the provider's SE(2)/SE(3) space, there is no start
         /// state, or the goal is not a single state (ompl::base::GoalState).

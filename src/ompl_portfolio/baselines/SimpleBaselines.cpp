@@ -39,21 +39,10 @@ namespace ompl_portfolio
     SingleBestPredictor SingleBestPredictor::fromTraining(const RuntimeDataset &dataset,
                                                           const std::vector<std::size_t> &train)
     {
-        if (train.empty() || dataset.planners.empty())
-            throw Error("single best planner: no training problems");
-        std::vector<double> totals(dataset.planners.size(), 0.0);
-        for (std::size_t i : train)
-        {
-            if (i >= dataset.problems.size())
-                throw Error("single best planner: training index " + std::to_string(i) + " outside the " +
-                            std::to_string(dataset.problems.size()) + " problems");
-            for (std::size_t p = 0; p < totals.size(); ++p)
-                totals[p] += dataset.problems[i].meanSeconds[p];
-        }
         SingleBestPredictor predictor;
         predictor.planners_ = dataset.planners;
-        predictor.ranking_ = rankingOf(totals);
-        predictor.scores_.resize(totals.size());
+        predictor.ranking_ = singleBestRanking(dataset, train);
+        predictor.scores_.resize(predictor.ranking_.size());
         for (std::size_t place = 0; place < predictor.ranking_.size(); ++place)
             predictor.scores_[predictor.ranking_[place]] = static_cast<double>(place);
         return predictor;

@@ -180,7 +180,7 @@ namespace ompl_portfolio
     BenchmarkExperiment nav2dExperiment(const Nav2dProblem &problem)
     {
         BenchmarkExperiment experiment = experimentOf(problem.id, makePlanningContext(problem),
-                                                      RigidBodySceneProvider::forProblem(problem));
+                                                      makeNav2dSceneProvider(problem));
         experiment.properties["problem_id"] = problem.id;
         experiment.properties["family"] = problem.family;
         return experiment;

@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <algorithm>
 #include <cstring>
@@ -119,5 +120,22 @@ namespace ompl_portfolio
             if (ids.count(record.problem.id))
                 records.push_back(std::move(record));
         return records;
+    }
+
+    std::vector<std::size_t> singleBestRanking(const RuntimeDataset &dataset,
+                                               const std::vector<std::size_t> &problems)
+    {
+        if (problems.empty() || dataset.planners.empty())
+            throw Error("single best planner: no training problems");
+        std::vector<double> totals(dataset.planners.size(), 0.0);
+        for (std::size_t i : problems)
+        {
+            if (i >= dataset.problems.size())
+                throw Error("single best planner: training index " + std::to_string(i) + " outside the " +
+                            std::to_string(dataset.problems.size()) + " problems");
+            for (std::size_t p = 0; p < totals.size(); ++p)
+                totals[p] += dataset.problems[i].meanSeconds[p];
+        }
+        return rankingOf(totals);
     }
 } // namespace ompl_portfolio

@@ -197,8 +197,7 @@ namespace ompl_portfolio
                         std::to_string(split.test.size()) + " held-out problems)");
         table.solvableProblems = solvable.size();
         table.solvable = solvable;
-        const std::size_t sbs =
-            SingleBestPredictor::fromTraining(dataset, split.train).fixedRanking().front();
+        const std::size_t sbs = singleBestRanking(dataset, split.train).front();
         table.sbsPlanner = dataset.planners[sbs];
 
         std::vector<std::vector<double>> times, par10;

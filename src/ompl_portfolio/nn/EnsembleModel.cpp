@@ -23,32 +23,44 @@ namespace ompl_portfolio
     {
         if (memberTexts.size() < 2 || memberTexts.size() != origins.size())
             throw Error("an ensemble needs at least two member models");
+        std::vector<ModelDocument> members;
+        for (std::size_t i = 0; i < memberTexts.size(); ++i)
+            members.push_back(parseModelDocument(memberTexts[i], origins[i]));
+        return fromMemberDocuments(members);
+    }
+
+    EnsembleModel EnsembleModel::fromMemberDocuments(const std::vector<ModelDocument> &members)
+    {
+        if (members.size() < 2)
+            throw Error("an ensemble needs at least two member models");
         EnsembleModel ensemble;
         ordered_json firstTraining;
-        for (std::size_t i = 0; i < memberTexts.size(); ++i)
+        const std::string &firstOrigin = members.front().origin;
+        for (std::size_t i = 0; i < members.size(); ++i)
         {
-            std::unique_ptr<RuntimePredictor> member = predictorFromText(memberTexts[i], origins[i]);
+            const std::string &origin = members[i].origin;
+            std::unique_ptr<RuntimePredictor> member = predictorFromDocument(members[i]);
             if (!member->predictsTime())
-                throw Error("model '" + origins[i] + "' is a classifier; an ensemble averages predicted times");
+                throw Error("model '" + origin + "' is a classifier; an ensemble averages predicted times");
             if (i > 0 && member->planners() != ensemble.members_.front()->planners())
-                throw Error("model '" + origins[i] + "' predicts other planners (or another order) than '" +
-                            origins[0] + "'");
-            const ordered_json training = ordered_json::parse(memberTexts[i]).value("training", ordered_json());
+                throw Error("model '" + origin + "' predicts other planners (or another order) than '" +
+                            firstOrigin + "'");
+            const ordered_json training = members[i].json.value("training", ordered_json());
             if (i == 0)
                 firstTraining = training;
             else
                 for (const char *field : kSplitFields)
                     if (training.value(field, ordered_json()) != firstTraining.value(field, ordered_json()))
-                        throw Error("model '" + origins[i] + "' was trained with another " + field + " than '" +
-                                    origins[0] + "'");
+                        throw Error("model '" + origin + "' was trained with another " + field + " than '" +
+                                    firstOrigin + "'");
             ensemble.members_.push_back(std::move(member));
-            ensemble.memberTexts_.push_back(memberTexts[i]);
+            ensemble.memberTexts_.push_back(members[i].json.dump());
         }
         // Readers of the split (evaluate) find it where every model keeps it.
         ordered_json training;
         for (const char *field : kSplitFields)
             training[field] = firstTraining.value(field, ordered_json());
-        training["members"] = memberTexts.size();
+        training["members"] = members.size();
         ensemble.trainingJson_ = training.dump();
         return ensemble;
     }
@@ -85,18 +97,22 @@ namespace ompl_portfolio
 
     EnsembleModel EnsembleModel::fromText(const std::string &text, const std::string &origin)
     {
+        return fromDocument(parseModelDocument(text, origin));
+    }
+
+    EnsembleModel EnsembleModel::fromDocument(const ModelDocument &document)
+    {
+        const std::string &origin = document.origin;
         const ModelReader r(origin);
-        const ordered_json j = r.document(text, kFormat, "ensemble");
+        const ordered_json &j = document.json;
+        r.requireKind(j, "ensemble");
         const ordered_json &members = r.at(j, "members");
         if (!members.is_array() || members.size() < 2)
             r.fail("field 'members' must list at least two model documents");
-        std::vector<std::string> texts, origins;
+        std::vector<ModelDocument> documents;
         for (std::size_t i = 0; i < members.size(); ++i)
-        {
-            texts.push_back(members[i].dump());
-            origins.push_back(origin + " member " + std::to_string(i));
-        }
-        EnsembleModel ensemble = fromMembers(texts, origins);
+            documents.push_back(checkedModelDocument(members[i], origin + " member " + std::to_string(i)));
+        EnsembleModel ensemble = fromMemberDocuments(documents);
         if (r.planners(j) != ensemble.planners())
             r.fail("field 'planners' differs from the members' planners");
         return ensemble;

@@ -95,8 +95,14 @@ namespace ompl_portfolio
 
     FcModel FcModel::fromText(const std::string &text, const std::string &origin)
     {
-        const ModelReader r(origin);
-        const ordered_json j = r.document(text, kFormat, "fc");
+        return fromDocument(parseModelDocument(text, origin));
+    }
+
+    FcModel FcModel::fromDocument(const ModelDocument &document)
+    {
+        const ModelReader r(document.origin);
+        const ordered_json &j = document.json;
+        r.requireKind(j, "fc");
         PredictionTask task;
         try
         {

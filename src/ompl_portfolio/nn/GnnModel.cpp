@@ -150,8 +150,14 @@ namespace ompl_portfolio
 
     GnnModel GnnModel::fromText(const std::string &text, const std::string &origin)
     {
-        const ModelReader r(origin);
-        const ordered_json j = r.document(text, kFormat, "gnn");
+        return fromDocument(parseModelDocument(text, origin));
+    }
+
+    GnnModel GnnModel::fromDocument(const ModelDocument &document)
+    {
+        const ModelReader r(document.origin);
+        const ordered_json &j = document.json;
+        r.requireKind(j, "gnn");
         PredictionTask task;
         try
         {

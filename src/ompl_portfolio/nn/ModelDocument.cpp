@@ -74,8 +74,7 @@ namespace ompl_portfolio
         throw Error("model '" + origin_ + "': " + what);
     }
 
-    ordered_json ModelReader::document(const std::string &text, const std::string &format,
-                                       const std::string &kind) const
+    ModelDocument parseModelDocument(const std::string &text, const std::string &origin)
     {
         ordered_json j;
         try
@@ -84,18 +83,29 @@ namespace ompl_portfolio
         }
         catch (const nlohmann::json::exception &e)
         {
-            fail(std::string("not valid JSON, the file may be truncated or corrupted (") + e.what() + ")");
+            ModelReader(origin).fail(std::string("not valid JSON, the file may be truncated or corrupted (") +
+                                     e.what() + ")");
         }
+        return checkedModelDocument(std::move(j), origin);
+    }
+
+    ModelDocument checkedModelDocument(ordered_json j, const std::string &origin)
+    {
+        const ModelReader r(origin);
         if (!j.is_object())
-            fail("not a model file (expected a JSON object)");
-        const std::string found = string(j, "format");
-        if (found != format)
-            fail("format '" + found + "', this program reads '" + format + "'");
-        if (string(j, "fnv1a64") != modelDocumentChecksum(j))
-            fail("checksum mismatch: the file is corrupted or was edited");
+            r.fail("not a model file (expected a JSON object)");
+        const std::string found = r.string(j, "format");
+        if (found != kModelFormat)
+            r.fail("format '" + found + "', this program reads '" + kModelFormat + "'");
+        if (r.string(j, "fnv1a64") != modelDocumentChecksum(j))
+            r.fail("checksum mismatch: the file is corrupted or was edited");
+        return ModelDocument{std::move(j), origin};
+    }
+
+    void ModelReader::requireKind(const ordered_json &j, const std::string &kind) const
+    {
         if (string(j, "kind") != kind)
             fail("field 'kind' must be \"" + kind + "\"");
-        return j;
     }
 
     const ordered_json &ModelReader::at(const ordered_json &j, const char *key, const std::string &path) const

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// The model file's shared document code (private to the library): checksum, checked field
-// access whose errors name the file and field, and the parts every model kind writes alike.
+// The model file's shared document code (private to the library): parsing and checking a file
+// once, checksum, checked field access whose errors name the file and field, and the parts every
+// model kind writes alike.
 
 #include "ompl_portfolio/core/Hash.h"
-#include "ompl_portfolio/dataset/RuntimeDataset.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <nlohmann/json.hpp>
 #include <Eigen/Core>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,22 +25,25 @@ namespace ompl_portfolio
         return toHex(fnv1a64(document.dump()));
     }
 
-    /// The part of a model's "training" record every predictor shares: which data, which split.
-    inline nlohmann::ordered_json trainingRecord(const RuntimeDataset &dataset, const DatasetSplit &split,
-                                                 std::uint64_t splitSeed, double testFraction,
-                                                 double validationFraction)
+    /// The format every model kind writes (GnnModel::kFormat, FcModel::kFormat, ...).
+    inline constexpr const char *kModelFormat = "ompl_portfolio.model/1";
+
+    /// A model file parsed and checked once: a JSON object of kModelFormat whose checksum
+    /// matches. Each model kind reads its fields from it (fromDocument), and an ensemble hands
+    /// each member its sub-document, so no file and no member is parsed twice.
+    struct ModelDocument
     {
-        nlohmann::ordered_json training;
-        training["data_fingerprint"] = dataset.fingerprint;
-        training["problems"] = dataset.problems.size();
-        training["timeout_s"] = dataset.timeoutSeconds;
-        training["split_seed"] = splitSeed;
-        training["test_fraction"] = testFraction;
-        training["validation_fraction"] = validationFraction;
-        training["train_problems"] = split.train.size();
-        training["validation_problems"] = split.validation.size();
-        return training;
-    }
+        nlohmann::ordered_json json;
+        std::string origin; ///< names the file (or member) in errors
+    };
+
+    /// Parses `text` and checks it like checkedModelDocument(); errors name `origin`.
+    ModelDocument parseModelDocument(const std::string &text, const std::string &origin);
+    /// Checks, in order: a JSON object, field `format`, the checksum.
+    ModelDocument checkedModelDocument(nlohmann::ordered_json json, const std::string &origin);
+    /// The predictor of the document's `kind` (gnn, trees, fc or ensemble): the one place that
+    /// knows every kind. Defined in RuntimePredictor.cpp.
+    std::unique_ptr<RuntimePredictor> predictorFromDocument(const ModelDocument &document);
 
     nlohmann::ordered_json vectorToJson(const Eigen::VectorXf &v);
 
@@ -54,9 +59,8 @@ namespace ompl_portfolio
 
         [[noreturn]] void fail(const std::string &what) const;
 
-        /// Parses `text` and checks, in order: valid JSON object, `format`, checksum, `kind`.
-        nlohmann::ordered_json document(const std::string &text, const std::string &format,
-                                        const std::string &kind) const;
+        /// Field `kind` must be `kind`.
+        void requireKind(const nlohmann::ordered_json &j, const std::string &kind) const;
 
         const nlohmann::ordered_json &at(const nlohmann::ordered_json &j, const char *key,
                                          const std::string &path = "") const;

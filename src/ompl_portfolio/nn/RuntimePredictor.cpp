@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
-#include "ompl_portfolio/nn/TreeModel.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/nn/EnsembleModel.h"
 #include "ompl_portfolio/nn/FcModel.h"
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/nn/PredictionTask.h"
-
-#include <nlohmann/json.hpp>
+#include "ompl_portfolio/nn/TreeModel.h"
+#include "ModelDocument.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,23 +56,20 @@ namespace ompl_portfolio
 
     std::unique_ptr<RuntimePredictor> predictorFromText(const std::string &text, const std::string &origin)
     {
-        std::string kind;
-        try
-        {
-            const auto j = nlohmann::json::parse(text);
-            if (j.is_object() && j.contains("kind") && j["kind"].is_string())
-                kind = j["kind"].get<std::string>();
-        }
-        catch (const nlohmann::json::exception &)
-        {
-            // Reported below by the model reader, with its details.
-        }
+        return predictorFromDocument(parseModelDocument(text, origin));
+    }
+
+    std::unique_ptr<RuntimePredictor> predictorFromDocument(const ModelDocument &document)
+    {
+        const std::string kind = ModelReader(document.origin).string(document.json, "kind");
+        if (kind == "gnn")
+            return std::make_unique<GnnModel>(GnnModel::fromDocument(document));
         if (kind == "trees")
-            return std::make_unique<TreeModel>(TreeModel::fromText(text, origin));
+            return std::make_unique<TreeModel>(TreeModel::fromDocument(document));
         if (kind == "fc")
-            return std::make_unique<FcModel>(FcModel::fromText(text, origin));
+            return std::make_unique<FcModel>(FcModel::fromDocument(document));
         if (kind == "ensemble")
-            return std::make_unique<EnsembleModel>(EnsembleModel::fromText(text, origin));
-        return std::make_unique<GnnModel>(GnnModel::fromText(text, origin));
+            return std::make_unique<EnsembleModel>(EnsembleModel::fromDocument(document));
+        ModelReader(document.origin).fail("unknown kind '" + kind + "' (known: ensemble, fc, gnn, trees)");
     }
 } // namespace ompl_portfolio

@@ -54,4 +54,17 @@ namespace ompl_portfolio
         context.pdef->setStartAndGoalStates(start, goal);
         return context;
     }
+
+    std::shared_ptr<RigidBodySceneProvider> makeNav2dSceneProvider(const Nav2dProblem &problem)
+    {
+        Scene scene = problem.scene();
+        std::vector<WorkspaceObject> obstacles;
+        for (WorkspaceObject &object : scene.objects)
+            if (object.kind == ObjectKind::Obstacle)
+                obstacles.push_back(std::move(object));
+        WorkspaceObject block;
+        block.extents = Eigen::Vector3d(problem.robotWidth, problem.robotHeight, 0.0);
+        return std::make_shared<RigidBodySceneProvider>(false, scene.bounds, std::move(obstacles),
+                                                        std::move(block));
+    }
 } // namespace ompl_portfolio

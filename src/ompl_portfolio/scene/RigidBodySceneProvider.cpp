@@ -44,19 +44,6 @@ namespace ompl_portfolio
         body_.extents.z() = 0.0;
     }
 
-    std::shared_ptr<RigidBodySceneProvider> RigidBodySceneProvider::forProblem(const Nav2dProblem &problem)
-    {
-        Scene scene = problem.scene();
-        std::vector<WorkspaceObject> obstacles;
-        for (WorkspaceObject &object : scene.objects)
-            if (object.kind == ObjectKind::Obstacle)
-                obstacles.push_back(std::move(object));
-        WorkspaceObject block;
-        block.extents = Eigen::Vector3d(problem.robotWidth, problem.robotHeight, 0.0);
-        return std::make_shared<RigidBodySceneProvider>(false, scene.bounds, std::move(obstacles),
-                                                        std::move(block));
-    }
-
     WorkspaceObject RigidBodySceneProvider::bodyAt(const ompl::base::State *state, std::string name,
                                                    ObjectKind kind) const
     {

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 
-#include "ompl_portfolio/baselines/SimpleBaselines.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/dataset/SelectionMetrics.h"
 
@@ -28,8 +27,7 @@ namespace ompl_portfolio
         metrics["test_oracle_s"] = quality.bestSeconds;
 
         // Single best solver: the planner with the lowest total on the training split.
-        const std::size_t sbs =
-            SingleBestPredictor::fromTraining(dataset, split.train).fixedRanking().front();
+        const std::size_t sbs = singleBestRanking(dataset, split.train).front();
         double sbsSeconds = 0.0;
         for (const auto &t : times)
             sbsSeconds += t[sbs];

@@ -5,7 +5,7 @@
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/dataset/SelectionMetrics.h"
 
-#include "../ModelDocument.h"
+#include "TrainingRecord.h"
 
 #include <algorithm>
 #include <chrono>
