@@ -74,6 +74,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/FileIO.cpp
   src/ompl_portfolio/core/Plugin.cpp
   src/ompl_portfolio/core/Svg.cpp
+  src/ompl_portfolio/core/Strings.cpp
   src/ompl_portfolio/geometry/OrientedBox2D.cpp
   src/ompl_portfolio/scene/Scene.cpp
   src/ompl_portfolio/scene/SceneProvider.cpp

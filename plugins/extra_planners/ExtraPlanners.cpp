@@ -14,7 +14,7 @@ namespace
 {
     template <typename P> void add(const std::string &name)
     {
-        ompl_portfolio::planners().add(name,
+        ompl_portfolio::plannerFactories().add(name,
                                        [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
                                        { return std::make_shared<P>(si); });
     }

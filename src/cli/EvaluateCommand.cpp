@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/baselines/SimpleBaselines.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/eval/EvaluationPlots.h"
 #include "ompl_portfolio/eval/PortfolioEvaluation.h"
@@ -18,14 +19,6 @@ namespace ompl_portfolio::cli
 {
     namespace
     {
-        std::string joined(const std::vector<std::string> &names, const char *separator)
-        {
-            std::string text;
-            for (const std::string &name : names)
-                text += (text.empty() ? "" : separator) + name;
-            return text;
-        }
-
         /// A row label for a model file: its stem, made unique.
         std::string uniqueName(const std::string &path, const std::vector<MethodScores> &methods)
         {
@@ -60,7 +53,7 @@ namespace ompl_portfolio::cli
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
             "evaluate", "Tables I-III: per-problem planner selection, easiest-problem selection and TAMP "
-                        "sequence selection on the held-out split, against Perfect (VBS), SBS, random and "
+                        "sequence selection on the held-out split, against the oracle, SBS, random and "
                         "least obstacles");
         cmd->add_option("--db", o->db, "Label database")->required();
         cmd->add_option("--models", o->models, "Model files, comma-separated (all trained on one split)")
@@ -183,7 +176,7 @@ namespace ompl_portfolio::cli
                 options.table3Planner = o->table3Planner;
 
                 std::vector<MethodScores> methods;
-                methods.push_back(perfectScores(dataset, split.test));
+                methods.push_back(oracleScores(dataset, split.test));
                 const SingleBestPredictor sbs = SingleBestPredictor::fromTraining(dataset, split.train);
                 MethodScores single = scoreWithPredictor(sbs, "", dataset, split.test, o->repetitions);
                 single.name = "SBS (" + dataset.planners[sbs.fixedRanking().front()] + ")";

@@ -16,8 +16,8 @@ namespace ompl_portfolio::cli
             std::string db;
             bool json{false};
             std::string exportSplit, out;
-            std::uint64_t splitSeed{1};
-            double testFraction{0.2}, validationFraction{0.1};
+            std::uint64_t splitSeed{kDefaultSplitSeed};
+            double testFraction{kDefaultTestFraction}, validationFraction{kDefaultValidationFraction};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand("info", "Summarise a label database");
@@ -78,10 +78,10 @@ namespace ompl_portfolio::cli
                 for (const auto &name : s.planners)
                     std::printf("%-12s %8zu %9.1f%% %12.3f\n", name.c_str(), s.winners.at(name),
                                 100.0 * s.solvedRunFraction.at(name), s.totalSeconds.at(name));
-                std::printf(
-                    "unsolved problems: %zu; over the %zu solved: SBS %s %.3f s, VBS %.3f s, SBS/VBS %.3f\n",
-                    s.unsolvedProblems, solved, s.sbs.c_str(), s.sbsTotalSeconds, s.vbsTotalSeconds,
-                    s.vbsTotalSeconds > 0 ? s.sbsTotalSeconds / s.vbsTotalSeconds : 0.0);
+                std::printf("unsolved problems: %zu; over the %zu solved: SBS %s %.3f s, oracle %.3f s, "
+                            "SBS/oracle %.3f\n",
+                            s.unsolvedProblems, solved, s.sbs.c_str(), s.sbsTotalSeconds, s.oracleTotalSeconds,
+                            s.oracleTotalSeconds > 0 ? s.sbsTotalSeconds / s.oracleTotalSeconds : 0.0);
             });
     }
 } // namespace ompl_portfolio::cli

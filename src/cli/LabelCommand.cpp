@@ -52,7 +52,7 @@ namespace ompl_portfolio::cli
         struct Options
         {
             std::string problems, db, shard{"1/1"}, progress{"auto"};
-            std::vector<std::string> planners{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
+            std::vector<std::string> planners = defaultPortfolio();
             LabelOptions label;
         };
         auto o = std::make_shared<Options>();

@@ -325,7 +325,7 @@ problem.sampler = obstacle_based
             EXPECT_TRUE(cfgNames.insert(entry.cfgName).second) << "duplicate " << entry.cfgName;
             if (std::string(entry.cfgName) == "portfolio")
                 continue; // registered by the PortfolioPlanner (issue 4)
-            EXPECT_TRUE(planners().contains(entry.registryName)) << entry.registryName;
+            EXPECT_TRUE(plannerFactories().contains(entry.registryName)) << entry.registryName;
         }
         // The names OMPL.app users write most.
         for (const char *name :
@@ -343,7 +343,7 @@ problem.sampler = obstacle_based
         EXPECT_EQ(c.planners[0].parameters[0].key, "range");
 
         // A planner a plugin registered is accepted by its exact name and listed when a name is unknown.
-        planners().add("CfgTestPlanner",
+        plannerFactories().add("CfgTestPlanner",
                        [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
                        { return std::make_shared<ompl::geometric::RRT>(si); });
         const std::string text = "[problem]\nname=n\nproblems=p.jsonl\n[planner]\nCfgTestPlanner=\n";
@@ -351,7 +351,7 @@ problem.sampler = obstacle_based
         EXPECT_NE(parseError(text + "cfgtestplanner=\n").find("; also registered: CfgTestPlanner)"),
                   std::string::npos)
             << parseError(text + "cfgtestplanner=\n");
-        planners().remove("CfgTestPlanner");
+        plannerFactories().remove("CfgTestPlanner");
     }
 
     // ---- errors ------------------------------------------------------------------------------

@@ -164,7 +164,7 @@ namespace
             wins += count.get<std::size_t>();
         }
         EXPECT_EQ(wins + j.at("unsolved_problems").get<std::size_t>(), 3U);
-        EXPECT_GE(j.at("sbs_total_s").get<double>(), j.at("vbs_total_s").get<double>());
+        EXPECT_GE(j.at("sbs_total_s").get<double>(), j.at("oracle_total_s").get<double>());
 
         // The same numbers as the library computes from the database.
         const LabelDatabase database(db, LabelDatabase::Mode::ReadOnly);
@@ -174,7 +174,7 @@ namespace
         EXPECT_EQ(j.at("unsolved_problems"), s.unsolvedProblems);
         EXPECT_EQ(j.at("sbs"), s.sbs);
         EXPECT_EQ(j.at("sbs_total_s").get<double>(), s.sbsTotalSeconds);
-        EXPECT_EQ(j.at("vbs_total_s").get<double>(), s.vbsTotalSeconds);
+        EXPECT_EQ(j.at("oracle_total_s").get<double>(), s.oracleTotalSeconds);
         if (s.unsolvedProblems < 3)
         {
             EXPECT_NE(j.at("sbs"), "");

@@ -68,7 +68,7 @@ TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneToThree)
     EXPECT_EQ(j, nlohmann::json::parse(readFile(out + "/evaluation.json", "evaluation")));
     EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
     for (const char *method :
-         {"Perfect (VBS)", "SBS (RRTConnect)", "nav2d_trees", "Least obstacles", "Random"})
+         {"Oracle", "SBS (RRTConnect)", "nav2d_trees", "Least obstacles", "Random"})
     {
         ASSERT_TRUE(j["table1"].contains(method)) << method;
         for (const char *field : {"total_s", "total_with_overhead_s", "gap_closed", "par10", "accuracy"})
@@ -76,7 +76,7 @@ TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneToThree)
         EXPECT_GE(j["table1"][method]["total_with_overhead_s"].get<double>(),
                   j["table1"][method]["total_s"].get<double>());
     }
-    EXPECT_DOUBLE_EQ(j["table1"]["Perfect (VBS)"]["gap_closed"].get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(j["table1"]["Oracle"]["gap_closed"].get<double>(), 1.0);
     EXPECT_DOUBLE_EQ(j["table1"]["SBS (RRTConnect)"]["gap_closed"].get<double>(), 0.0);
     EXPECT_GT(j["table1"]["nav2d_trees"]["overhead_s"].get<double>(), 0.0);
     EXPECT_EQ(j["split"]["seed"].get<int>(), 1) << "the split recorded in the model";
@@ -89,7 +89,7 @@ TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneToThree)
         // No method can beat picking the truly easiest problem of each draw.
         for (const char *method : {"nav2d_trees", "Least obstacles", "Random"})
             EXPECT_GE(column[method]["total_s"].get<double>(),
-                      column["Perfect (VBS)"]["total_s"].get<double>());
+                      column["Oracle"]["total_s"].get<double>());
     }
     // Table III: 100 feasible initial conditions for triples and for sequences of 3 and 5.
     EXPECT_EQ(j["table3_setup"]["planner"], "RRTConnect");
@@ -98,13 +98,13 @@ TEST(EvaluateCommand, ShippedTreesModelGivesTablesOneToThree)
     EXPECT_FALSE(j["table3"].contains("SBS (RRTConnect)"));
     for (const char *method : {"nav2d_trees", "Least obstacles", "Random"})
         EXPECT_GE(j["table3"][method]["total_s"].get<double>(),
-                  j["table3"]["Perfect (VBS)"]["total_s"].get<double>())
+                  j["table3"]["Oracle"]["total_s"].get<double>())
             << method;
     EXPECT_TRUE(j["sequences"]["3"]["matches_table3"].get<bool>());
     EXPECT_EQ(j["sequences"]["3"]["methods"]["nav2d_trees"]["total_s"],
               j["table3"]["nav2d_trees"]["total_s"]);
     EXPECT_EQ(j["sequences"]["5"]["conditions"].get<int>(), 100);
-    EXPECT_GE(j["sequences"]["5"]["methods"]["nav2d_trees"]["ratio_to_perfect"].get<double>(), 1.0);
+    EXPECT_GE(j["sequences"]["5"]["methods"]["nav2d_trees"]["ratio_to_oracle"].get<double>(), 1.0);
 }
 
 TEST(EvaluateCommand, Table3PlannerNotEvaluated)
@@ -306,7 +306,7 @@ TEST(EvaluateCommand, CommittedReportMatchesAFreshRun)
                 "--out", dir.file("fresh"), "--json", "--execution", results + "/execution"});
     ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
     const auto fresh = nlohmann::json::parse(r.out);
-    const std::vector<std::string> methods{"Perfect (VBS)",
+    const std::vector<std::string> methods{"Oracle",
                                            "SBS (RRTConnect)",
                                            "nav2d_gnn_regress",
                                            "nav2d_gnn_trees_ensemble",

@@ -26,10 +26,10 @@ namespace
 
 TEST(PluginTest, ExamplePluginRegistersItsPlannersOnce)
 {
-    EXPECT_FALSE(planners().contains("BITstar"));
+    EXPECT_FALSE(plannerFactories().contains("BITstar"));
     loadPlugin(OMPL_PORTFOLIO_EXAMPLE_PLUGIN);
-    EXPECT_TRUE(planners().contains("BITstar"));
-    EXPECT_TRUE(planners().contains("SST"));
+    EXPECT_TRUE(plannerFactories().contains("BITstar"));
+    EXPECT_TRUE(plannerFactories().contains("SST"));
     loadPlugin(OMPL_PORTFOLIO_EXAMPLE_PLUGIN); // again: no duplicate registration error
 }
 

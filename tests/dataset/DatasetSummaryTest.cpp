@@ -60,7 +60,7 @@ namespace
         EXPECT_EQ(s.unsolvedProblems, 1U);
         EXPECT_EQ(s.sbs, "B");
         EXPECT_DOUBLE_EQ(s.sbsTotalSeconds, 0.9375);
-        EXPECT_DOUBLE_EQ(s.vbsTotalSeconds, 0.75);
+        EXPECT_DOUBLE_EQ(s.oracleTotalSeconds, 0.75);
         EXPECT_DOUBLE_EQ(s.totalSeconds.at("A"), 1.375);
         EXPECT_DOUBLE_EQ(s.totalSeconds.at("B"), 0.9375);
         EXPECT_DOUBLE_EQ(s.solvedRunFraction.at("A"), 2.0 / 7.0);
@@ -83,8 +83,8 @@ namespace
         EXPECT_EQ(j.at("unsolved_problems"), 1);
         EXPECT_EQ(j.at("sbs"), "B");
         EXPECT_DOUBLE_EQ(j.at("sbs_total_s").get<double>(), 0.9375);
-        EXPECT_DOUBLE_EQ(j.at("vbs_total_s").get<double>(), 0.75);
-        EXPECT_DOUBLE_EQ(j.at("sbs_vbs_ratio").get<double>(), 1.25);
+        EXPECT_DOUBLE_EQ(j.at("oracle_total_s").get<double>(), 0.75);
+        EXPECT_DOUBLE_EQ(j.at("sbs_oracle_ratio").get<double>(), 1.25);
         EXPECT_DOUBLE_EQ(j.at("timeout_s").get<double>(), 1.0);
     }
 
@@ -106,7 +106,7 @@ namespace
         EXPECT_EQ(s.winners.at("A"), 1U);
         EXPECT_EQ(s.unsolvedProblems, 1U);
         EXPECT_DOUBLE_EQ(s.totalSeconds.at("A"), 1.375);
-        EXPECT_DOUBLE_EQ(s.vbsTotalSeconds, 0.75);
+        EXPECT_DOUBLE_EQ(s.oracleTotalSeconds, 0.75);
     }
 
     TEST(DatasetSummary, EmptyDatabase)
@@ -119,6 +119,6 @@ namespace
         EXPECT_TRUE(s.planners.empty());
         EXPECT_EQ(s.minRunsPerProblemPlanner, 0);
         EXPECT_EQ(s.sbs, "");
-        EXPECT_EQ(s.vbsTotalSeconds, 0.0);
+        EXPECT_EQ(s.oracleTotalSeconds, 0.0);
     }
 } // namespace

@@ -58,7 +58,7 @@ TEST(SelectionTotals, HandComputedCase)
     const std::vector<std::vector<double>> par10{{0.5, 2.0}, {0.1, 0.6}, {0.3, 3.0}};
     const SelectionTotals t = selectionTotals({0, 0, 1}, times, par10);
     EXPECT_NEAR(t.totalSeconds, 0.9, 1e-12);
-    EXPECT_NEAR(t.vbsSeconds, 0.6, 1e-12);
+    EXPECT_NEAR(t.oracleSeconds, 0.6, 1e-12);
     EXPECT_NEAR(t.mcpSeconds, 0.1, 1e-12);     // (0.3 + 0 + 0) / 3
     EXPECT_NEAR(t.par10Seconds, 1.2, 1e-12);   // (0.5 + 0.1 + 3.0) / 3
     EXPECT_NEAR(t.accuracy, 2.0 / 3.0, 1e-12); // the tie on problem 3 counts as a hit

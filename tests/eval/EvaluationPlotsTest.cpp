@@ -62,7 +62,7 @@ namespace
         split.test = {0, 1, 2, 3};
         std::vector<MethodScores> methods;
         methods.push_back(model("classifier", "classify", std::vector<std::vector<double>>(4, {0.1, 2.0})));
-        methods.push_back(perfectScores(d, split.test));
+        methods.push_back(oracleScores(d, split.test));
         methods.push_back(model("gnn", "regress",
                                 {{std::log(0.3), std::log(0.2)},
                                  {std::log(0.5), std::log(0.4)},
@@ -93,7 +93,7 @@ TEST(EvaluationReportForPlots, KeepsPicksSolvableProblemsAndHeldOutLabels)
     ASSERT_EQ(r.heldOut.size(), 4U);
     EXPECT_EQ(r.heldOut[3].problem.id, "p3");
     EXPECT_EQ(r.table1.rows[2].picks, (std::vector<std::size_t>{1, 1, 1}));
-    EXPECT_EQ(r.table1.rows[1].picks, (std::vector<std::size_t>{1, 0, 1})) << "Perfect picks the fastest";
+    EXPECT_EQ(r.table1.rows[1].picks, (std::vector<std::size_t>{1, 0, 1})) << "the oracle picks the fastest";
 }
 
 TEST(IllustrativeProblems, RightWithLargestSavingThenWrongWithLargestRegret)
@@ -139,7 +139,7 @@ TEST(EvaluationPlots, OneScatterPerRegressorAndTheSummaryPlots)
     const std::string &winners = plotNamed(plots, "winners.svg").svg;
     EXPECT_NE(winners.find(">fastest (labels)</text>"), std::string::npos);
     EXPECT_NE(winners.find(">gnn picks</text>"), std::string::npos);
-    EXPECT_EQ(winners.find("Perfect (VBS) picks"), std::string::npos) << "the same bars as 'fastest'";
+    EXPECT_EQ(winners.find("Oracle picks"), std::string::npos) << "the same bars as 'fastest'";
 
     const std::string &problems = plotNamed(plots, "problems.svg").svg;
     EXPECT_NE(problems.find(">p2: right (picks B)</text>"), std::string::npos);

@@ -18,7 +18,7 @@ namespace
     /// Planners A and B, timeout 1 s, 10 runs each. Test problems 0-3, training problems 4-5.
     ///   p0: A 0.2, B 0.1     p1: A 0.3, B 0.6     p2: A never solved (1.0), B 0.4
     ///   p3: neither planner ever solves it       p4, p5 (train): A 0.1, B 0.5 -> SBS = A
-    /// Solvable test problems p0-p2: SBS 0.2 + 0.3 + 1.0 = 1.5 s, VBS 0.1 + 0.3 + 0.4 = 0.8 s.
+    /// Solvable test problems p0-p2: SBS 0.2 + 0.3 + 1.0 = 1.5 s, oracle 0.1 + 0.3 + 0.4 = 0.8 s.
     RuntimeDataset handDataset()
     {
         RuntimeDataset d;
@@ -90,11 +90,11 @@ namespace
 TEST(SelectionTable, HandComputedRow)
 {
     const RuntimeDataset d = handDataset();
-    const std::vector<MethodScores> methods{perfectScores(d, handSplit().test), handMethod()};
+    const std::vector<MethodScores> methods{oracleScores(d, handSplit().test), handMethod()};
     const SelectionTable t = selectionTable(d, handSplit(), methods, EvaluationOptions{});
     EXPECT_EQ(t.sbsPlanner, "A");
     EXPECT_NEAR(t.sbsSeconds, 1.5, 1e-12);
-    EXPECT_NEAR(t.vbsSeconds, 0.8, 1e-12);
+    EXPECT_NEAR(t.oracleSeconds, 0.8, 1e-12);
     EXPECT_EQ(t.solvableProblems, 3U);
     EXPECT_EQ(t.unsolved, std::vector<std::string>{"p3"});
 
@@ -111,12 +111,12 @@ TEST(SelectionTable, HandComputedRow)
     EXPECT_GE(m.accuracy.interval.low, 0.0);
     EXPECT_LE(m.accuracy.interval.high, 1.0);
 
-    const SelectionRow &perfect = row(t, "Perfect (VBS)");
-    EXPECT_NEAR(perfect.totalSeconds, 0.8, 1e-12);
-    EXPECT_DOUBLE_EQ(perfect.gapClosed.value, 1.0);
-    EXPECT_DOUBLE_EQ(perfect.gapClosed.interval.low, 1.0);
-    EXPECT_DOUBLE_EQ(perfect.gapClosed.interval.high, 1.0);
-    EXPECT_DOUBLE_EQ(perfect.accuracy.value, 1.0);
+    const SelectionRow &oracle = row(t, "Oracle");
+    EXPECT_NEAR(oracle.totalSeconds, 0.8, 1e-12);
+    EXPECT_DOUBLE_EQ(oracle.gapClosed.value, 1.0);
+    EXPECT_DOUBLE_EQ(oracle.gapClosed.interval.low, 1.0);
+    EXPECT_DOUBLE_EQ(oracle.gapClosed.interval.high, 1.0);
+    EXPECT_DOUBLE_EQ(oracle.accuracy.value, 1.0);
 }
 
 TEST(SelectionTable, SingleBestClosesNothingAndPaysPar10ForItsTimeouts)
@@ -150,12 +150,12 @@ TEST(EasiestProblemTable, HandComputedTotalsAndRandomTies)
     options.table2MinProblems = 10; // capped at the 4 held-out problems: every draw is all of them
     options.table2MaxProblems = 10;
     const std::vector<MethodScores> methods{
-        perfectScores(d, test), handMethod(),
+        oracleScores(d, test), handMethod(),
         method("classifier", std::vector<std::vector<double>>(4, {0.0, 1.0}), 0.0, false)};
     const EasiestProblemTable t = easiestProblemTable(d, test, methods, options);
     EXPECT_EQ(t.minProblems, 4U);
     EXPECT_EQ(t.maxProblems, 4U);
-    ASSERT_EQ(t.methods, (std::vector<std::string>{"Perfect (VBS)", "M"}));
+    ASSERT_EQ(t.methods, (std::vector<std::string>{"Oracle", "M"}));
     ASSERT_EQ(t.skipped.size(), 1U);
     EXPECT_NE(t.skipped[0].find("classifier"), std::string::npos);
     // Planner A: the easiest is p0 (0.2 s); M also scores p0 lowest for A.
@@ -176,7 +176,7 @@ TEST(EasiestProblemTable, DrawsBetweenMinAndMaxProblems)
     // Draws of 2..4 of {p0..p3} for planner A with the oracle: p0 (0.2 s) is in a draw of n with
     // probability n / 4, otherwise p1 (0.3 s) is there or only {p2, p3} (1 s) are. The total must
     // lie strictly between all-easiest (80 s) and always the full draw's easiest.
-    const std::vector<MethodScores> methods{perfectScores(d, test)};
+    const std::vector<MethodScores> methods{oracleScores(d, test)};
     const EasiestProblemTable t = easiestProblemTable(d, test, methods, options);
     EXPECT_EQ(t.minProblems, 2U);
     EXPECT_EQ(t.maxProblems, 4U);
@@ -218,17 +218,17 @@ TEST(EvaluationJson, HasTablesWithHandValues)
     EvaluationSetup setup;
     setup.command = "ompl_portfolio evaluate ...";
     const EvaluationReport report =
-        evaluatePortfolio(d, handSplit(), {perfectScores(d, handSplit().test), handMethod()}, setup, options);
+        evaluatePortfolio(d, handSplit(), {oracleScores(d, handSplit().test), handMethod()}, setup, options);
     const auto j = nlohmann::json::parse(evaluationJson(report));
     EXPECT_NEAR(j["table1"]["M"]["total_s"].get<double>(), 1.2, 1e-12);
     EXPECT_NEAR(j["table1"]["M"]["total_with_overhead_s"].get<double>(), 1.35, 1e-12);
     EXPECT_NEAR(j["table1"]["M"]["gap_closed"].get<double>(), 0.3 / 0.7, 1e-12);
     EXPECT_NEAR(j["table1"]["M"]["par10"].get<double>(), 0.4, 1e-12);
     EXPECT_NEAR(j["table1"]["M"]["accuracy"].get<double>(), 1.0 / 3.0, 1e-12);
-    EXPECT_NEAR(j["table2"]["A"]["Perfect (VBS)"]["total_s"].get<double>(), 20.0, 1e-9);
-    EXPECT_NEAR(j["table2"]["A"]["M"]["ratio_to_perfect"].get<double>(), 1.0, 1e-9);
+    EXPECT_NEAR(j["table2"]["A"]["Oracle"]["total_s"].get<double>(), 20.0, 1e-9);
+    EXPECT_NEAR(j["table2"]["A"]["M"]["ratio_to_oracle"].get<double>(), 1.0, 1e-9);
     EXPECT_EQ(j["unsolved"]["count"].get<int>(), 1);
-    EXPECT_NEAR(j["sbs_vbs_ratio"].get<double>(), 1.5 / 0.8, 1e-12);
+    EXPECT_NEAR(j["sbs_oracle_ratio"].get<double>(), 1.5 / 0.8, 1e-12);
     const std::string md = evaluationMarkdown(report);
     EXPECT_NE(md.find("ompl_portfolio evaluate ..."), std::string::npos);
     EXPECT_NE(md.find("| M |"), std::string::npos);
@@ -296,7 +296,7 @@ TEST(TampTable, HandTriplesWithPredictedTimesSummedAsTimes)
     MethodScores classifier =
         method("classifier", std::vector<std::vector<double>>(7, {0.0, 1.0}), 0.0, false);
     classifier.table2Note = "a classifier";
-    const std::vector<MethodScores> methods{perfectScores(d, kTampTest), tampRegressor(), counts, classifier};
+    const std::vector<MethodScores> methods{oracleScores(d, kTampTest), tampRegressor(), counts, classifier};
     const TampTable t = tampTable(d, kTampTest, methods, options);
     EXPECT_EQ(t.planner, "B");
     EXPECT_EQ(t.heldOutProblems, 7U);
@@ -309,7 +309,7 @@ TEST(TampTable, HandTriplesWithPredictedTimesSummedAsTimes)
     ASSERT_EQ(triples.conditions.size(), 1U);
     EXPECT_EQ(triples.conditions[0], (InitialCondition{0, 3 * kThetaQuadrants}));
     EXPECT_EQ(triples.candidates, std::vector<std::uint64_t>{2});
-    ASSERT_EQ(triples.methods, (std::vector<std::string>{"Perfect (VBS)", "regressor", "obstacles"}));
+    ASSERT_EQ(triples.methods, (std::vector<std::string>{"Oracle", "regressor", "obstacles"}));
     EXPECT_NEAR(triples.totalSeconds[0], 0.6, 1e-12);
     EXPECT_NEAR(triples.totalSeconds[1], 1.5, 1e-12);
     EXPECT_NEAR(triples.totalSeconds[2], 1.5, 1e-12);
@@ -328,7 +328,7 @@ TEST(TampTable, UnknownPlannerAndIncompleteMethodsAreErrors)
     EvaluationOptions options; // RRTConnect: not in this dataset
     try
     {
-        tampTable(d, kTampTest, {perfectScores(d, kTampTest)}, options);
+        tampTable(d, kTampTest, {oracleScores(d, kTampTest)}, options);
         FAIL() << "an unknown planner must throw";
     }
     catch (const Error &e)
@@ -341,7 +341,7 @@ TEST(TampTable, UnknownPlannerAndIncompleteMethodsAreErrors)
     bad.problems[2].problem.goal.theta = std::numeric_limits<double>::quiet_NaN();
     try
     {
-        tampTable(bad, kTampTest, {perfectScores(bad, kTampTest)}, options);
+        tampTable(bad, kTampTest, {oracleScores(bad, kTampTest)}, options);
         FAIL() << "a non-finite angle must throw";
     }
     catch (const Error &e)
@@ -360,11 +360,11 @@ TEST(TampTable, JsonAndMarkdown)
     split.train = {0, 1};
     split.test = kTampTest;
     const EvaluationReport report = evaluatePortfolio(
-        d, split, {perfectScores(d, kTampTest), tampRegressor()}, EvaluationSetup{}, options);
+        d, split, {oracleScores(d, kTampTest), tampRegressor()}, EvaluationSetup{}, options);
     const auto j = nlohmann::json::parse(evaluationJson(report));
-    EXPECT_NEAR(j["table3"]["Perfect (VBS)"]["total_s"].get<double>(), 0.6, 1e-12);
+    EXPECT_NEAR(j["table3"]["Oracle"]["total_s"].get<double>(), 0.6, 1e-12);
     EXPECT_NEAR(j["table3"]["regressor"]["total_s"].get<double>(), 1.5, 1e-12);
-    EXPECT_NEAR(j["table3"]["regressor"]["ratio_to_perfect"].get<double>(), 2.5, 1e-12);
+    EXPECT_NEAR(j["table3"]["regressor"]["ratio_to_oracle"].get<double>(), 2.5, 1e-12);
     EXPECT_EQ(j["table3_setup"]["planner"], "B");
     EXPECT_EQ(j["table3_setup"]["feasible_conditions"].get<int>(), 1);
     EXPECT_EQ(j["table3_setup"]["problems_without_cell"]["count"].get<int>(), 1);
@@ -372,7 +372,7 @@ TEST(TampTable, JsonAndMarkdown)
     EXPECT_TRUE(j["sequences"]["3"]["matches_table3"].get<bool>());
     EXPECT_NEAR(j["sequences"]["3"]["methods"]["regressor"]["total_s"].get<double>(), 1.5, 1e-12);
     EXPECT_EQ(j["sequences"]["5"]["conditions"].get<int>(), 0);
-    EXPECT_TRUE(j["sequences"]["5"]["methods"]["regressor"]["ratio_to_perfect"].is_null());
+    EXPECT_TRUE(j["sequences"]["5"]["methods"]["regressor"]["ratio_to_oracle"].is_null());
     const std::string md = evaluationMarkdown(report);
     EXPECT_NE(md.find("## Table III"), std::string::npos);
     EXPECT_NE(md.find("| regressor | 1.500 (2.50) |"), std::string::npos) << md;

@@ -27,12 +27,12 @@ namespace
     const std::vector<double> kTrue{1.0, 4.0, 2.0, 0.5, 3.0, 1.0, 0.1};
     const std::vector<double> kPredicted{2.0, 1.0, 0.2, 1.0, 0.5, 3.0, 0.1};
 
-    /// Hand-computed picks: {condition, Perfect's pick, the predictor's pick}.
+    /// Hand-computed picks: {condition, the oracle's pick, the predictor's pick}.
     struct HandCase
     {
         InitialCondition condition;
-        Sequence perfect, predicted;
-        double perfectSeconds, predictedSeconds;
+        Sequence oracle, predicted;
+        double oracleSeconds, predictedSeconds;
         std::uint64_t candidates;
     };
     const std::vector<HandCase> kHandCases{
@@ -139,15 +139,15 @@ TEST(CellGraph, HandTriplesByEnumerationAndShortestPath)
                 return enumerate ? graph.cheapestTripleByEnumeration(costs, c.condition, ties)
                                  : graph.cheapestSequence(costs, c.condition, 3, ties);
             };
-            const auto perfect = pick(kTrue);
+            const auto oracle = pick(kTrue);
             const auto predicted = pick(kPredicted);
-            ASSERT_TRUE(perfect && predicted);
-            EXPECT_EQ(perfect->elements, c.perfect) << c.condition.startCell << "->" << c.condition.goalCell;
+            ASSERT_TRUE(oracle && predicted);
+            EXPECT_EQ(oracle->elements, c.oracle) << c.condition.startCell << "->" << c.condition.goalCell;
             EXPECT_EQ(predicted->elements, c.predicted)
                 << c.condition.startCell << "->" << c.condition.goalCell;
-            EXPECT_DOUBLE_EQ(perfect->cost, c.perfectSeconds);
+            EXPECT_DOUBLE_EQ(oracle->cost, c.oracleSeconds);
             EXPECT_DOUBLE_EQ(trueTime(predicted->elements), c.predictedSeconds);
-            EXPECT_EQ(perfect->cheapestCount, 1U);
+            EXPECT_EQ(oracle->cheapestCount, 1U);
         }
     }
     SplitMix64 ties(1);
@@ -306,7 +306,7 @@ TEST(SequenceTable, HandTotalsOverAllFeasibleConditions)
                                            [&](const HandCase &c) { return c.condition == t.conditions[k]; });
             ASSERT_NE(hand, kHandCases.end()) << "only feasible conditions are drawn";
             EXPECT_EQ(t.candidates[k], hand->candidates);
-            EXPECT_EQ(t.picks[0][k], hand->perfect);
+            EXPECT_EQ(t.picks[0][k], hand->oracle);
             EXPECT_EQ(t.picks[1][k], hand->predicted);
         }
         // Repeats: Perfect's (0,3,3), (3,3,5), (3,3,3), (4,4,4); the predictor's (1,3,3), (2,4,4), (3,3,3),

@@ -138,7 +138,7 @@ TEST(SelectionMetrics, SpearmanAndSelectionQualityOnHandComputedCases)
     const SelectionQuality q =
         selectionQuality({{0.1, 0.2}, {0.5, 0.4}, {0.3, 0.3}}, {{1, 2}, {3, 4}, {5, 6}});
     EXPECT_DOUBLE_EQ(q.selectedSeconds, 1 + 4 + 5);
-    EXPECT_DOUBLE_EQ(q.bestSeconds, 1 + 3 + 5);
+    EXPECT_DOUBLE_EQ(q.oracleSeconds, 1 + 3 + 5);
     EXPECT_NEAR(q.accuracy, 2.0 / 3.0, 1e-12);
 }
 

@@ -28,9 +28,9 @@ namespace
     public:
         ScopedPlanner(std::string name, PlannerFactory factory) : name_(std::move(name))
         {
-            planners().add(name_, std::move(factory));
+            plannerFactories().add(name_, std::move(factory));
         }
-        ~ScopedPlanner() { planners().remove(name_); }
+        ~ScopedPlanner() { plannerFactories().remove(name_); }
 
     private:
         std::string name_;
@@ -104,8 +104,8 @@ namespace
 
 TEST_F(RacePlannerTest, IsRegisteredForConfigsAndTheCommandLine)
 {
-    EXPECT_TRUE(planners().contains(kRacePlannerName));
-    EXPECT_EQ(planners().get("Race")(context.si)->getName(), "Race");
+    EXPECT_TRUE(plannerFactories().contains(kRacePlannerName));
+    EXPECT_EQ(plannerFactories().get("Race")(context.si)->getName(), "Race");
     bool inCfgTable = false;
     for (const CfgPlannerName &entry : cfgPlannerNames())
         inCfgTable =

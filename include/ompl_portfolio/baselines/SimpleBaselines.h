@@ -68,7 +68,7 @@ namespace ompl_portfolio
         std::vector<double> scores_;
     };
 
-    /// The oracle (VBS, "perfect"): for a labelled problem's scene, the true log mean time of
+    /// The oracle (the virtual best solver): for a labelled problem's scene, the true log mean time of
     /// every planner (logTimeTarget()). Scenes are recognised by sceneFingerprint(); predict()
     /// throws Error for a scene that is not in the dataset it was built from.
     class OraclePredictor : public RuntimePredictor

@@ -28,7 +28,7 @@ namespace ompl_portfolio
         std::string where;
     };
 
-    /// A planner to benchmark: a type from planners() (kPortfolioPlannerName included), an optional
+    /// A planner to benchmark: a type from plannerFactories() (kPortfolioPlannerName included), an optional
     /// display name (empty: the planner's own), and parameters set through its ParamSet.
     struct PlannerInstance
     {
@@ -95,7 +95,7 @@ namespace ompl_portfolio
         std::map<std::string, int> winners;
     };
 
-    /// Build a planner instance for a problem: the type from planners() (or a PortfolioPlanner
+    /// Build a planner instance for a problem: the type from plannerFactories() (or a PortfolioPlanner
     /// using `scene`), renamed, parameters set. Throws Error "WHERE: ..." for an unknown
     /// parameter (listing the planner's parameters) or a value the planner rejects.
     ompl::base::PlannerPtr makeBenchmarkPlanner(const PlannerInstance &instance,

@@ -11,7 +11,7 @@ namespace ompl_portfolio
 {
     /// What a label database holds and how much a per-problem planner choice could gain on it.
     /// A problem's time for a planner is its mean over runs with unsolved runs counted as the
-    /// timeout. SBS and VBS totals are over the solved problems (at least one exact solution
+    /// timeout. SBS and oracle totals are over the solved problems (at least one exact solution
     /// by some planner); unsolved problems are counted apart, as in algorithm-selection practice.
     struct DatasetSummary
     {
@@ -25,14 +25,14 @@ namespace ompl_portfolio
         std::size_t unsolvedProblems{0};            ///< of those, the ones no run solved
         std::string sbs;                            ///< lowest total mean time
         double sbsTotalSeconds{0.0};
-        double vbsTotalSeconds{0.0};
+        double oracleTotalSeconds{0.0};
         std::map<std::string, double> totalSeconds;      ///< per planner, over the solved problems
         std::map<std::string, double> solvedRunFraction; ///< per planner, over all its runs
         double timeoutSeconds{0.0};
     };
 
     /// Summarise a database. Only problems with runs of every planner that appears in the
-    /// database take part in winners/SBS/VBS (a half-labelled problem would bias them).
+    /// database take part in winners/SBS/oracle (a half-labelled problem would bias them).
     DatasetSummary summarize(const LabelDatabase &db);
 
     /// The summary as one JSON object (the `info --json` contract, docs/formats.md).

@@ -46,14 +46,20 @@ namespace ompl_portfolio
     std::vector<std::size_t> singleBestRanking(const RuntimeDataset &dataset,
                                                const std::vector<std::size_t> &problems);
 
+    /// The split every trainer, `info --export-split` and `evaluate` use unless told otherwise.
+    inline constexpr std::uint64_t kDefaultSplitSeed = 1;
+    inline constexpr double kDefaultTestFraction = 0.2;
+    inline constexpr double kDefaultValidationFraction = 0.1;
+
     /// Problem indices of a seeded split by problem. A problem's side depends only on its id
     /// and the seed, so adding problems never moves existing ones between sides.
     struct DatasetSplit
     {
         std::vector<std::size_t> train, validation, test;
     };
-    DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed, double testFraction = 0.2,
-                                double validationFraction = 0.1);
+    DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed,
+                                double testFraction = kDefaultTestFraction,
+                                double validationFraction = kDefaultValidationFraction);
 
     /// One side of a DatasetSplit.
     enum class SplitPart
@@ -72,5 +78,6 @@ namespace ompl_portfolio
     /// them (e.g. for a benchmark of the held-out problems) labels and benchmarks as the same
     /// problems.
     std::vector<ProblemRecord> splitProblems(const LabelDatabase &db, std::uint64_t seed, SplitPart part,
-                                             double testFraction = 0.2, double validationFraction = 0.1);
+                                             double testFraction = kDefaultTestFraction,
+                                             double validationFraction = kDefaultValidationFraction);
 } // namespace ompl_portfolio

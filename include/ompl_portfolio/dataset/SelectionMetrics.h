@@ -16,7 +16,7 @@ namespace ompl_portfolio
     struct SelectionQuality
     {
         double selectedSeconds{0.0}; ///< sum of the true time of each problem's pick
-        double bestSeconds{0.0};     ///< sum of each problem's best time (the oracle)
+        double oracleSeconds{0.0};     ///< sum of each problem's best time (the oracle)
         double accuracy{0.0};        ///< fraction of problems whose pick is the fastest
     };
 
@@ -24,10 +24,10 @@ namespace ompl_portfolio
     SelectionQuality selectionQuality(const std::vector<std::vector<double>> &scores,
                                       const std::vector<std::vector<double>> &times);
 
-    /// Gap closed = (sbs - selector) / (sbs - vbs), computed directly (1 = the oracle, 0 = no
+    /// Gap closed = (sbs - selector) / (sbs - oracle), computed directly (1 = the oracle, 0 = no
     /// better than always using the single best solver, negative = worse). Totals in seconds over
-    /// the same problems. std::nullopt when sbs <= vbs: the SBS is already perfect, there is no gap.
-    std::optional<double> gapClosed(double sbsSeconds, double vbsSeconds, double selectorSeconds);
+    /// the same problems. std::nullopt when sbs <= oracle: the SBS is already perfect, there is no gap.
+    std::optional<double> gapClosed(double sbsSeconds, double oracleSeconds, double selectorSeconds);
 
     /// Expected PAR10 time of one planner on one problem from its labels: the mean over runs of
     /// the run time, each unsolved run counted as 10 x the timeout. `meanSeconds` already counts an
@@ -44,7 +44,7 @@ namespace ompl_portfolio
     struct SelectionTotals
     {
         double totalSeconds{0.0}; ///< sum of the picks' mean times
-        double vbsSeconds{0.0};   ///< sum of each problem's best mean time
+        double oracleSeconds{0.0};   ///< sum of each problem's best mean time
         double par10Seconds{0.0}; ///< mean over problems of the picks' PAR10 times
         double mcpSeconds{0.0};   ///< misclassification penalty: mean of (pick's time - best time)
         double accuracy{0.0};     ///< fraction of problems whose pick has the best time (ties count)

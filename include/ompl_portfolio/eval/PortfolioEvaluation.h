@@ -39,7 +39,7 @@ namespace ompl_portfolio
     /// Scores follow RuntimePredictor's rule (lower = faster), in the dataset's planner order.
     struct MethodScores
     {
-        std::string name;   ///< row label, e.g. "Perfect (VBS)" or a model file's stem
+        std::string name;   ///< row label, e.g. "Oracle" or a model file's stem
         std::string kind;   ///< "oracle", "sbs", "random", "least-obstacles" or a model's kind
         std::string task;   ///< a model's task ("regress", "classify"); empty for baselines
         std::string source; ///< the model file, empty for baselines
@@ -61,7 +61,7 @@ namespace ompl_portfolio
                                     int repetitions);
 
     /// The oracle: true mean times as scores, no overhead.
-    MethodScores perfectScores(const RuntimeDataset &dataset, const std::vector<std::size_t> &problems);
+    MethodScores oracleScores(const RuntimeDataset &dataset, const std::vector<std::size_t> &problems);
 
     /// A value with its bootstrap percentile interval (NaN value: undefined, e.g. no gap).
     struct Estimate
@@ -77,8 +77,8 @@ namespace ompl_portfolio
         double totalSeconds{0.0};             ///< sum of the picks' true mean times
         double overheadSeconds{0.0};          ///< sum of the selector's own time
         double totalWithOverheadSeconds{0.0}; ///< totalSeconds + overheadSeconds
-        Estimate gapClosed;                   ///< (SBS - total) / (SBS - VBS)
-        Estimate gapClosedWithOverhead;       ///< (SBS - total with overhead) / (SBS - VBS)
+        Estimate gapClosed;                   ///< (SBS - total) / (SBS - oracle)
+        Estimate gapClosedWithOverhead;       ///< (SBS - total with overhead) / (SBS - oracle)
         double par10Seconds{0.0};             ///< mean PAR10 time of the picks
         double mcpSeconds{0.0};               ///< mean (pick's time - best time)
         Estimate accuracy;                    ///< fraction of problems whose pick is a fastest planner
@@ -91,7 +91,7 @@ namespace ompl_portfolio
         std::vector<SelectionRow> rows;
         std::string sbsPlanner;            ///< lowest total on the *training* split
         double sbsSeconds{0.0};            ///< its total on the solvable held-out problems
-        double vbsSeconds{0.0};            ///< per-problem best, same problems
+        double oracleSeconds{0.0};            ///< per-problem best, same problems
         std::size_t solvableProblems{0};   ///< problems the table covers
         std::vector<std::string> unsolved; ///< ids of held-out problems no planner solved (excluded)
         std::vector<std::size_t> solvable; ///< positions in split.test of the problems covered
@@ -188,13 +188,13 @@ namespace ompl_portfolio
 
     /// One JSON object: setup, seeds, "table1" {method: {total_s, total_with_overhead_s,
     /// gap_closed, par10, mcp, accuracy, ...}}, "table2" {planner: {method: {total_s,
-    /// ratio_to_perfect}}}, "table3" {method: {total_s, ratio_to_perfect, ...}} with "table3_setup"
+    /// ratio_to_oracle}}}, "table3" {method: {total_s, ratio_to_oracle, ...}} with "table3_setup"
     /// and "sequences" {length: {..., methods}}, and with real runs "execution" {method: {wall_s,
     /// cpu_s, solved_fraction, ...}} and "execution_setup". NaN values are written as null.
     /// Documented in docs/formats.md.
     std::string evaluationJson(const EvaluationReport &report);
 
-    /// The Markdown report: command, seeds, split sizes, SBS/VBS ratio, unsolved problems, Tables
+    /// The Markdown report: command, seeds, split sizes, SBS/oracle ratio, unsolved problems, Tables
     /// I-III, and how each number is computed.
     std::string evaluationMarkdown(const EvaluationReport &report);
 } // namespace ompl_portfolio

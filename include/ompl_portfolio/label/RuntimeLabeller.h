@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/dataset/LabelDatabase.h"
+#include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
 #include <string>
@@ -20,7 +21,7 @@ namespace ompl_portfolio
     /// How to label. The defaults are the paper's: four RRT variants, 40 runs, 3 s.
     struct LabelOptions
     {
-        std::vector<std::string> planners{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
+        std::vector<std::string> planners = defaultPortfolio();
         int runs{40};
         double timeoutSeconds{3.0};
         int jobs{0}; ///< 0: number of cores

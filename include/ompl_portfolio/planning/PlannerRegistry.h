@@ -17,20 +17,20 @@ namespace ompl_portfolio
     /// Registry of geometric planners by their OMPL class name ("RRT", "RRTConnect", "TRRT",
     /// "LazyRRT", "EST", "KPIECE1", "PRM", ...). OMPL's own planners are registered on first use;
     /// plugins add more.
-    Registry<PlannerFactory> &planners();
+    Registry<PlannerFactory> &plannerFactories();
 
     /// The paper's portfolio, in its order: RRT, RRTConnect, TRRT, LazyRRT.
     const std::vector<std::string> &defaultPortfolio();
 
     /// The `children` parameter of a meta-planner (PortfolioPlanner, RacePlanner): comma-separated
-    /// names from planners(), blanks around them ignored. Throws Error for an unknown name (listing
+    /// names from plannerFactories(), blanks around them ignored. Throws Error for an unknown name (listing
     /// the known ones), a name given twice, or `parent`, the meta-planner's own name.
     std::vector<std::string> childPlannerNames(const std::string &names, const std::string &parent);
 
     /// Names joined with "," (the inverse of childPlannerNames).
     std::string joinPlannerNames(const std::vector<std::string> &names);
 
-    /// A new planner from planners() per name, for `si`, with OMPL's default parameters (as the
+    /// A new planner from plannerFactories() per name, for `si`, with OMPL's default parameters (as the
     /// labels were made); each gets `pdef` if it is set.
     std::vector<ompl::base::PlannerPtr> makePlanners(const std::vector<std::string> &names,
                                                      const ompl::base::SpaceInformationPtr &si,

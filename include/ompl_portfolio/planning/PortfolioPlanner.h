@@ -13,7 +13,7 @@
 
 namespace ompl_portfolio
 {
-    /// The PortfolioPlanner's name in planners() and benchmark logs.
+    /// The PortfolioPlanner's name in plannerFactories() and benchmark logs.
     inline constexpr const char *kPortfolioPlannerName = "Portfolio";
 
     /// A meta-planner: predicts which child planner will solve the problem fastest and lets it
@@ -61,7 +61,7 @@ namespace ompl_portfolio
         const std::string &getSceneProviderName() const { return sceneProviderName_; }
         /// A provider used instead of the named one (for providers not in the registry).
         void setSceneProvider(SceneProviderPtr provider);
-        /// Parameter `children`: comma-separated planner names from planners(); empty (default)
+        /// Parameter `children`: comma-separated planner names from plannerFactories(); empty (default)
         /// for the model's planners. Throws Error for an unknown name.
         void setChildren(const std::string &names);
         std::string getChildren() const;

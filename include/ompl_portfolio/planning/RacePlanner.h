@@ -8,7 +8,7 @@
 
 namespace ompl_portfolio
 {
-    /// The RacePlanner's name in planners() and benchmark logs.
+    /// The RacePlanner's name in plannerFactories() and benchmark logs.
     inline constexpr const char *kRacePlannerName = "Race";
 
     /// A meta-planner that runs all its children at once, one std::thread each, and stops them
@@ -50,7 +50,7 @@ namespace ompl_portfolio
         /// so every ompl::tools::Benchmark run records the outcome.
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        /// Parameter `children`: comma-separated planner names from planners(); empty for the
+        /// Parameter `children`: comma-separated planner names from plannerFactories(); empty for the
         /// default. Throws Error for an unknown or repeated name, or "Race" itself.
         void setChildren(const std::string &names);
         std::string getChildren() const;

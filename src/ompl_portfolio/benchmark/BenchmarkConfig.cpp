@@ -2,6 +2,7 @@
 #include "ompl_portfolio/benchmark/BenchmarkConfig.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
@@ -18,7 +19,7 @@ namespace ompl_portfolio
     const std::vector<CfgPlannerName> &cfgPlannerNames()
     {
         // OMPL.app's geometric planner names (its KNOWN_PLANNERS) whose planners exist in OMPL
-        // 1.5.2, then the project's additions. Targets are names in planners().
+        // 1.5.2, then the project's additions. Targets are names in plannerFactories().
         static const std::vector<CfgPlannerName> table{
             {"rrt", "RRT"},
             {"rrtconnect", "RRTConnect"},
@@ -109,14 +110,6 @@ namespace ompl_portfolio
         bool contains(const std::vector<std::string> &list, const std::string &s)
         {
             return std::find(list.begin(), list.end(), s) != list.end();
-        }
-
-        std::string joined(const std::vector<std::string> &list)
-        {
-            std::string out;
-            for (const auto &s : list)
-                out += (out.empty() ? "" : ", ") + s;
-            return out;
         }
 
         /// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
@@ -320,14 +313,14 @@ namespace ompl_portfolio
             }
 
             /// The registry name of a planner as written in [planner]: a name of
-            /// cfgPlannerNames() in any case, or a name registered in planners() exactly.
+            /// cfgPlannerNames() in any case, or a name registered in plannerFactories() exactly.
             std::string plannerType(const std::string &name, std::size_t number) const
             {
                 const std::string l = lower(name);
                 for (const auto &entry : cfgPlannerNames())
                     if (l == entry.cfgName)
                         return entry.registryName;
-                if (planners().contains(name))
+                if (plannerFactories().contains(name))
                     return name;
                 std::vector<std::string> known;
                 std::set<std::string> targets;
@@ -338,7 +331,7 @@ namespace ompl_portfolio
                 }
                 std::sort(known.begin(), known.end());
                 std::vector<std::string> extra; // registered beyond the table, e.g. by plugins
-                for (const auto &registered : planners().names())
+                for (const auto &registered : plannerFactories().names())
                     if (targets.count(registered) == 0)
                         extra.push_back(registered);
                 throw at(number, "unknown planner '" + name + "'" + didYouMean(l, known) +

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/problems/Nav2dSetup.h"
 #include "ompl_portfolio/problems/RigidBodySetup.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
@@ -137,11 +138,8 @@ namespace ompl_portfolio
                 {
                     std::vector<std::string> known;
                     si->params().getParamNames(known);
-                    std::string list;
-                    for (const std::string &name : known)
-                        list += (list.empty() ? "" : ", ") + name;
                     throw Error(at(config, setting.line) + "unknown problem setting '" + setting.key +
-                                "' (known: " + list + ")");
+                                "' (known: " + joined(known) + ")");
                 }
                 bool accepted = false;
                 try

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/benchmark/BenchmarkRunner.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
@@ -34,14 +35,6 @@ namespace ompl_portfolio
     namespace
     {
         namespace fs = std::filesystem;
-
-        std::string joined(const std::vector<std::string> &names)
-        {
-            std::string result;
-            for (const std::string &name : names)
-                result += (result.empty() ? "" : ", ") + name;
-            return result;
-        }
 
         /// Experiment names become file names: keep them portable.
         std::string fileNameOf(const std::string &name)
@@ -113,7 +106,7 @@ namespace ompl_portfolio
                 planner = portfolio;
             }
             else
-                planner = planners().get(instance.type)(si);
+                planner = plannerFactories().get(instance.type)(si);
         }
         catch (const Error &e)
         {

@@ -62,7 +62,7 @@ namespace ompl_portfolio
                                                [](const auto &a, const auto &b)
                                                { return a.second.meanSeconds < b.second.meanSeconds; });
             ++s.winners[best->first];
-            s.vbsTotalSeconds += best->second.meanSeconds;
+            s.oracleTotalSeconds += best->second.meanSeconds;
             for (const auto &[name, stats] : perPlanner)
                 s.totalSeconds[name] += stats.meanSeconds;
         }
@@ -91,8 +91,8 @@ namespace ompl_portfolio
         j["unsolved_problems"] = s.unsolvedProblems;
         j["sbs"] = s.sbs;
         j["sbs_total_s"] = s.sbsTotalSeconds;
-        j["vbs_total_s"] = s.vbsTotalSeconds;
-        j["sbs_vbs_ratio"] = s.vbsTotalSeconds > 0 ? s.sbsTotalSeconds / s.vbsTotalSeconds : 0.0;
+        j["oracle_total_s"] = s.oracleTotalSeconds;
+        j["sbs_oracle_ratio"] = s.oracleTotalSeconds > 0 ? s.sbsTotalSeconds / s.oracleTotalSeconds : 0.0;
         j["total_s"] = s.totalSeconds;
         j["solved_run_fraction"] = s.solvedRunFraction;
         j["timeout_s"] = s.timeoutSeconds;

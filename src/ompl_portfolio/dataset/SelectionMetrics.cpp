@@ -68,18 +68,18 @@ namespace ompl_portfolio
         {
             const std::size_t pick = argmin(scores[i]), best = argmin(times[i]);
             q.selectedSeconds += times[i][pick];
-            q.bestSeconds += times[i][best];
+            q.oracleSeconds += times[i][best];
             hits += times[i][pick] == times[i][best] ? 1 : 0;
         }
         q.accuracy = scores.empty() ? 0.0 : static_cast<double>(hits) / static_cast<double>(scores.size());
         return q;
     }
 
-    std::optional<double> gapClosed(double sbsSeconds, double vbsSeconds, double selectorSeconds)
+    std::optional<double> gapClosed(double sbsSeconds, double oracleSeconds, double selectorSeconds)
     {
-        if (!(sbsSeconds > vbsSeconds))
+        if (!(sbsSeconds > oracleSeconds))
             return std::nullopt;
-        return (sbsSeconds - selectorSeconds) / (sbsSeconds - vbsSeconds);
+        return (sbsSeconds - selectorSeconds) / (sbsSeconds - oracleSeconds);
     }
 
     double par10Seconds(double meanSeconds, int solvedRuns, int runs, double timeoutSeconds)
@@ -125,7 +125,7 @@ namespace ompl_portfolio
             const double best = times[i][argmin(times[i])];
             const double chosen = times[i][picks[i]];
             t.totalSeconds += chosen;
-            t.vbsSeconds += best;
+            t.oracleSeconds += best;
             t.par10Seconds += par10[i][picks[i]];
             t.mcpSeconds += chosen - best;
             hits += chosen == best ? 1 : 0;

@@ -4,6 +4,7 @@
 #include "ExecutionJson.h"
 #include "ompl_portfolio/benchmark/BenchmarkRunner.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 
 #include "../dataset/SqliteStatement.h"
 
@@ -26,14 +27,6 @@ namespace ompl_portfolio
 
         /// ompl::tools::Benchmark names geometric planners "geometric_<name>".
         constexpr const char *kGeometricPrefix = "geometric_";
-
-        std::string joined(const std::vector<std::string> &names)
-        {
-            std::string text;
-            for (const std::string &name : names)
-                text += (text.empty() ? "" : ", ") + name;
-            return text;
-        }
 
         std::string fixed(double v, int digits)
         {

@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/baselines/SimpleBaselines.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/core/SplitMix64.h"
@@ -25,14 +26,6 @@ namespace ompl_portfolio
 {
     namespace
     {
-        std::string joined(const std::vector<std::string> &names)
-        {
-            std::string text;
-            for (const std::string &name : names)
-                text += (text.empty() ? "" : ", ") + name;
-            return text;
-        }
-
         /// Independent tie-breaking stream of one method in one table.
         SplitMix64 tieStream(std::uint64_t seed, const std::string &table, const std::string &method)
         {
@@ -164,10 +157,10 @@ namespace ompl_portfolio
         return m;
     }
 
-    MethodScores perfectScores(const RuntimeDataset &dataset, const std::vector<std::size_t> &problems)
+    MethodScores oracleScores(const RuntimeDataset &dataset, const std::vector<std::size_t> &problems)
     {
         MethodScores m;
-        m.name = "Perfect (VBS)";
+        m.name = "Oracle";
         m.kind = "oracle";
         m.ranksProblems = true;
         for (std::size_t i : problems)
@@ -201,7 +194,7 @@ namespace ompl_portfolio
         table.sbsPlanner = dataset.planners[sbs];
 
         std::vector<std::vector<double>> times, par10;
-        std::vector<double> sbsTime, vbsTime;
+        std::vector<double> sbsTime, oracleTime;
         for (std::size_t k : solvable)
         {
             const LabelledProblem &lp = dataset.problems[split.test[k]];
@@ -212,10 +205,10 @@ namespace ompl_portfolio
             times.push_back(lp.meanSeconds);
             par10.push_back(p10);
             sbsTime.push_back(lp.meanSeconds[sbs]);
-            vbsTime.push_back(*std::min_element(lp.meanSeconds.begin(), lp.meanSeconds.end()));
+            oracleTime.push_back(*std::min_element(lp.meanSeconds.begin(), lp.meanSeconds.end()));
         }
         table.sbsSeconds = std::accumulate(sbsTime.begin(), sbsTime.end(), 0.0);
-        table.vbsSeconds = std::accumulate(vbsTime.begin(), vbsTime.end(), 0.0);
+        table.oracleSeconds = std::accumulate(oracleTime.begin(), oracleTime.end(), 0.0);
         const auto resamples = bootstrapResamples(solvable.size(), options.bootstrapResamples, options.seed);
 
         for (const MethodScores &m : methods)
@@ -230,7 +223,7 @@ namespace ompl_portfolio
                 picks.push_back(argminRandomTies(m.scores[k], ties));
                 chosen.push_back(times[j][picks.back()]);
                 overhead.push_back(m.overheadSeconds[k]);
-                hit.push_back(chosen.back() == vbsTime[j] ? 1.0 : 0.0);
+                hit.push_back(chosen.back() == oracleTime[j] ? 1.0 : 0.0);
             }
             const SelectionTotals totals = selectionTotals(picks, times, par10);
             SelectionRow row;
@@ -242,9 +235,10 @@ namespace ompl_portfolio
             row.totalWithOverheadSeconds = row.totalSeconds + row.overheadSeconds;
             row.par10Seconds = totals.par10Seconds;
             row.mcpSeconds = totals.mcpSeconds;
-            row.gapClosed.value = nanIfNone(gapClosed(table.sbsSeconds, table.vbsSeconds, row.totalSeconds));
+            row.gapClosed.value =
+                nanIfNone(gapClosed(table.sbsSeconds, table.oracleSeconds, row.totalSeconds));
             row.gapClosedWithOverhead.value =
-                nanIfNone(gapClosed(table.sbsSeconds, table.vbsSeconds, row.totalWithOverheadSeconds));
+                nanIfNone(gapClosed(table.sbsSeconds, table.oracleSeconds, row.totalWithOverheadSeconds));
             row.accuracy.value = totals.accuracy;
             row.picks = picks;
 
@@ -255,7 +249,7 @@ namespace ompl_portfolio
                 for (std::size_t j : resample)
                 {
                     s += sbsTime[j];
-                    v += vbsTime[j];
+                    v += oracleTime[j];
                     c += chosen[j];
                     o += overhead[j];
                     h += hit[j];
@@ -438,7 +432,7 @@ namespace ompl_portfolio
         }
 
         /// Index of the oracle among a table's methods, if it is there.
-        std::optional<std::size_t> perfectColumn(const EvaluationReport &report,
+        std::optional<std::size_t> oracleColumn(const EvaluationReport &report,
                                                  const std::vector<std::string> &tableMethods)
         {
             for (std::size_t m = 0; m < tableMethods.size(); ++m)
@@ -495,10 +489,10 @@ namespace ompl_portfolio
                     *std::max_element(counts.begin(), counts.end())};
         }
 
-        double sequenceRatioToPerfect(const EvaluationReport &report, const SequenceTable &t, std::size_t m)
+        double sequenceRatioToOracle(const EvaluationReport &report, const SequenceTable &t, std::size_t m)
         {
-            const auto perfect = perfectColumn(report, t.methods);
-            return perfect ? ratio(t.totalSeconds[m], t.totalSeconds[*perfect])
+            const auto oracle = oracleColumn(report, t.methods);
+            return oracle ? ratio(t.totalSeconds[m], t.totalSeconds[*oracle])
                            : std::numeric_limits<double>::quiet_NaN();
         }
 
@@ -507,7 +501,7 @@ namespace ompl_portfolio
             nlohmann::ordered_json methods = nlohmann::ordered_json::object();
             for (std::size_t m = 0; m < t.methods.size(); ++m)
                 methods[t.methods[m]] = {{"total_s", t.totalSeconds[m]},
-                                         {"ratio_to_perfect", number(sequenceRatioToPerfect(report, t, m))},
+                                         {"ratio_to_oracle", number(sequenceRatioToOracle(report, t, m))},
                                          {"picks_with_repeated_problem", t.picksWithRepeatedMove[m]}};
             return methods;
         }
@@ -556,8 +550,8 @@ namespace ompl_portfolio
             j["methods"].push_back(
                 {{"name", m.name}, {"kind", m.kind}, {"task", m.task}, {"source", m.source}});
         j["sbs"] = {{"planner", t1.sbsPlanner}, {"chosen_on", "train"}, {"total_s", t1.sbsSeconds}};
-        j["vbs_total_s"] = t1.vbsSeconds;
-        j["sbs_vbs_ratio"] = number(ratio(t1.sbsSeconds, t1.vbsSeconds));
+        j["oracle_total_s"] = t1.oracleSeconds;
+        j["sbs_oracle_ratio"] = number(ratio(t1.sbsSeconds, t1.oracleSeconds));
         j["solvable_test_problems"] = t1.solvableProblems;
         j["unsolved"] = {{"count", t1.unsolved.size()},
                          {"ids", t1.unsolved},
@@ -585,7 +579,7 @@ namespace ompl_portfolio
         }
         j["table1"] = table1;
         const EasiestProblemTable &t2 = report.table2;
-        const auto perfect = perfectColumn(report, report.table2.methods);
+        const auto oracle = oracleColumn(report, report.table2.methods);
         nlohmann::ordered_json table2 = nlohmann::ordered_json::object();
         for (std::size_t p = 0; p < t2.planners.size(); ++p)
         {
@@ -593,7 +587,7 @@ namespace ompl_portfolio
             for (std::size_t m = 0; m < t2.methods.size(); ++m)
                 column[t2.methods[m]] = {
                     {"total_s", t2.totals[p][m]},
-                    {"ratio_to_perfect", number(perfect ? ratio(t2.totals[p][m], t2.totals[p][*perfect])
+                    {"ratio_to_oracle", number(oracle ? ratio(t2.totals[p][m], t2.totals[p][*oracle])
                                                         : std::numeric_limits<double>::quiet_NaN())}};
             table2[t2.planners[p]] = column;
         }
@@ -683,10 +677,10 @@ namespace ompl_portfolio
                 md << "| " << t3.triples.methods[m] << " |";
                 for (const SequenceTable *t : tables)
                     md << " " << fixed(t->totalSeconds[m], 3) << " ("
-                       << fixed(sequenceRatioToPerfect(report, *t, m), 2) << ") |";
+                       << fixed(sequenceRatioToOracle(report, *t, m), 2) << ") |";
                 md << "\n";
             }
-            md << "\nTotals in seconds over the conditions, ratio to Perfect in parentheses.\n\n";
+            md << "\nTotals in seconds over the conditions, ratio to the oracle in parentheses.\n\n";
             md << "| sequences | feasible conditions | conditions used | candidates per condition (min / "
                   "median / max) | problems on no sequence | picks repeating a problem |\n";
             md << "|---|---:|---:|---|---:|---|\n";
@@ -741,8 +735,8 @@ namespace ompl_portfolio
            << " s to every method's total), kept in Table II.\n";
         md << "- SBS (lowest total on the training split): " << t1.sbsPlanner << ". On the "
            << t1.solvableProblems << " solvable held-out problems SBS " << fixed(t1.sbsSeconds, 3)
-           << " s, VBS " << fixed(t1.vbsSeconds, 3) << " s, SBS/VBS ratio "
-           << fixed(ratio(t1.sbsSeconds, t1.vbsSeconds), 3) << ".\n\n";
+           << " s, oracle " << fixed(t1.oracleSeconds, 3) << " s, SBS/oracle ratio "
+           << fixed(ratio(t1.sbsSeconds, t1.oracleSeconds), 3) << ".\n\n";
         md << "## Table I: per-problem planner selection (held-out split)\n\n";
         md << "| method | kind | task | total s | overhead s | total + overhead s | median overhead ms | gap "
               "closed [95% CI] | gap closed incl. overhead [95% CI] | PAR10 s | MCP s | accuracy [95% CI] "
@@ -763,7 +757,7 @@ namespace ompl_portfolio
            << s.timingRepetitions
            << " `predict()` calls on the problem's scene (graph or grid construction and the network), "
               "summed; "
-              "the oracle has none. Gap closed = (SBS - method) / (SBS - VBS), computed directly. PAR10: "
+              "the oracle has none. Gap closed = (SBS - method) / (SBS - oracle), computed directly. PAR10: "
               "mean "
               "expected time with each unsolved run counted as 10 x timeout. MCP: mean (chosen - best) time. "
               "Accuracy: fraction of problems whose choice is a fastest planner. Ties in a method's scores "
@@ -773,7 +767,7 @@ namespace ompl_portfolio
         md << "## Table II: easiest-problem selection, " << t2.iterations << " iterations of "
            << t2.minProblems << "-" << t2.maxProblems << " random held-out problems\n\n";
         md << "Sum over iterations of the true mean time of the problem each method predicts easiest for the "
-              "planner (ratio to Perfect in parentheses).\n\n";
+              "planner (ratio to the oracle in parentheses).\n\n";
         md << "| method |";
         for (const std::string &p : t2.planners)
             md << " " << p << " |";
@@ -781,15 +775,15 @@ namespace ompl_portfolio
         for (std::size_t p = 0; p < t2.planners.size(); ++p)
             md << "---:|";
         md << "\n";
-        const auto perfect = perfectColumn(report, report.table2.methods);
+        const auto oracle = oracleColumn(report, report.table2.methods);
         for (std::size_t m = 0; m < t2.methods.size(); ++m)
         {
             md << "| " << t2.methods[m] << " |";
             for (std::size_t p = 0; p < t2.planners.size(); ++p)
             {
                 md << " " << fixed(t2.totals[p][m], 2);
-                if (perfect)
-                    md << " (" << fixed(ratio(t2.totals[p][m], t2.totals[p][*perfect]), 2) << ")";
+                if (oracle)
+                    md << " (" << fixed(ratio(t2.totals[p][m], t2.totals[p][*oracle]), 2) << ")";
                 md << " |";
             }
             md << "\n";

@@ -200,7 +200,7 @@ namespace ompl_portfolio
             throw Error("no planners given");
         for (std::size_t i = 0; i < options.planners.size(); ++i)
         {
-            planners().get(options.planners[i]); // throws for an unknown name, listing the known ones
+            plannerFactories().get(options.planners[i]); // throws for an unknown name, listing the known ones
             for (std::size_t j = 0; j < i; ++j)
                 if (options.planners[i] == options.planners[j])
                     throw Error("planner '" + options.planners[i] + "' is listed twice");
@@ -237,7 +237,7 @@ namespace ompl_portfolio
         ompl::msg::setLogLevel(level);
 
         Nav2dPlanningContext context = makePlanningContext(problem);
-        ompl::base::PlannerPtr planner = planners().get(plannerName)(context.si);
+        ompl::base::PlannerPtr planner = plannerFactories().get(plannerName)(context.si);
         planner->setProblemDefinition(context.pdef);
         planner->setup();
         context.checker->resetChecks();

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "ompl_portfolio/planning/RacePlanner.h"
 
@@ -49,7 +50,7 @@ namespace ompl_portfolio
         }
     } // namespace
 
-    Registry<PlannerFactory> &planners()
+    Registry<PlannerFactory> &plannerFactories()
     {
         namespace og = ompl::geometric;
         static Registry<PlannerFactory> registry("planner");
@@ -108,7 +109,7 @@ namespace ompl_portfolio
             name.erase(name.find_last_not_of(" \t") + 1);
             if (name.empty())
                 continue;
-            planners().get(name); // throws for an unknown name, listing the known ones
+            plannerFactories().get(name); // throws for an unknown name, listing the known ones
             if (name == parent)
                 throw Error("a " + parent + " planner cannot be its own child");
             if (std::find(result.begin(), result.end(), name) != result.end())
@@ -120,10 +121,7 @@ namespace ompl_portfolio
 
     std::string joinPlannerNames(const std::vector<std::string> &names)
     {
-        std::string joined;
-        for (const std::string &name : names)
-            joined += (joined.empty() ? "" : ",") + name;
-        return joined;
+        return joined(names, ",");
     }
 
     std::vector<ompl::base::PlannerPtr> makePlanners(const std::vector<std::string> &names,
@@ -133,7 +131,7 @@ namespace ompl_portfolio
         std::vector<ompl::base::PlannerPtr> result;
         for (const std::string &name : names)
         {
-            ompl::base::PlannerPtr planner = planners().get(name)(si);
+            ompl::base::PlannerPtr planner = plannerFactories().get(name)(si);
             if (pdef)
                 planner->setProblemDefinition(pdef);
             result.push_back(std::move(planner));

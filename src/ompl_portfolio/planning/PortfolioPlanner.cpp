@@ -91,7 +91,7 @@ namespace ompl_portfolio
     void PortfolioPlanner::setFallback(const std::string &name)
     {
         if (!name.empty())
-            planners().get(name);
+            plannerFactories().get(name);
         fallbackName_ = name;
     }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/nn/PredictionTask.h"
 
 #include <cstdint>
@@ -35,9 +36,9 @@ namespace ompl_portfolio
         double relativeWeight{4.0};
         int patience{40}; ///< stop after this many epochs without a better validation loss
         std::uint64_t seed{1};
-        std::uint64_t splitSeed{1};
-        double testFraction{0.2};
-        double validationFraction{0.1};
+        std::uint64_t splitSeed{kDefaultSplitSeed};
+        double testFraction{kDefaultTestFraction};
+        double validationFraction{kDefaultValidationFraction};
         std::function<void(const EpochReport &)> onEpoch;
     };
 

@@ -16,9 +16,9 @@ namespace ompl_portfolio
         double learningRate{0.05};
         double subsample{0.8};
         std::uint64_t seed{1};
-        std::uint64_t splitSeed{1};
-        double testFraction{0.2};
-        double validationFraction{0.1};
+        std::uint64_t splitSeed{kDefaultSplitSeed};
+        double testFraction{kDefaultTestFraction};
+        double validationFraction{kDefaultValidationFraction};
     };
 
     /// Train the tree baseline: per planner, XGBoost boosting of the log mean time on the

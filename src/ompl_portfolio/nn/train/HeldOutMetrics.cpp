@@ -24,7 +24,7 @@ namespace ompl_portfolio
         metrics["test_problems"] = split.test.size();
         metrics["test_accuracy"] = quality.accuracy;
         metrics["test_selected_s"] = quality.selectedSeconds;
-        metrics["test_oracle_s"] = quality.bestSeconds;
+        metrics["test_oracle_s"] = quality.oracleSeconds;
 
         // Single best solver: the planner with the lowest total on the training split.
         const std::size_t sbs = singleBestRanking(dataset, split.train).front();
@@ -33,7 +33,7 @@ namespace ompl_portfolio
             sbsSeconds += t[sbs];
         metrics["sbs"] = dataset.planners[sbs];
         metrics["test_sbs_s"] = sbsSeconds;
-        if (const auto gap = gapClosed(sbsSeconds, quality.bestSeconds, quality.selectedSeconds))
+        if (const auto gap = gapClosed(sbsSeconds, quality.oracleSeconds, quality.selectedSeconds))
             metrics["test_gap_closed"] = *gap;
         if (scoresAreTimes)
         {
