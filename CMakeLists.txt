@@ -117,6 +117,8 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/problems/RigidBodyProblem.cpp
   src/ompl_portfolio/problems/RigidBodySetup.cpp
   src/ompl_portfolio/problems/ProblemFamily.cpp
+  src/ompl_portfolio/problems/Nav2dFamily.cpp
+  src/ompl_portfolio/problems/RigidBodyFamily.cpp
   src/ompl_portfolio/problems/ProblemFile.cpp
   src/ompl_portfolio/problems/MeshExport.cpp
   src/ompl_portfolio/dataset/LabelDatabase.cpp

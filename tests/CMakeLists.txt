@@ -92,7 +92,7 @@ add_dependencies(test_core ompl_portfolio_extra_planners)
 
 ompl_portfolio_add_test(test_mesh
   SOURCES scene/MeshLoaderTest.cpp scene/MeshWriterTest.cpp problems/MeshExportTest.cpp
-          problems/RigidBodySetupTest.cpp
+          problems/RigidBodySetupTest.cpp problems/RigidBodyFamilyTest.cpp
   LIBRARIES fcl Threads::Threads)
 # Compares the committed benchmark_configs/meshes with a fresh export.
 target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

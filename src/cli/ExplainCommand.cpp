@@ -59,7 +59,7 @@ namespace ompl_portfolio::cli
                 const std::unique_ptr<RuntimePredictor> predictor = loadPredictor(o->model);
                 const std::vector<ProblemRecord> problems = readProblemFile(o->problems);
                 const ProblemRecord &record = findProblem(problems, o->problem, o->problems);
-                const Scene scene = record.problem.scene();
+                const Scene scene = record.problem->scene();
                 ObstacleAblation ablation;
                 try
                 {

@@ -40,9 +40,11 @@ namespace ompl_portfolio::cli
                 {
                     bool found = false;
                     for (const ProblemRecord &record : readProblemFile(o->problems))
-                        if (record.problem.id == o->id)
+                        if (record.problem->id() == o->id)
                         {
-                            exportNav2dMeshes(record.problem, o->out);
+                            if (!record.problem->exportMeshes(o->out))
+                                throw Error("problem '" + o->id + "' of family '" + record.problem->family() +
+                                            "' has no mesh form");
                             found = true;
                             break;
                         }

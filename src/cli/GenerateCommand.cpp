@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/problems/ProblemFamily.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
@@ -20,7 +22,7 @@ namespace ompl_portfolio::cli
         };
         auto options = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand("generate", "Generate a seeded set of problems as JSON Lines");
-        cmd->add_option("--family", options->family, "Problem family (nav2d)")->capture_default_str();
+        cmd->add_option("--family", options->family, "Problem family (" + joined(problemFamilies().names()) + ")")->capture_default_str();
         cmd->add_option("--count", options->count, "Number of problems")
             ->required()
             ->check(CLI::PositiveNumber);
@@ -33,10 +35,12 @@ namespace ompl_portfolio::cli
             [options]
             {
                 const ProblemFamily family = problemFamilies().get(options->family);
-                std::vector<Nav2dProblem> problems;
+                if (!family.generate)
+                    throw Error("problem family '" + options->family + "' has no generator");
+                std::vector<ProblemPtr> problems;
                 problems.reserve(options->count);
                 for (std::uint64_t i = 0; i < options->count; ++i)
-                    problems.push_back(family(options->seed, options->first + i));
+                    problems.push_back(family.generate(options->seed, options->first + i));
                 writeProblemFile(options->out, problems);
                 std::printf("wrote %zu %s problems (seed %llu) to %s\n", problems.size(),
                             options->family.c_str(), static_cast<unsigned long long>(options->seed),

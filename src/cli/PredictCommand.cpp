@@ -32,7 +32,7 @@ namespace ompl_portfolio::cli
                 const auto &names = model.planners();
                 for (const ProblemRecord &record : problems)
                 {
-                    const Scene scene = record.problem.scene();
+                    const Scene scene = record.problem->scene();
                     const auto start = std::chrono::steady_clock::now();
                     const std::vector<double> scores = model.predict(scene);
                     const double micros =
@@ -42,7 +42,7 @@ namespace ompl_portfolio::cli
                     if (o->json)
                     {
                         nlohmann::ordered_json j;
-                        j["id"] = record.problem.id;
+                        j["id"] = record.problem->id();
                         j["ranking"] = nlohmann::ordered_json::array();
                         for (std::size_t i : order)
                             j["ranking"].push_back(names[i]);
@@ -54,7 +54,7 @@ namespace ompl_portfolio::cli
                         std::printf("%s\n", j.dump().c_str());
                         continue;
                     }
-                    std::printf("%s:", record.problem.id.c_str());
+                    std::printf("%s:", record.problem->id().c_str());
                     for (std::size_t i : order)
                         std::printf(model.predictsTime() ? " %s %.4fs" : " %s p=%.3f", names[i].c_str(),
                                     predictedValue(scores[i], model.predictsTime()));

@@ -27,8 +27,8 @@ namespace
     protected:
         void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
 
-        std::vector<BenchmarkExperiment> experiments{nav2dExperiment(test::easyProblem("easy-1")),
-                                                     nav2dExperiment(test::easyProblem("easy-2"))};
+        std::vector<BenchmarkExperiment> experiments{problemExperiment(Nav2dFamilyProblem(test::easyProblem("easy-1"))),
+                                                     problemExperiment(Nav2dFamilyProblem(test::easyProblem("easy-2")))};
         std::vector<PlannerInstance> planners{
             {kPortfolioPlannerName, "", {}, "bench.cfg:8"},
             {"RRTConnect", "", {}, "bench.cfg:9"},
@@ -97,8 +97,8 @@ TEST_F(BenchmarkRunnerTest, TheRaceRecordsItsWinnerAndTheCpuTimeOfAllItsThreads)
 {
     // A winner where some child solves the problem, none where no child can; CPU time either way
     // (how it compares with wall time depends on the cores and the load, so it is not asserted).
-    const std::vector<BenchmarkExperiment> both{nav2dExperiment(test::easyProblem("easy")),
-                                                nav2dExperiment(test::infeasibleProblem("blocked"))};
+    const std::vector<BenchmarkExperiment> both{problemExperiment(Nav2dFamilyProblem(test::easyProblem("easy"))),
+                                                problemExperiment(Nav2dFamilyProblem(test::infeasibleProblem("blocked")))};
     const std::vector<PlannerInstance> race{
         {"Race", "", {{"children", "RRTConnect,RRT", "bench.cfg:5"}}, "bench.cfg:4"}};
     const BenchmarkLimits shortLimits{0.2, 4096.0, 2, false};

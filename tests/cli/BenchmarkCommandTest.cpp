@@ -66,7 +66,7 @@ TEST(BenchmarkCommand, ConfigToPlannerArenaDatabaseAndSummary)
     const test::ProcessResult again = test::runCli({"benchmark", cfg, "--out", w.dir.file("out")});
     ASSERT_EQ(again.exitCode, 0) << again.err;
     EXPECT_NE(
-        again.out.find("[2/2] " + readProblemFile(w.dir.file("problems.jsonl"))[1].problem.id + ": kept"),
+        again.out.find("[2/2] " + readProblemFile(w.dir.file("problems.jsonl"))[1].problem->id() + ": kept"),
         std::string::npos)
         << again.out;
 }

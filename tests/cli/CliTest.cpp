@@ -86,7 +86,7 @@ namespace
         db.addProblems(problems);
         db.begin();
         for (const ProblemRecord &record : problems)
-            db.insertRun(test::runOf(record.problem.id, "RRT", 0, RunStatus::Exact, 0.125, 0.2));
+            db.insertRun(test::runOf(record.problem->id(), "RRT", 0, RunStatus::Exact, 0.125, 0.2));
         db.commit();
     }
 
@@ -217,7 +217,7 @@ namespace
         generate(problems, 6);
         std::size_t inFirstShard = 0;
         for (const ProblemRecord &record : readProblemFile(problems))
-            inFirstShard += inShard(record.problem.id, 1, 2) ? 1 : 0;
+            inFirstShard += inShard(record.problem->id(), 1, 2) ? 1 : 0;
         ASSERT_GT(inFirstShard, 0U) << "pick another seed: shard 1/2 is empty";
         ASSERT_LT(inFirstShard, 6U) << "pick another seed: shard 2/2 is empty";
 
@@ -406,7 +406,7 @@ namespace
         TempDirectory dir;
         const std::string problems = dir.file("p.jsonl");
         generate(problems, 2);
-        const std::string id = readProblemFile(problems).at(1).problem.id;
+        const std::string id = readProblemFile(problems).at(1).problem->id();
         expectSuccess(
             runCli({"export-meshes", "--problems", problems, "--id", id, "--out", dir.file("nav2d")}));
         for (const char *file : {"world.obj", "robot.obj", "problem.cfg"})
@@ -419,5 +419,36 @@ namespace
         expectFailureOnOneLine(runCli({"export-meshes", "--out", dir.file("x")}), {"--window-room"});
         expectSuccess(runCli({"export-meshes", "--window-room", "--out", dir.file("room")}));
         EXPECT_TRUE(test::fileExists(dir.file("room/world.obj")));
+    }
+
+    // A second problem family through the whole command line: generate -> label -> benchmark,
+    // with nothing family-specific in the labeller, the dataset or the benchmark runner.
+    TEST(Cli, RigidBodyFamilyRunsThroughGenerateLabelAndBenchmark)
+    {
+        const TempDirectory dir;
+        const std::string problems = dir.file("se3.jsonl"), db = dir.file("se3.db");
+        expectSuccess(
+            runCli({"generate", "--family", "rigid-body", "--count", "2", "--seed", "3", "--out", problems}));
+        const std::vector<ProblemRecord> records = readProblemFile(problems);
+        ASSERT_EQ(records.size(), 2U);
+        EXPECT_EQ(records[0].problem->family(), "rigid-body");
+
+        expectSuccess(runCli(labelArguments(problems, db, {{"--runs", "1"}})));
+        {
+            const LabelDatabase labels(db, LabelDatabase::Mode::ReadOnly);
+            EXPECT_EQ(labels.problemCount(), 2U);
+            EXPECT_EQ(labels.runCount(), 2U * 2U);
+        }
+        const ProcessResult info = runCli({"info", db, "--json"});
+        expectSuccess(info);
+        EXPECT_EQ(nlohmann::json::parse(info.out).at("labelled_problems").get<int>(), 2);
+
+        const std::string cfg = dir.file("se3.cfg");
+        test::writeBytes(cfg, "[problem]\nname = se3\nproblems = " + problems +
+                                  "\n[benchmark]\ntime_limit = 0.2\nrun_count = 1\nsimplify = false\n"
+                                  "[planner]\nrrtconnect =\n");
+        const ProcessResult bench = runCli({"benchmark", cfg, "--out", dir.file("bench"), "--seed", "1"});
+        expectSuccess(bench);
+        EXPECT_TRUE(test::fileExists(dir.file("bench/benchmark.db"))) << describe(bench);
     }
 } // namespace

@@ -42,7 +42,7 @@ namespace
         db.begin();
         for (const ProblemRecord &record : problems)
             for (const std::string &planner : planners)
-                db.insertRun(test::runOf(record.problem.id, planner, 0, RunStatus::Exact, 0.1, 1.0));
+                db.insertRun(test::runOf(record.problem->id(), planner, 0, RunStatus::Exact, 0.1, 1.0));
         db.commit();
     }
 

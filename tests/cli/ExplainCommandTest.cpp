@@ -31,7 +31,7 @@ namespace
 
     std::size_t obstaclesOf(const std::string &id)
     {
-        return findProblem(readProblemFile(kProblems), id, kProblems).problem.obstacles.size();
+        return asNav2d(*findProblem(readProblemFile(kProblems), id, kProblems).problem)->obstacles.size();
     }
 } // namespace
 

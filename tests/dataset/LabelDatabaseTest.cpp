@@ -74,7 +74,7 @@ namespace
             EXPECT_EQ(db.problemCount(), 2U);
             const auto problems = db.problems();
             ASSERT_EQ(problems.size(), 2U);
-            EXPECT_EQ(problems[0].problem.id, "p1");
+            EXPECT_EQ(problems[0].problem->id(), "p1");
             EXPECT_EQ(problems[0].line, toJsonLine(openProblem("p1")));
             const auto runs = db.runs();
             ASSERT_EQ(runs.size(), 2U);

@@ -45,7 +45,7 @@ TEST(SplitProblems, TheThreeSidesAreTheSplitOfTheDatasetWithTheStoredLines)
 
     std::map<std::string, std::string> storedLines;
     for (const ProblemRecord &record : db.problems())
-        storedLines[record.problem.id] = record.line;
+        storedLines[record.problem->id()] = record.line;
     std::set<std::string> seen;
     const std::vector<std::pair<SplitPart, const std::vector<std::size_t> *>> sides{
         {SplitPart::Train, &split.train},
@@ -59,10 +59,10 @@ TEST(SplitProblems, TheThreeSidesAreTheSplitOfTheDatasetWithTheStoredLines)
         for (std::size_t k = 0; k < records.size(); ++k)
         {
             // The dataset's order, which is the database's.
-            EXPECT_EQ(records[k].problem.id, dataset.problems[(*indices)[k]].problem.id);
-            EXPECT_EQ(records[k].line, storedLines.at(records[k].problem.id));
-            EXPECT_TRUE(seen.insert(records[k].problem.id).second)
-                << records[k].problem.id << " on two sides";
+            EXPECT_EQ(records[k].problem->id(), dataset.problems[(*indices)[k]].problem->id());
+            EXPECT_EQ(records[k].line, storedLines.at(records[k].problem->id()));
+            EXPECT_TRUE(seen.insert(records[k].problem->id()).second)
+                << records[k].problem->id() << " on two sides";
         }
     }
     EXPECT_EQ(seen.size(), 39u);

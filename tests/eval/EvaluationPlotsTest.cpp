@@ -29,7 +29,7 @@ namespace
         for (std::size_t i = 0; i < times.size(); ++i)
         {
             LabelledProblem lp;
-            lp.problem = test::easyProblem("p" + std::to_string(i));
+            lp.problem = makeNav2dFamilyProblem(test::easyProblem("p" + std::to_string(i)));
             lp.meanSeconds = times[i];
             lp.solvedRuns = solved[i];
             lp.runs = {10, 10};
@@ -91,7 +91,7 @@ TEST(EvaluationReportForPlots, KeepsPicksSolvableProblemsAndHeldOutLabels)
     const EvaluationReport r = handReport();
     EXPECT_EQ(r.table1.solvable, (std::vector<std::size_t>{0, 1, 2}));
     ASSERT_EQ(r.heldOut.size(), 4U);
-    EXPECT_EQ(r.heldOut[3].problem.id, "p3");
+    EXPECT_EQ(r.heldOut[3].problem->id(), "p3");
     EXPECT_EQ(r.table1.rows[2].picks, (std::vector<std::size_t>{1, 1, 1}));
     EXPECT_EQ(r.table1.rows[1].picks, (std::vector<std::size_t>{1, 0, 1})) << "the oracle picks the fastest";
 }

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/eval/ExecutionResults.h"
 
 #include "ompl_portfolio/core/Error.h"
@@ -94,7 +95,9 @@ TEST(ExecutionResults, LabelledTotalsAndNotesAgainstTheLabels)
     for (const char *id : {"p0", "p1", "p2"})
     {
         LabelledProblem problem;
-        problem.problem.id = id;
+        Nav2dProblem nav2d;
+        nav2d.id = id;
+        problem.problem = makeNav2dFamilyProblem(nav2d);
         problem.meanSeconds = {0.5, id == std::string("p1") ? 0.25 : 0.125};
         dataset.problems.push_back(problem);
     }

@@ -30,7 +30,7 @@ namespace
         for (std::size_t i = 0; i < times.size(); ++i)
         {
             LabelledProblem lp;
-            lp.problem = test::openProblem("p" + std::to_string(i));
+            lp.problem = makeNav2dFamilyProblem(test::openProblem("p" + std::to_string(i)));
             lp.meanSeconds = times[i];
             lp.solvedRuns = solved[i];
             lp.runs = {10, 10};
@@ -259,9 +259,10 @@ namespace
         for (std::size_t i = 0; i < rows.size(); ++i)
         {
             LabelledProblem lp;
-            lp.problem = test::openProblem("p" + std::to_string(i));
-            lp.problem.start = PlanarPose{rows[i].startX, 0.0, rows[i].startTheta};
-            lp.problem.goal = PlanarPose{rows[i].goalX, 0.9, rows[i].goalTheta};
+            Nav2dProblem problem = test::openProblem("p" + std::to_string(i));
+            problem.start = PlanarPose{rows[i].startX, 0.0, rows[i].startTheta};
+            problem.goal = PlanarPose{rows[i].goalX, 0.9, rows[i].goalTheta};
+            lp.problem = makeNav2dFamilyProblem(problem);
             lp.meanSeconds = {1.0, rows[i].bSeconds};
             lp.solvedRuns = {10, 10};
             lp.runs = {10, 10};
@@ -338,7 +339,9 @@ TEST(TampTable, UnknownPlannerAndIncompleteMethodsAreErrors)
     options.table3Planner = "B";
     EXPECT_THROW(tampTable(d, kTampTest, {method("short", {{0.0, 1.0}}, 0.0, true)}, options), Error);
     RuntimeDataset bad = d;
-    bad.problems[2].problem.goal.theta = std::numeric_limits<double>::quiet_NaN();
+    Nav2dProblem broken = *asNav2d(*bad.problems[2].problem);
+    broken.goal.theta = std::numeric_limits<double>::quiet_NaN();
+    bad.problems[2].problem = makeNav2dFamilyProblem(broken);
     try
     {
         tampTable(bad, kTampTest, {oracleScores(bad, kTampTest)}, options);

@@ -61,8 +61,8 @@ namespace
         for (const ProblemRecord &record : problems)
             for (const std::string &planner : planners)
             {
-                SCOPED_TRACE(record.problem.id + " / " + planner);
-                const auto it = index.find({record.problem.id, planner});
+                SCOPED_TRACE(record.problem->id() + " / " + planner);
+                const auto it = index.find({record.problem->id(), planner});
                 ASSERT_NE(it, index.end());
                 ASSERT_EQ(it->second.size(), static_cast<std::size_t>(runs));
                 for (int r = 0; r < runs; ++r)
@@ -213,7 +213,7 @@ namespace
             const LabelDatabase db(path, LabelDatabase::Mode::ReadOnly);
             EXPECT_EQ(db.problemCount(), report.problems);
             for (const ProblemRecord &record : db.problems())
-                EXPECT_TRUE(inShard(record.problem.id, shard, 2)) << record.problem.id;
+                EXPECT_TRUE(inShard(record.problem->id(), shard, 2)) << record.problem->id();
             labelled += report.problems;
         }
         EXPECT_EQ(labelled, problems.size());
@@ -302,8 +302,8 @@ namespace
         for (const std::string &planner : planners)
         {
             SCOPED_TRACE(planner);
-            const RunRecord first = executeRun(problem, planner, 1, 30.0);
-            const RunRecord second = executeRun(problem, planner, 1, 30.0);
+            const RunRecord first = executeRun(Nav2dFamilyProblem(problem), planner, 1, 30.0);
+            const RunRecord second = executeRun(Nav2dFamilyProblem(problem), planner, 1, 30.0);
             EXPECT_EQ(first.status, RunStatus::Exact);
             EXPECT_EQ(second.status, first.status);
             EXPECT_GT(first.validityChecks, 0U);
@@ -321,7 +321,7 @@ namespace
     TEST(RuntimeLabeller, ExecuteRunReportsTimeoutOnAnInfeasibleProblem)
     {
         ompl::msg::noOutputHandler();
-        const RunRecord run = executeRun(test::infeasibleProblem("walled"), "RRTConnect", 0, 0.1);
+        const RunRecord run = executeRun(Nav2dFamilyProblem(test::infeasibleProblem("walled")), "RRTConnect", 0, 0.1);
         EXPECT_FALSE(run.solved());
         EXPECT_TRUE(run.status == RunStatus::Timeout || run.status == RunStatus::Approximate)
             << toString(run.status);
@@ -332,7 +332,7 @@ namespace
         ompl::msg::noOutputHandler();
         Nav2dProblem problem = test::easyProblem("bad-start");
         problem.start = PlanarPose{0.45, 0.0, 0.0}; // inside the barrier
-        const RunRecord run = executeRun(problem, "RRTConnect", 0, 0.2);
+        const RunRecord run = executeRun(Nav2dFamilyProblem(problem), "RRTConnect", 0, 0.2);
         EXPECT_EQ(run.status, RunStatus::InvalidStart);
     }
 } // namespace

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/dataset/SelectionMetrics.h"
@@ -54,8 +55,9 @@ namespace
         for (int i = 0; i < problems; ++i)
         {
             LabelledProblem lp;
-            lp.problem = generator.generate(17, static_cast<std::uint64_t>(i));
-            const double n = static_cast<double>(lp.problem.obstacles.size());
+            const Nav2dProblem problem = generator.generate(17, static_cast<std::uint64_t>(i));
+            lp.problem = makeNav2dFamilyProblem(problem);
+            const double n = static_cast<double>(problem.obstacles.size());
             lp.meanSeconds = {0.002 * n * n, 0.02};
             lp.solvedRuns = {10, 10};
             lp.runs = {10, 10};
@@ -186,7 +188,7 @@ TEST(FcTrainer, LearnsASelectionRuleAndIsDeterministic)
     std::vector<std::vector<double>> scores, times;
     for (std::size_t i : r.split.test)
     {
-        scores.push_back(r.model.predict(d.problems[i].problem.scene()));
+        scores.push_back(r.model.predict(d.problems[i].problem->scene()));
         times.push_back(d.problems[i].meanSeconds);
     }
     EXPECT_GT(selectionQuality(scores, times).accuracy, std::min(0.97, majority + 0.1));

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/graph/ProblemFeatures.h"
 #include "ompl_portfolio/nn/TreeModel.h"
 #include "ompl_portfolio/nn/train/TreeTrainer.h"
@@ -27,8 +28,8 @@ namespace
         for (int i = 0; i < problems; ++i)
         {
             LabelledProblem lp;
-            lp.problem = generator.generate(23, static_cast<std::uint64_t>(i));
-            const double gapRatio = handMadeFeatures(lp.problem.scene())[3];
+            lp.problem = makeNav2dFamilyProblem(generator.generate(23, static_cast<std::uint64_t>(i)));
+            const double gapRatio = handMadeFeatures(lp.problem->scene())[3];
             lp.meanSeconds = {gapRatio < 2.5 ? 0.01 : 0.05, 0.03};
             lp.solvedRuns = {10, 10};
             lp.runs = {10, 10};

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/MeshExport.h"
 
 #include "ompl_portfolio/core/Error.h"
@@ -97,8 +98,8 @@ namespace
         const std::string nav2dId = "nav2d-s2026-000000";
         for (const ProblemRecord &record :
              readProblemFile(std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/data/nav2d/problems.jsonl"))
-            if (record.problem.id == nav2dId)
-                exportNav2dMeshes(record.problem, dir.file(nav2dId));
+            if (record.problem->id() == nav2dId)
+                exportNav2dMeshes(*asNav2d(*record.problem), dir.file(nav2dId));
         for (const std::string &folder : {std::string("window_room"), nav2dId})
             for (const char *file : {"world.obj", "robot.obj", "problem.cfg"})
                 EXPECT_EQ(readBytes(dir.file(folder + "/" + file)), readBytes(shipped + folder + "/" + file))

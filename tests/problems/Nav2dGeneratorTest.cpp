@@ -129,7 +129,7 @@ namespace
     TEST(ProblemFamily, Nav2dIsRegisteredAndMatchesTheGenerator)
     {
         const ProblemFamily family = problemFamilies().get("nav2d");
-        EXPECT_EQ(toJsonLine(family(5, 3)), toJsonLine(Nav2dGenerator().generate(5, 3)));
+        EXPECT_EQ(family.generate(5, 3)->toJsonLine(), toJsonLine(Nav2dGenerator().generate(5, 3)));
     }
 
     TEST(ProblemFamily, UnknownFamilyListsTheKnownOnes)

@@ -64,7 +64,7 @@ namespace
         for (std::size_t i = 0; i < problems.size(); ++i)
         {
             EXPECT_EQ(records[i].line, toJsonLine(problems[i]));
-            EXPECT_EQ(records[i].problem.id, problems[i].id);
+            EXPECT_EQ(records[i].problem->id(), problems[i].id);
         }
         std::string expected;
         for (const auto &problem : problems)
@@ -87,7 +87,7 @@ namespace
                          "\n" + toJsonLine(problems[0]) + "\n   \n\t\n" + toJsonLine(problems[1]) + "\r\n\n");
         const auto records = readProblemFile(path);
         ASSERT_EQ(records.size(), 2U);
-        EXPECT_EQ(records[0].problem.id, problems[0].id);
+        EXPECT_EQ(records[0].problem->id(), problems[0].id);
         EXPECT_EQ(records[1].line, toJsonLine(problems[1])); // the '\r' is not part of the line
     }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/dataset/LabelDatabase.h"
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/Nav2dProblem.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
@@ -13,7 +14,7 @@ namespace ompl_portfolio::test
     /// A problem as the labeller sees it: the problem and its serialised line.
     inline ProblemRecord recordOf(const Nav2dProblem &problem)
     {
-        return ProblemRecord{problem, toJsonLine(problem)};
+        return ProblemRecord{makeNav2dFamilyProblem(problem), toJsonLine(problem)};
     }
 
     inline std::vector<ProblemRecord> recordsOf(const std::vector<Nav2dProblem> &problems)

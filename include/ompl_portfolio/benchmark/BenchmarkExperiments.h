@@ -3,13 +3,13 @@
 
 #include "ompl_portfolio/benchmark/BenchmarkConfig.h"
 #include "ompl_portfolio/benchmark/BenchmarkRunner.h"
-#include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/problems/Problem.h"
 
 namespace ompl_portfolio
 {
     /// A nav2d problem as a benchmark experiment: its planning context (the same the labeller
     /// uses), its box scene, its validity-check counter, and the problem id as a property.
-    BenchmarkExperiment nav2dExperiment(const Nav2dProblem &problem);
+    BenchmarkExperiment problemExperiment(const Problem &problem);
 
     /// The experiments a configuration describes: each selected problem of its problem file,
     /// or its mesh problem; with its goal threshold, objective and context parameters applied.

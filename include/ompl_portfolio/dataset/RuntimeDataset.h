@@ -2,7 +2,6 @@
 #pragma once
 
 #include "ompl_portfolio/dataset/LabelDatabase.h"
-#include "ompl_portfolio/problems/Nav2dProblem.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
 #include <cstdint>
@@ -15,7 +14,7 @@ namespace ompl_portfolio
     /// time (unsolved runs counted as the timeout) and the number of solved runs.
     struct LabelledProblem
     {
-        Nav2dProblem problem;
+        ProblemPtr problem; ///< of any registered family
         std::vector<double> meanSeconds;
         std::vector<int> solvedRuns;
         std::vector<int> runs;

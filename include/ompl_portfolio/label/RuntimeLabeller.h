@@ -68,6 +68,6 @@ namespace ompl_portfolio
 
     /// Execute one run in this process (what a worker does): seed OMPL, build the problem,
     /// solve with the limit, measure solve() only.
-    RunRecord executeRun(const Nav2dProblem &problem, const std::string &planner, int runIndex,
+    RunRecord executeRun(const Problem &problem, const std::string &planner, int runIndex,
                          double timeoutSeconds);
 } // namespace ompl_portfolio

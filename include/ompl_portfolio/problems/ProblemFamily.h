@@ -2,17 +2,30 @@
 #pragma once
 
 #include "ompl_portfolio/core/Registry.h"
-#include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/problems/Problem.h"
 
 #include <cstdint>
 #include <functional>
+#include <string>
 
 namespace ompl_portfolio
 {
-    /// A problem family: problem `index` of a seeded sequence.
-    using ProblemFamily = std::function<Nav2dProblem(std::uint64_t seed, std::uint64_t index)>;
+    /// A registered problem family: how to read its problem lines and, if it has one, its
+    /// seeded generator.
+    struct ProblemFamily
+    {
+        /// Reads one line whose `family` field names this family; throws Error naming the field.
+        std::function<ProblemPtr(const std::string &line)> read;
+        /// Problem `index` of the sequence of `seed`: always the same bytes, independent of how
+        /// many are generated. Empty for a family without a generator.
+        std::function<ProblemPtr(std::uint64_t seed, std::uint64_t index)> generate;
+    };
 
     /// Registry of problem families by name; "nav2d" (Nav2dGenerator with default parameters)
-    /// is registered on first use.
+    /// and "rigid-body" (RigidBodyBoxGenerator) are registered on first use.
     Registry<ProblemFamily> &problemFamilies();
+
+    /// A problem line of any registered family: field `family` picks the reader. Throws Error
+    /// naming the field, or the unknown family and the known ones.
+    ProblemPtr problemFromLine(const std::string &line);
 } // namespace ompl_portfolio

@@ -2,21 +2,23 @@
 #pragma once
 
 #include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/problems/Problem.h"
 
 #include <string>
 #include <vector>
 
 namespace ompl_portfolio
 {
-    /// A problem as read from a file, with the exact bytes of its line (its identity in the
-    /// label database).
+    /// A problem of any registered family as read from a file, with the exact bytes of its line
+    /// (its identity in the label database).
     struct ProblemRecord
     {
-        Nav2dProblem problem;
+        ProblemPtr problem;
         std::string line;
     };
 
-    /// Read a JSON Lines problem file (docs/formats.md). Blank lines are skipped. Throws Error
+    /// Read a JSON Lines problem file (docs/formats.md) of any registered families (each line's
+    /// `family` picks its reader, problemFromLine()). Blank lines are skipped. Throws Error
     /// "FILE:LINE: what" for an unreadable file, a malformed or truncated line, or a duplicate id.
     std::vector<ProblemRecord> readProblemFile(const std::string &path);
 
@@ -27,5 +29,7 @@ namespace ompl_portfolio
 
     /// Write problems, one line each, atomically: a temporary file beside `path` is renamed
     /// over it, so a failed or killed write never leaves a half-written file.
+    void writeProblemFile(const std::string &path, const std::vector<ProblemPtr> &problems);
+    /// The same for nav2d problems.
     void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems);
 } // namespace ompl_portfolio

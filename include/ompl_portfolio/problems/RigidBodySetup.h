@@ -57,6 +57,11 @@ namespace ompl_portfolio
     /// and a problem definition with its start and goal. Throws Error for an empty volume, a
     /// zero SE(3) rotation axis, a resolution outside (0, 1] or a mesh that does not load.
     RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem);
+    /// The same with the robot's and the world's collision geometry given (e.g. generated boxes)
+    /// instead of loaded from the problem's mesh files.
+    RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem,
+                                                  std::shared_ptr<const MeshBvh> robot,
+                                                  std::shared_ptr<const MeshBvh> world);
 
     /// The scene of a mesh problem: the world mesh's connected parts (loadMeshObjects) and the
     /// robot mesh's bounding box at the start and goal. Throws Error like loadMeshObjects.

@@ -62,9 +62,9 @@ namespace ompl_portfolio
             std::vector<double> logTimes;
             for (double t : lp.meanSeconds)
                 logTimes.push_back(logTimeTarget(t));
-            const auto [it, added] = logTimes_.emplace(sceneFingerprint(lp.problem.scene()), logTimes);
+            const auto [it, added] = logTimes_.emplace(sceneFingerprint(lp.problem->scene()), logTimes);
             if (!added && it->second != logTimes)
-                throw Error("oracle: problem '" + lp.problem.id +
+                throw Error("oracle: problem '" + lp.problem->id() +
                             "' has the scene of another problem but different labels");
         }
     }

@@ -3,7 +3,6 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Strings.h"
-#include "ompl_portfolio/problems/Nav2dSetup.h"
 #include "ompl_portfolio/problems/RigidBodySetup.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
@@ -26,7 +25,7 @@ namespace ompl_portfolio
             return config.origin + ":" + std::to_string(line) + ": ";
         }
 
-        std::vector<Nav2dProblem> selectedProblems(const BenchmarkConfig &config, const CfgProblemsFile &file)
+        std::vector<ProblemPtr> selectedProblems(const BenchmarkConfig &config, const CfgProblemsFile &file)
         {
             std::vector<ProblemRecord> records;
             try
@@ -37,18 +36,18 @@ namespace ompl_portfolio
             {
                 throw Error(at(config, file.line) + e.what());
             }
-            std::vector<Nav2dProblem> selected;
+            std::vector<ProblemPtr> selected;
             if (!file.ids.empty())
             {
-                std::map<std::string, const Nav2dProblem *> byId;
+                std::map<std::string, ProblemPtr> byId;
                 for (const ProblemRecord &record : records)
-                    byId[record.problem.id] = &record.problem;
+                    byId[record.problem->id()] = record.problem;
                 for (const std::string &id : file.ids)
                 {
                     auto it = byId.find(id);
                     if (it == byId.end())
                         throw Error(at(config, file.idsLine) + "problem '" + id + "' is not in " + file.path);
-                    selected.push_back(*it->second);
+                    selected.push_back(it->second);
                 }
                 return selected;
             }
@@ -175,12 +174,24 @@ namespace ompl_portfolio
         }
     } // namespace
 
-    BenchmarkExperiment nav2dExperiment(const Nav2dProblem &problem)
+    BenchmarkExperiment problemExperiment(const Problem &problem)
     {
-        BenchmarkExperiment experiment = experimentOf(problem.id, makePlanningContext(problem),
-                                                      makeNav2dSceneProvider(problem));
-        experiment.properties["problem_id"] = problem.id;
-        experiment.properties["family"] = problem.family;
+        const PlanningContext context = problem.planningContext();
+        BenchmarkExperiment experiment;
+        experiment.name = problem.id();
+        experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
+        // SimpleSetup owns its problem definition: give it the context's start and goal.
+        experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
+        experiment.setup->setGoal(context.pdef->getGoal());
+        experiment.scene = problem.sceneProvider();
+        experiment.takeValidityChecks = [context]
+        {
+            const std::uint64_t checks = context.validityChecks();
+            context.resetValidityChecks();
+            return checks;
+        };
+        experiment.properties["problem_id"] = problem.id();
+        experiment.properties["family"] = problem.family();
         return experiment;
     }
 
@@ -196,8 +207,8 @@ namespace ompl_portfolio
         std::vector<BenchmarkExperiment> experiments;
         if (config.problem.problems)
         {
-            for (const Nav2dProblem &problem : selectedProblems(config, *config.problem.problems))
-                experiments.push_back(nav2dExperiment(problem));
+            for (const ProblemPtr &problem : selectedProblems(config, *config.problem.problems))
+                experiments.push_back(problemExperiment(*problem));
         }
         else
             experiments.push_back(meshExperiment(config));

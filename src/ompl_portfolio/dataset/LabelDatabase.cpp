@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/problems/ProblemFamily.h"
 
 #include "SqliteStatement.h"
 
@@ -200,18 +201,18 @@ namespace ompl_portfolio
             {
                 find.reset();
                 insert.reset();
-                find.bind(1, record.problem.id);
+                find.bind(1, record.problem->id());
                 if (find.step())
                 {
                     if (find.text(0) != record.line)
                         throw Error("label database '" + path_ +
-                                    "' already holds a different problem with id '" + record.problem.id +
+                                    "' already holds a different problem with id '" + record.problem->id() +
                                     "'");
                 }
                 else
                 {
-                    insert.bind(1, record.problem.id);
-                    insert.bind(2, record.problem.family);
+                    insert.bind(1, record.problem->id());
+                    insert.bind(2, record.problem->family());
                     insert.bind(3, record.line);
                     insert.bind(4, toHex(fnv1a64(record.line)));
                     insert.step();
@@ -236,7 +237,7 @@ namespace ompl_portfolio
             record.line = s.text(1);
             try
             {
-                record.problem = problemFromJsonLine(record.line);
+                record.problem = problemFromLine(record.line);
             }
             catch (const Error &e)
             {

@@ -45,7 +45,7 @@ namespace ompl_portfolio
             bool complete = true;
             for (const std::string &name : dataset.planners)
             {
-                auto it = statistics.find({record.problem.id, name});
+                auto it = statistics.find({record.problem->id(), name});
                 if (it == statistics.end())
                 {
                     complete = false;
@@ -81,7 +81,7 @@ namespace ompl_portfolio
         for (std::size_t i = 0; i < dataset.problems.size(); ++i)
         {
             // A uniform number in [0, 1) from (seed, id): the problem's place in the split.
-            const std::uint64_t h = mix64(fnv1a64(dataset.problems[i].problem.id, fnv1a64(salt)));
+            const std::uint64_t h = mix64(fnv1a64(dataset.problems[i].problem->id(), fnv1a64(salt)));
             const double u = static_cast<double>(h >> 11) * 0x1.0p-53;
             if (u < testFraction)
                 split.test.push_back(i);
@@ -114,10 +114,10 @@ namespace ompl_portfolio
                                                                                : split.test;
         std::unordered_set<std::string> ids;
         for (std::size_t i : side)
-            ids.insert(dataset.problems[i].problem.id);
+            ids.insert(dataset.problems[i].problem->id());
         std::vector<ProblemRecord> records;
         for (ProblemRecord &record : db.problems())
-            if (ids.count(record.problem.id))
+            if (ids.count(record.problem->id()))
                 records.push_back(std::move(record));
         return records;
     }

@@ -199,9 +199,9 @@ namespace ompl_portfolio
                 svg.text(
                     left + 14.0, top + 22.0,
                     // The figure's title names the method; a panel is only as wide as its scene.
-                    lp.problem.id + ": " + (chosen[i].right ? "right" : "wrong") + " (picks " + planners[pick] + ")",
+                    lp.problem->id() + ": " + (chosen[i].right ? "right" : "wrong") + " (picks " + planners[pick] + ")",
                     SvgTextStyle{12.0, TextAnchor::Start, chosen[i].right ? "#1b7837" : "#b2182b", true});
-                drawPlanarScene(svg, lp.problem.scene(), left + 14.0, top + 32.0, panelWidth - 28.0,
+                drawPlanarScene(svg, lp.problem->scene(), left + 14.0, top + 32.0, panelWidth - 28.0,
                                 sceneHeight);
                 double y = top + 40.0 + sceneHeight + lineHeight;
                 std::string truth = "true mean time (s):";
@@ -281,9 +281,9 @@ namespace ompl_portfolio
             const LabelledProblem &lp = solvableProblem(report, j);
             const double best = bestTime(lp), picked = lp.meanSeconds.at(t.rows[row].picks[j]);
             if (picked == best)
-                right.push_back({lp.meanSeconds[sbs] - best, lp.problem.id, j});
+                right.push_back({lp.meanSeconds[sbs] - best, lp.problem->id(), j});
             else
-                wrong.push_back({picked - best, lp.problem.id, j});
+                wrong.push_back({picked - best, lp.problem->id(), j});
         }
         const auto order = [](const Candidate &a, const Candidate &b)
         { return a.key != b.key ? a.key > b.key : a.id < b.id; };

@@ -175,7 +175,7 @@ namespace ompl_portfolio
     {
         std::unordered_map<std::string, std::size_t> byId;
         for (std::size_t i = 0; i < dataset.problems.size(); ++i)
-            byId.emplace(dataset.problems[i].problem.id, i);
+            byId.emplace(dataset.problems[i].problem->id(), i);
         const std::set<std::size_t> heldOutSet(heldOut.begin(), heldOut.end());
         std::vector<std::size_t> labelled;
         std::size_t inHeldOut = 0;

@@ -8,6 +8,7 @@
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/eval/EvaluationPlots.h"
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/dataset/SelectionMetrics.h"
 
 #include "ExecutionJson.h"
@@ -140,7 +141,7 @@ namespace ompl_portfolio
         std::vector<double> times(static_cast<std::size_t>(repetitions));
         for (std::size_t i : problems)
         {
-            const Scene scene = dataset.problems.at(i).problem.scene();
+            const Scene scene = dataset.problems.at(i).problem->scene();
             std::vector<double> raw;
             for (double &t : times)
             {
@@ -183,7 +184,7 @@ namespace ompl_portfolio
             if (lp.anySolved())
                 solvable.push_back(k);
             else
-                table.unsolved.push_back(lp.problem.id);
+                table.unsolved.push_back(lp.problem->id());
         }
         if (solvable.empty())
             throw Error("evaluation: no held-out problem is solved by any planner (" +
@@ -346,18 +347,23 @@ namespace ompl_portfolio
         {
             const LabelledProblem &lp = dataset.problems.at(test[k]);
             std::optional<std::size_t> start, goal;
+            // Table III's cells are nav2d workspace cells; other families' problems have none.
+            const Nav2dProblem *nav2d = asNav2d(*lp.problem);
             try
             {
-                start = poseCell(lp.problem.start);
-                goal = poseCell(lp.problem.goal);
+                if (nav2d)
+                {
+                    start = poseCell(nav2d->start);
+                    goal = poseCell(nav2d->goal);
+                }
             }
             catch (const Error &e)
             {
-                throw Error("evaluation: problem '" + lp.problem.id + "': " + e.what());
+                throw Error("evaluation: problem '" + lp.problem->id() + "': " + e.what());
             }
             if (!start || !goal)
             {
-                table.problemsWithoutCell.push_back(lp.problem.id);
+                table.problemsWithoutCell.push_back(lp.problem->id());
                 continue;
             }
             moves.push_back({*start, *goal});

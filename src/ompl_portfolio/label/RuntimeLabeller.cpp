@@ -4,7 +4,6 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/label/WorkerPool.h"
-#include "ompl_portfolio/problems/Nav2dSetup.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -219,14 +218,14 @@ namespace ompl_portfolio
             throw Error("--censor-after must be 0 (off) or more, got " + std::to_string(options.censorAfter));
     }
 
-    RunRecord executeRun(const Nav2dProblem &problem, const std::string &plannerName, int runIndex,
+    RunRecord executeRun(const Problem &problem, const std::string &plannerName, int runIndex,
                          double timeoutSeconds)
     {
         RunRecord record;
-        record.problemId = problem.id;
+        record.problemId = problem.id();
         record.planner = plannerName;
         record.runIndex = runIndex;
-        record.seed = runSeed(problem.id, plannerName, runIndex);
+        record.seed = runSeed(problem.id(), plannerName, runIndex);
         record.timeoutSeconds = timeoutSeconds;
 
         // OMPL warns when the seed changes after sampling started; reseeding is what we want
@@ -236,11 +235,11 @@ namespace ompl_portfolio
         ompl::RNG::setSeed(record.seed);
         ompl::msg::setLogLevel(level);
 
-        Nav2dPlanningContext context = makePlanningContext(problem);
+        const PlanningContext context = problem.planningContext();
         ompl::base::PlannerPtr planner = plannerFactories().get(plannerName)(context.si);
         planner->setProblemDefinition(context.pdef);
         planner->setup();
-        context.checker->resetChecks();
+        context.resetValidityChecks();
 
         const auto start = Clock::now();
         const double cpuStart = threadCpuSeconds();
@@ -257,7 +256,7 @@ namespace ompl_portfolio
             record.status = RunStatus::Crash;
         }
         record.cpuSeconds = threadCpuSeconds() - cpuStart;
-        record.validityChecks = context.checker->checks();
+        record.validityChecks = context.validityChecks();
         return record;
     }
 
@@ -272,7 +271,7 @@ namespace ompl_portfolio
 
         std::vector<ProblemRecord> shard;
         for (const ProblemRecord &record : problems)
-            if (inShard(record.problem.id, options.shardIndex, options.shardCount))
+            if (inShard(record.problem->id(), options.shardIndex, options.shardCount))
                 shard.push_back(record);
         report.problems = shard.size();
 
@@ -305,7 +304,7 @@ namespace ompl_portfolio
             {
                 PairWork work{static_cast<int>(p), static_cast<int>(k), {}, 0, 0};
                 std::vector<bool> done(static_cast<std::size_t>(options.runs), false);
-                auto it = existing.find({shard[p].problem.id, options.planners[k]});
+                auto it = existing.find({shard[p].problem->id(), options.planners[k]});
                 if (it != existing.end())
                     for (const auto &[index, status] : it->second)
                         if (index < options.runs)
@@ -343,7 +342,7 @@ namespace ompl_portfolio
         auto handler = [&shard, &plannerNames, timeout](const RunRequest &request)
         {
             ompl::msg::noOutputHandler();
-            const RunRecord r = executeRun(shard[static_cast<std::size_t>(request.problem)].problem,
+            const RunRecord r = executeRun(*shard[static_cast<std::size_t>(request.problem)].problem,
                                            plannerNames[static_cast<std::size_t>(request.planner)],
                                            request.runIndex, timeout);
             RunReply reply{request.problem,
@@ -380,7 +379,7 @@ namespace ompl_portfolio
                           std::uint64_t checks)
         {
             RunRecord r;
-            r.problemId = shard[static_cast<std::size_t>(work.problem)].problem.id;
+            r.problemId = shard[static_cast<std::size_t>(work.problem)].problem->id();
             r.planner = plannerNames[static_cast<std::size_t>(work.planner)];
             r.runIndex = runIndex;
             r.seed = runSeed(r.problemId, r.planner, runIndex);
@@ -419,7 +418,7 @@ namespace ompl_portfolio
                     continue;
                 }
                 const int runIndex = work.pending[work.next];
-                const std::string &problemId = shard[static_cast<std::size_t>(work.problem)].problem.id;
+                const std::string &problemId = shard[static_cast<std::size_t>(work.problem)].problem->id();
                 slot.worker->send(
                     {work.problem, work.planner, runIndex,
                      runSeed(problemId, plannerNames[static_cast<std::size_t>(work.planner)], runIndex)});

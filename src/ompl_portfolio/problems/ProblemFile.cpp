@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/problems/ProblemFamily.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -33,14 +34,14 @@ namespace ompl_portfolio
             ProblemRecord record;
             try
             {
-                record.problem = problemFromJsonLine(line);
+                record.problem = problemFromLine(line);
             }
             catch (const Error &e)
             {
                 throw fileError(path, number, e.what());
             }
-            if (!ids.insert(record.problem.id).second)
-                throw fileError(path, number, "duplicate problem id '" + record.problem.id + "'");
+            if (!ids.insert(record.problem->id()).second)
+                throw fileError(path, number, "duplicate problem id '" + record.problem->id() + "'");
             record.line = line;
             records.push_back(std::move(record));
         }
@@ -53,11 +54,19 @@ namespace ompl_portfolio
                                      const std::string &path)
     {
         for (const ProblemRecord &record : records)
-            if (record.problem.id == id)
+            if (record.problem->id() == id)
                 return record;
         throw Error("unknown problem id '" + id + "' in problem file '" + path + "' (" +
                     std::to_string(records.size()) + " problems" +
-                    (records.empty() ? "" : ", the first is '" + records.front().problem.id + "'") + ")");
+                    (records.empty() ? "" : ", the first is '" + records.front().problem->id() + "'") + ")");
+    }
+
+    void writeProblemFile(const std::string &path, const std::vector<ProblemPtr> &problems)
+    {
+        std::string text;
+        for (const ProblemPtr &problem : problems)
+            text += problem->toJsonLine() + '\n';
+        writeFileAtomically(path, text, "problem file");
     }
 
     void writeProblemFile(const std::string &path, const std::vector<Nav2dProblem> &problems)

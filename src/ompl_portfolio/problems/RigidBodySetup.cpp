@@ -88,8 +88,14 @@ namespace ompl_portfolio
     RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem)
     {
         checkProblem(problem);
-        const auto robot = loadMesh(problem.robotMesh);
-        const auto world = loadMesh(problem.worldMesh);
+        return makeRigidBodyContext(problem, loadMesh(problem.robotMesh), loadMesh(problem.worldMesh));
+    }
+
+    RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem,
+                                                  std::shared_ptr<const MeshBvh> robot,
+                                                  std::shared_ptr<const MeshBvh> world)
+    {
+        checkProblem(problem);
 
         ompl::base::StateSpacePtr space;
         const int axes = problem.se3 ? 3 : 2;

@@ -40,7 +40,7 @@ namespace ompl_portfolio
         Eigen::MatrixXf grids(problems, architecture.gridInputs), poses(problems, 6);
         for (long i = 0; i < problems; ++i)
         {
-            const Scene scene = dataset.problems[static_cast<std::size_t>(i)].problem.scene();
+            const Scene scene = dataset.problems[static_cast<std::size_t>(i)].problem->scene();
             const std::vector<float> grid = occupancyGrid(scene, options.grid);
             grids.row(i) = Eigen::Map<const Eigen::RowVectorXf>(grid.data(), architecture.gridInputs);
             poses.row(i) = Eigen::Map<const Eigen::RowVectorXf>(normalisedStartGoal(scene).data(), 6);

@@ -49,7 +49,7 @@ namespace ompl_portfolio
         // Graphs, then node-feature standardisation fitted on the training split only.
         std::vector<WorkspaceGraph> graphs;
         for (const LabelledProblem &lp : dataset.problems)
-            graphs.push_back(buildGraph(lp.problem.scene(), options.graph));
+            graphs.push_back(buildGraph(lp.problem->scene(), options.graph));
         const training::Targets targets = training::fitTargets(dataset, split.train);
         model.outputOffset = targets.offset;
         model.outputScale = targets.scale;
@@ -83,7 +83,7 @@ namespace ompl_portfolio
         {
             for (std::size_t i = 0; i < dataset.problems.size(); ++i)
             {
-                const std::vector<float> values = model.globalInputsOf(dataset.problems[i].problem.scene());
+                const std::vector<float> values = model.globalInputsOf(dataset.problems[i].problem->scene());
                 globals[i] = Eigen::Map<const Eigen::VectorXf>(values.data(), globalInputs);
             }
             for (int c = 0; c < globalInputs; ++c)

@@ -31,7 +31,7 @@ namespace ompl_portfolio
         std::vector<float> rows;
         for (std::size_t i : split.train)
         {
-            const auto f = handMadeFeatures(dataset.problems[i].problem.scene());
+            const auto f = handMadeFeatures(dataset.problems[i].problem->scene());
             rows.insert(rows.end(), f.begin(), f.end());
         }
         const Matrix train(rows, columns);
@@ -69,7 +69,7 @@ namespace ompl_portfolio
 
         std::vector<std::vector<double>> scores;
         for (std::size_t i : split.test)
-            scores.push_back(model.predict(dataset.problems[i].problem.scene()));
+            scores.push_back(model.predict(dataset.problems[i].problem->scene()));
         model.metricsJson = heldOutMetricsJson(dataset, split, scores, true);
         ordered_json training = trainingRecord(dataset, split, options.splitSeed, options.testFraction,
                                                options.validationFraction);
