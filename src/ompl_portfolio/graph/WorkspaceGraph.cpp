@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/graph/WorkspaceGraph.h"
-#include "ompl_portfolio/dataset/LabelDatabase.h"
 
 #include "ompl_portfolio/core/Error.h"
 
