@@ -86,7 +86,8 @@ int main()
     block.extents = Eigen::Vector3d(kBlockWidth, kBlockHeight, 0.0);
     const Eigen::AlignedBox3d workspace(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.9, 0.9, 0.0));
     ompl_portfolio::sceneProviders().add(
-        "workspace", std::make_shared<ompl_portfolio::RigidBodySceneProvider>(false, workspace, world, block));
+        "workspace",
+        std::make_shared<ompl_portfolio::RigidBodySceneProvider>(false, workspace, world, block));
 
     setup.setPlanner(std::make_shared<ompl_portfolio::PortfolioPlanner>(setup.getSpaceInformation()));
     const ompl::base::PlannerStatus status = setup.solve(5.0);

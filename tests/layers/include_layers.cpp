@@ -106,8 +106,8 @@ int main(int argc, char **argv)
         return 2;
     }
     // Where a project header or source can live, most specific first.
-    const std::vector<fs::path> roots = {source / "src" / "ompl_portfolio", source / "include" / "ompl_portfolio",
-                                         source / "src"};
+    const std::vector<fs::path> roots = {source / "src" / "ompl_portfolio",
+                                         source / "include" / "ompl_portfolio", source / "src"};
     const std::regex include(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
     std::size_t files = 0, includes = 0, violations = 0;
     for (const char *top : {"src", "include"})
@@ -151,9 +151,8 @@ int main(int argc, char **argv)
                 }
                 else if (targetLayer > fileLayer)
                 {
-                    std::cout << shown << ":" << number << ": layer '" << layers[fileLayer]
-                              << "' includes '" << target << "' of the higher layer '" << layers[targetLayer]
-                              << "'\n";
+                    std::cout << shown << ":" << number << ": layer '" << layers[fileLayer] << "' includes '"
+                              << target << "' of the higher layer '" << layers[targetLayer] << "'\n";
                     ++violations;
                 }
             }

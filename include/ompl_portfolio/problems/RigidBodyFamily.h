@@ -62,14 +62,14 @@ namespace ompl_portfolio
     /// oriented boxes in the unit cube, start on the low-x side, goal on the high-x side.
     struct RigidBodyBoxParameters
     {
-        double workspace{1.0};                          ///< the robot frame's origin in [0, workspace]^3
-        Eigen::Vector3d robotSize{0.16, 0.06, 0.06};    ///< the robot box's side lengths
+        double workspace{1.0};                       ///< the robot frame's origin in [0, workspace]^3
+        Eigen::Vector3d robotSize{0.16, 0.06, 0.06}; ///< the robot box's side lengths
         int minObstacles{3};
         int maxObstacles{7};
         double obstacleSizeMin{0.08};
         double obstacleSizeMax{0.35};
-        double endMargin{0.12};                         ///< start x and goal x this far inside the cube
-        int placementAttempts{50};                      ///< draws of a collision-free start / goal
+        double endMargin{0.12};    ///< start x and goal x this far inside the cube
+        int placementAttempts{50}; ///< draws of a collision-free start / goal
     };
 
     /// Deterministic generator of SE(3) box scenes: problem `index` of seed `seed` is always the

@@ -25,9 +25,11 @@ namespace ompl_portfolio::xgboost
     struct Matrix
     {
         DMatrixHandle handle{nullptr};
-        Matrix(const std::vector<float> &rows, std::size_t columns, const std::vector<float> *labels = nullptr)
+        Matrix(const std::vector<float> &rows, std::size_t columns,
+               const std::vector<float> *labels = nullptr)
         {
-            check(XGDMatrixCreateFromMat(rows.data(), rows.size() / columns, columns, NAN, &handle), "matrix");
+            check(XGDMatrixCreateFromMat(rows.data(), rows.size() / columns, columns, NAN, &handle),
+                  "matrix");
             if (labels)
                 check(XGDMatrixSetFloatInfo(handle, "label", labels->data(), labels->size()), "labels");
         }

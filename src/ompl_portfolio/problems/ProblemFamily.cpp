@@ -26,17 +26,17 @@ namespace ompl_portfolio
             builtIns,
             []
             {
-                registry.add("nav2d",
-                             ProblemFamily{[](const std::string &line)
-                                           { return makeNav2dFamilyProblem(problemFromJsonLine(line)); },
-                                           [generator = Nav2dGenerator()](std::uint64_t seed, std::uint64_t index)
-                                           { return makeNav2dFamilyProblem(generator.generate(seed, index)); }});
+                registry.add(
+                    "nav2d",
+                    ProblemFamily{[](const std::string &line)
+                                  { return makeNav2dFamilyProblem(problemFromJsonLine(line)); },
+                                  [generator = Nav2dGenerator()](std::uint64_t seed, std::uint64_t index)
+                                  { return makeNav2dFamilyProblem(generator.generate(seed, index)); }});
                 registry.add(RigidBodyFamilyProblem::kFamily,
                              ProblemFamily{[](const std::string &line) -> ProblemPtr
                                            { return RigidBodyFamilyProblem::fromJsonLine(line); },
-                                           [generator = RigidBodyBoxGenerator()](std::uint64_t seed,
-                                                                                 std::uint64_t index) -> ProblemPtr
-                                           {
+                                           [generator = RigidBodyBoxGenerator()](
+                                               std::uint64_t seed, std::uint64_t index) -> ProblemPtr {
                                                return std::make_shared<RigidBodyFamilyProblem>(
                                                    generator.generate(seed, index));
                                            }});

@@ -123,14 +123,16 @@ namespace ompl_portfolio
 
     RigidBodyFamilyProblem::RigidBodyFamilyProblem(std::string id, RigidBodyProblem problem,
                                                    std::optional<Eigen::Vector3d> robotBox,
-                                                   std::vector<RigidBodyBox> worldBoxes, std::string generatorJson)
+                                                   std::vector<RigidBodyBox> worldBoxes,
+                                                   std::string generatorJson)
         : id_(std::move(id)), problem_(std::move(problem)), robotBox_(std::move(robotBox)),
           worldBoxes_(std::move(worldBoxes)), generatorJson_(std::move(generatorJson))
     {
         if (id_.empty())
             throw Error("rigid-body problem: empty id");
         const bool boxes = robotBox_.has_value();
-        if (boxes == worldBoxes_.empty() || (!boxes && (problem_.robotMesh.empty() || problem_.worldMesh.empty())))
+        if (boxes == worldBoxes_.empty() ||
+            (!boxes && (problem_.robotMesh.empty() || problem_.worldMesh.empty())))
             throw Error("rigid-body problem '" + id_ +
                         "': robot and world must both be boxes or both be mesh files");
     }
@@ -138,9 +140,11 @@ namespace ompl_portfolio
     PlanningContext RigidBodyFamilyProblem::planningContext() const
     {
         const RigidBodyPlanningContext context =
-            robotBox_ ? makeRigidBodyContext(problem_, toBvh(boxMesh(MeshBox{Eigen::Vector3d::Zero(), *robotBox_, 0.0})),
-                                             toBvh(worldMeshOf(worldBoxes_)))
-                      : makeRigidBodyContext(problem_);
+            robotBox_
+                ? makeRigidBodyContext(problem_,
+                                       toBvh(boxMesh(MeshBox{Eigen::Vector3d::Zero(), *robotBox_, 0.0})),
+                                       toBvh(worldMeshOf(worldBoxes_)))
+                : makeRigidBodyContext(problem_);
         const auto checker = context.checker;
         return PlanningContext{context.si, context.pdef, [checker] { return checker->checks(); },
                                [checker] { checker->resetChecks(); }};
@@ -205,7 +209,8 @@ namespace ompl_portfolio
         return j.dump();
     }
 
-    std::shared_ptr<const RigidBodyFamilyProblem> RigidBodyFamilyProblem::fromJsonLine(const std::string &line)
+    std::shared_ptr<const RigidBodyFamilyProblem>
+    RigidBodyFamilyProblem::fromJsonLine(const std::string &line)
     {
         ordered_json j;
         try
@@ -230,7 +235,8 @@ namespace ompl_portfolio
             throw Error("field 'space' must be \"se2\" or \"se3\"");
         problem.se3 = space == "se3";
         const ordered_json &volume = field(j, "volume", "");
-        problem.volume = Eigen::AlignedBox3d(vector3(volume, "min", "volume."), vector3(volume, "max", "volume."));
+        problem.volume =
+            Eigen::AlignedBox3d(vector3(volume, "min", "volume."), vector3(volume, "max", "volume."));
         for (int a = 0; a < (problem.se3 ? 3 : 2); ++a)
             if (!(problem.volume.min()[a] < problem.volume.max()[a]))
                 throw Error("field 'volume' must have min < max on each axis");
@@ -283,8 +289,8 @@ namespace ompl_portfolio
         const ordered_json &generator = field(j, "generator", "");
         if (!generator.is_object())
             throw Error("field 'generator' must be an object");
-        return std::make_shared<RigidBodyFamilyProblem>(id, std::move(problem), robotBox, std::move(worldBoxes),
-                                                        generator.dump());
+        return std::make_shared<RigidBodyFamilyProblem>(id, std::move(problem), robotBox,
+                                                        std::move(worldBoxes), generator.dump());
     }
 
     RigidBodyBoxGenerator::RigidBodyBoxGenerator(RigidBodyBoxParameters parameters)
@@ -292,8 +298,9 @@ namespace ompl_portfolio
     {
         const RigidBodyBoxParameters &p = parameters_;
         if (!(p.workspace > 0) || !(p.robotSize.minCoeff() > 0) || p.minObstacles < 1 ||
-            p.maxObstacles < p.minObstacles || !(p.obstacleSizeMin > 0) || p.obstacleSizeMax < p.obstacleSizeMin ||
-            !(p.endMargin >= 0) || 2 * p.endMargin >= p.workspace || p.placementAttempts < 1)
+            p.maxObstacles < p.minObstacles || !(p.obstacleSizeMin > 0) ||
+            p.obstacleSizeMax < p.obstacleSizeMin || !(p.endMargin >= 0) || 2 * p.endMargin >= p.workspace ||
+            p.placementAttempts < 1)
             throw Error("rigid-body generator: parameters out of range");
     }
 
@@ -303,7 +310,8 @@ namespace ompl_portfolio
         // One stream per (seed, index): a problem never depends on how many came before it.
         SplitMix64 rng(seed * 0x9e3779b97f4a7c15ULL ^ (index + 0x51ed270b27a1f3c5ULL));
         rng.next();
-        std::vector<RigidBodyBox> boxes(static_cast<std::size_t>(rng.integer(p.minObstacles, p.maxObstacles)));
+        std::vector<RigidBodyBox> boxes(
+            static_cast<std::size_t>(rng.integer(p.minObstacles, p.maxObstacles)));
         for (RigidBodyBox &box : boxes)
         {
             box.center = Eigen::Vector3d(rng.uniform(0.25, 0.75) * p.workspace, rng.uniform(0.0, p.workspace),
@@ -325,8 +333,9 @@ namespace ompl_portfolio
             RigidBodyPose pose;
             for (int attempt = 0; attempt < p.placementAttempts; ++attempt)
             {
-                pose = poseOf(Eigen::Vector3d(x, rng.uniform(0.0, p.workspace), rng.uniform(0.0, p.workspace)),
-                              randomRotation(rng));
+                pose =
+                    poseOf(Eigen::Vector3d(x, rng.uniform(0.0, p.workspace), rng.uniform(0.0, p.workspace)),
+                           randomRotation(rng));
                 ompl::base::ScopedState<> state(context.si);
                 auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
                 s->setXYZ(pose.position.x(), pose.position.y(), pose.position.z());
@@ -346,6 +355,7 @@ namespace ompl_portfolio
         std::snprintf(id, sizeof id, "rigid-body-s%llu-%06llu", static_cast<unsigned long long>(seed),
                       static_cast<unsigned long long>(index));
         const ordered_json generator = {{"name", "rigid-body-boxes"}, {"seed", seed}, {"index", index}};
-        return RigidBodyFamilyProblem(id, std::move(problem), p.robotSize, std::move(boxes), generator.dump());
+        return RigidBodyFamilyProblem(id, std::move(problem), p.robotSize, std::move(boxes),
+                                      generator.dump());
     }
 } // namespace ompl_portfolio
