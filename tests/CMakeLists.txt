@@ -8,14 +8,14 @@ add_library(ompl_portfolio_test_support STATIC
 )
 target_include_directories(ompl_portfolio_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(ompl_portfolio_test_support PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(ompl_portfolio_test_support PUBLIC ompl_portfolio SQLite::SQLite3)
+target_link_libraries(ompl_portfolio_test_support PUBLIC ompl_portfolio_tools SQLite::SQLite3)
 
 # ompl_portfolio_add_test(NAME SOURCES ... [LIBRARIES ...]): one executable, one ctest entry per test.
 function(ompl_portfolio_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
-  target_link_libraries(${name} PRIVATE ompl_portfolio ompl_portfolio_test_support GTest::gtest_main ${ARG_LIBRARIES})
+  target_link_libraries(${name} PRIVATE ompl_portfolio_tools ompl_portfolio_test_support GTest::gtest_main ${ARG_LIBRARIES})
   # Generous limits: they only matter if something hangs, never for a pass.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
@@ -29,8 +29,7 @@ ompl_portfolio_add_test(test_problems
   LIBRARIES nlohmann_json::nlohmann_json)
 
 ompl_portfolio_add_test(test_label
-  SOURCES label/LabelDatabaseTest.cpp label/DatasetSummaryTest.cpp label/RuntimeLabellerTest.cpp
-          label/ShardCompletenessTest.cpp
+  SOURCES dataset/LabelDatabaseTest.cpp dataset/DatasetSummaryTest.cpp label/RuntimeLabellerTest.cpp label/ShardCompletenessTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 ompl_portfolio_add_test(test_cli
@@ -41,12 +40,6 @@ target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:om
   OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_cli ompl_portfolio_cli)
 
-# scripts/slurm-label without a cluster: options, configs, the sbatch scripts, and its array
-# tasks and merge run by hand (tests/slurm/label_array_test.sh is the opt-in real-cluster test).
-add_test(NAME SlurmLabelScript
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_label_script_test.sh $<TARGET_FILE:ompl_portfolio_cli>)
-set_tests_properties(SlurmLabelScript PROPERTIES TIMEOUT 300)
-
 ompl_portfolio_add_test(test_scene
   SOURCES scene/OccupancyGridTest.cpp)
 
@@ -55,7 +48,7 @@ ompl_portfolio_add_test(test_graph
 
 ompl_portfolio_add_test(test_nn
   SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/FcNetworkTest.cpp
-          nn/FcModelTest.cpp nn/RuntimeDatasetTest.cpp
+          nn/FcModelTest.cpp dataset/RuntimeDatasetTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 # Loads the shipped models/ files (old-format compatibility).
 target_compile_definitions(test_nn PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -70,7 +63,7 @@ if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
 endif()
 
 ompl_portfolio_add_test(test_baselines
-  SOURCES baselines/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp)
+  SOURCES nn/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp)
 
 ompl_portfolio_add_test(test_benchmark
   SOURCES benchmark/BenchmarkConfigTest.cpp)
@@ -83,7 +76,7 @@ if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
 endif()
 
 ompl_portfolio_add_test(test_planning
-  SOURCES planning/PortfolioPlannerTest.cpp planning/RacePlannerTest.cpp planning/Nav2dSetupTest.cpp
+  SOURCES planning/PortfolioPlannerTest.cpp planning/RacePlannerTest.cpp problems/Nav2dSetupTest.cpp
   LIBRARIES Threads::Threads)
 
 # Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
@@ -99,13 +92,13 @@ add_dependencies(test_core ompl_portfolio_extra_planners)
 
 ompl_portfolio_add_test(test_mesh
   SOURCES scene/MeshLoaderTest.cpp scene/MeshWriterTest.cpp problems/MeshExportTest.cpp
-          planning/RigidBodySetupTest.cpp
+          problems/RigidBodySetupTest.cpp problems/RigidBodyFamilyTest.cpp
   LIBRARIES fcl Threads::Threads)
 # Compares the committed benchmark_configs/meshes with a fresh export.
 target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 ompl_portfolio_add_test(test_eval
-  SOURCES eval/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
+  SOURCES dataset/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
           eval/SequenceSelectionTest.cpp
           eval/ExecutionResultsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
@@ -115,6 +108,17 @@ target_sources(test_core PRIVATE core/SvgTest.cpp)
 target_sources(test_scene PRIVATE scene/SceneSvgTest.cpp)
 target_sources(test_eval PRIVATE eval/SvgPlotTest.cpp eval/ObstacleAblationTest.cpp eval/EvaluationPlotsTest.cpp)
 target_sources(test_cli PRIVATE cli/ExplainCommandTest.cpp)
+
+# No include runs from a lower layer to a higher one (order: CONTRIBUTING.md, "Layout").
+add_executable(include_layers layers/include_layers.cpp)
+target_compile_options(include_layers PRIVATE -Wall -Wextra -Wpedantic)
+add_test(NAME IncludeLayers COMMAND include_layers ${CMAKE_SOURCE_DIR})
+
+# scripts/slurm-label without a cluster: options, configs, the sbatch scripts, and its array
+# tasks and merge run by hand (tests/slurm/label_array_test.sh is the opt-in real-cluster test).
+add_test(NAME SlurmLabelScript
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_label_script_test.sh $<TARGET_FILE:ompl_portfolio_cli>)
+set_tests_properties(SlurmLabelScript PROPERTIES TIMEOUT 300)
 
 # Repository checks (tests/repo/): every linked or loaded library comes from a package that
 # scripts/deps installs; no scratch output or oversized file is committed.

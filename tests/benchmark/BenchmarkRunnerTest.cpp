@@ -7,6 +7,7 @@
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
 
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/scene/MeshWriter.h"
 
@@ -38,8 +39,8 @@ namespace
     protected:
         void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
 
-        std::vector<BenchmarkExperiment> experiments{nav2dExperiment(test::easyProblem("easy-1")),
-                                                     nav2dExperiment(test::easyProblem("easy-2"))};
+        std::vector<BenchmarkExperiment> experiments{problemExperiment(Nav2dFamilyProblem(test::easyProblem("easy-1"))),
+                                                     problemExperiment(Nav2dFamilyProblem(test::easyProblem("easy-2")))};
         std::vector<PlannerInstance> planners{
             {kPortfolioPlannerName, "", {}, "bench.cfg:8"},
             {"RRTConnect", "", {}, "bench.cfg:9"},
@@ -108,8 +109,8 @@ TEST_F(BenchmarkRunnerTest, TheRaceRecordsItsWinnerAndTheCpuTimeOfAllItsThreads)
 {
     // A winner where some child solves the problem, none where no child can; CPU time either way
     // (how it compares with wall time depends on the cores and the load, so it is not asserted).
-    const std::vector<BenchmarkExperiment> both{nav2dExperiment(test::easyProblem("easy")),
-                                                nav2dExperiment(test::infeasibleProblem("blocked"))};
+    const std::vector<BenchmarkExperiment> both{problemExperiment(Nav2dFamilyProblem(test::easyProblem("easy"))),
+                                                problemExperiment(Nav2dFamilyProblem(test::infeasibleProblem("blocked")))};
     const std::vector<PlannerInstance> race{
         {"Race", "", {{"children", "RRTConnect,RRT", "bench.cfg:5"}}, "bench.cfg:4"}};
     const BenchmarkLimits shortLimits{0.2, 4096.0, 2, false};
@@ -252,12 +253,12 @@ namespace
 
     void registerCountingPlanner()
     {
-        if (!planners().contains("Renaming"))
-            planners().add("Renaming",
+        if (!plannerFactories().contains("Renaming"))
+            plannerFactories().add("Renaming",
                            [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
                            { return std::make_shared<RenamingPlanner>(si); });
-        if (!planners().contains("Counting"))
-            planners().add("Counting",
+        if (!plannerFactories().contains("Counting"))
+            plannerFactories().add("Counting",
                            [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr
                            { return std::make_shared<CountingPlanner>(si); });
     }
@@ -390,8 +391,8 @@ TEST_F(BenchmarkRunnerTest, AnInvalidStartIsAnErrorNamingTheProblemThePoseAndThe
     blocked.start = PlanarPose{0.45, 0.2, 0.0}; // inside the lower barrier piece
     Nav2dProblem outside = test::easyProblem("outside");
     outside.goal = PlanarPose{1.5, 0.5, 0.0};
-    std::vector<BenchmarkExperiment> three{experiments[0], nav2dExperiment(blocked),
-                                           nav2dExperiment(outside)};
+    std::vector<BenchmarkExperiment> three{experiments[0], problemExperiment(Nav2dFamilyProblem(blocked)),
+                                           problemExperiment(Nav2dFamilyProblem(outside))};
     three[1].where = "bench.cfg";
     EXPECT_EQ(
         errorOf([&] { runBenchmarks(three, planners, limits, dir.file("out")); }),
@@ -471,13 +472,13 @@ TEST_F(BenchmarkRunnerTest, ALogOfAPlannerThatRenamedItselfInSetupIsKept)
 TEST_F(BenchmarkRunnerTest, AnIdWithAControlCharacterIsRefusedBeforeAnythingRuns)
 {
     const std::vector<BenchmarkExperiment> bad{experiments[0],
-                                               nav2dExperiment(test::easyProblem("two\nlines"))};
+                                               problemExperiment(Nav2dFamilyProblem(test::easyProblem("two\nlines")))};
     EXPECT_EQ(
         errorOf([&] { runBenchmarks(bad, planners, limits, dir.file("out")); }),
         "experiment 'two\\nlines': name 'two\\nlines' contains a control character, which OMPL's line-based "
         "benchmark log cannot hold");
     EXPECT_FALSE(test::fileExists(dir.file("out")));
-    BenchmarkExperiment separator = nav2dExperiment(test::easyProblem("a; b"));
+    BenchmarkExperiment separator = problemExperiment(Nav2dFamilyProblem(test::easyProblem("a; b")));
     EXPECT_NE(errorOf([&] { runBenchmarks({separator}, planners, limits, dir.file("out")); }).find("'; '"),
               std::string::npos);
 }

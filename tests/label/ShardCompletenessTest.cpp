@@ -47,7 +47,7 @@ namespace
     {
         std::vector<ProblemRecord> shard;
         for (const ProblemRecord &record : problems)
-            if (inShard(record.problem.id, options.shardIndex, options.shardCount))
+            if (inShard(record.problem->id(), options.shardIndex, options.shardCount))
                 shard.push_back(record);
         return shard;
     }
@@ -83,7 +83,7 @@ namespace
             for (const std::string &planner : options.planners)
                 for (int r = 0; r < options.runs; ++r)
                 {
-                    const RunRecord run = runOf(record.problem.id, planner, r, options.timeoutSeconds);
+                    const RunRecord run = runOf(record.problem->id(), planner, r, options.timeoutSeconds);
                     if (keep(run))
                         db.insertRun(run);
                 }
@@ -130,7 +130,7 @@ namespace
         const LabelOptions options = shardOptions(1, 2);
         const auto shard = shardOf(problems, options);
         // As a task killed mid-run leaves it: the first problem's RRT runs from index 1 on are missing.
-        const std::string first = shard.front().problem.id;
+        const std::string first = shard.front().problem->id();
         writeShard(dir.file("shard.db"), problems, options,
                    [&](const RunRecord &run)
                    { return !(run.problemId == first && run.planner == "RRT" && run.runIndex >= 1); });
@@ -189,7 +189,7 @@ namespace
         const LabelOptions options = shardOptions(1, 2);
         const std::string path = dir.file("shard.db");
         writeShard(path, problems, options);
-        const std::string id = shardOf(problems, options).front().problem.id;
+        const std::string id = shardOf(problems, options).front().problem->id();
         {
             LabelDatabase db(path, LabelDatabase::Mode::ReadWrite);
             db.begin();
@@ -218,7 +218,7 @@ namespace
         const auto problems = generatedProblems(8);
         const LabelOptions options = shardOptions(1, 2);
         const std::string path = dir.file("shard.db");
-        const std::string id = shardOf(problems, options).front().problem.id;
+        const std::string id = shardOf(problems, options).front().problem->id();
         writeShard(path, problems, options,
                    [&](const RunRecord &run)
                    { return !(run.problemId == id && run.planner == "RRT" && run.runIndex == 0); });
@@ -265,9 +265,9 @@ namespace
         auto problems = generatedProblems(8);
         const LabelOptions options = shardOptions(1, 2);
         writeShard(dir.file("shard.db"), problems, options);
-        const std::string id = shardOf(problems, options).front().problem.id;
+        const std::string id = shardOf(problems, options).front().problem->id();
         for (ProblemRecord &record : problems)
-            if (record.problem.id == id)
+            if (record.problem->id() == id)
                 record.line += " ";
 
         const ShardCompleteness result = checkFile(dir.file("shard.db"), problems, options);

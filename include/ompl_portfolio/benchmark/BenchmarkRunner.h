@@ -28,7 +28,7 @@ namespace ompl_portfolio
         std::string where;
     };
 
-    /// A planner to benchmark: a type from planners() (kPortfolioPlannerName included), an optional
+    /// A planner to benchmark: a type from plannerFactories() (kPortfolioPlannerName included), an optional
     /// display name (empty: the planner's own), and parameters set through its ParamSet.
     struct PlannerInstance
     {
@@ -121,7 +121,7 @@ namespace ompl_portfolio
         std::map<std::string, int> winners;
     };
 
-    /// A planner by the name a .cfg's table maps to (cfgPlannerNames): from planners(), or, for
+    /// A planner by the name a .cfg's table maps to (cfgPlannerNames): from plannerFactories(), or, for
     /// OMPL 1.5.2 geometric planners the registry does not hold (BITstar, SST, ... unless a plugin
     /// registers them), OMPL's class directly. Throws Error for an unknown name.
     ompl::base::PlannerPtr allocateBenchmarkPlanner(const std::string &type,

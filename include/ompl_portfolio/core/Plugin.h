@@ -7,7 +7,7 @@
 ///
 ///     OMPL_PORTFOLIO_PLUGIN
 ///     {
-///         ompl_portfolio::planners().add("MyPlanner", ...);
+///         ompl_portfolio::plannerFactories().add("MyPlanner", ...);
 ///     }
 ///
 /// The body runs once, when loadPlugin() loads the shared library.

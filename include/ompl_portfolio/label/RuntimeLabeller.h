@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/dataset/LabelDatabase.h"
+#include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
 #include <string>
@@ -20,7 +21,7 @@ namespace ompl_portfolio
     /// How to label. The defaults are the paper's: four RRT variants, 40 runs, 3 s.
     struct LabelOptions
     {
-        std::vector<std::string> planners{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
+        std::vector<std::string> planners = defaultPortfolio();
         int runs{40};
         double timeoutSeconds{3.0};
         int jobs{0}; ///< 0: number of cores
@@ -67,6 +68,6 @@ namespace ompl_portfolio
 
     /// Execute one run in this process (what a worker does): seed OMPL, build the problem,
     /// solve with the limit, measure solve() only.
-    RunRecord executeRun(const Nav2dProblem &problem, const std::string &planner, int runIndex,
+    RunRecord executeRun(const Problem &problem, const std::string &planner, int runIndex,
                          double timeoutSeconds);
 } // namespace ompl_portfolio

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/benchmark/BenchmarkConfig.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 
@@ -22,7 +23,7 @@ namespace ompl_portfolio
         // OMPL.app's geometric planner names (its KNOWN_PLANNERS) whose planners exist in OMPL
         // 1.5.2, the lower-case class names of the other OMPL 1.5.2 geometric planners that run
         // on any geometric problem, then the project's additions. Targets are names that
-        // allocateBenchmarkPlanner knows (planners(), or OMPL's class directly).
+        // allocateBenchmarkPlanner knows (plannerFactories(), or OMPL's class directly).
         static const std::vector<CfgPlannerName> table{
             {"rrt", "RRT"},
             {"rrtconnect", "RRTConnect"},
@@ -136,14 +137,6 @@ namespace ompl_portfolio
         bool contains(const std::vector<std::string> &list, const std::string &s)
         {
             return std::find(list.begin(), list.end(), s) != list.end();
-        }
-
-        std::string joined(const std::vector<std::string> &list)
-        {
-            std::string out;
-            for (const auto &s : list)
-                out += (out.empty() ? "" : ", ") + s;
-            return out;
         }
 
         /// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
@@ -357,7 +350,7 @@ namespace ompl_portfolio
             }
 
             /// The registry name of a planner as written in [planner]: a name of
-            /// cfgPlannerNames() in any case, or a name registered in planners() exactly.
+            /// cfgPlannerNames() in any case, or a name registered in plannerFactories() exactly.
             std::string plannerType(const std::string &name, std::size_t number) const
             {
                 const std::string l = lower(name);
@@ -374,7 +367,7 @@ namespace ompl_portfolio
                 for (const auto &entry : cfgPlannerNames())
                     if (l == entry.cfgName)
                         return entry.registryName;
-                if (planners().contains(name))
+                if (plannerFactories().contains(name))
                     return name;
                 std::vector<std::string> known;
                 std::set<std::string> targets;
@@ -385,7 +378,7 @@ namespace ompl_portfolio
                 }
                 std::sort(known.begin(), known.end());
                 std::vector<std::string> extra; // registered beyond the table, e.g. by plugins
-                for (const auto &registered : planners().names())
+                for (const auto &registered : plannerFactories().names())
                     if (targets.count(registered) == 0)
                         extra.push_back(registered);
                 throw at(number, "unknown planner '" + name + "'" + didYouMean(l, known) +

@@ -2,8 +2,8 @@
 #include "ompl_portfolio/benchmark/BenchmarkExperiments.h"
 
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/planning/Nav2dSetup.h"
-#include "ompl_portfolio/planning/RigidBodySetup.h"
+#include "ompl_portfolio/core/Strings.h"
+#include "ompl_portfolio/problems/RigidBodySetup.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
@@ -38,7 +38,7 @@ namespace ompl_portfolio
             return config.origin + ":" + std::to_string(line) + ": ";
         }
 
-        std::vector<Nav2dProblem> selectedProblems(const BenchmarkConfig &config, const CfgProblemsFile &file)
+        std::vector<ProblemPtr> selectedProblems(const BenchmarkConfig &config, const CfgProblemsFile &file)
         {
             std::vector<ProblemRecord> records;
             try
@@ -49,18 +49,18 @@ namespace ompl_portfolio
             {
                 throw Error(at(config, file.line) + e.what());
             }
-            std::vector<Nav2dProblem> selected;
+            std::vector<ProblemPtr> selected;
             if (!file.ids.empty())
             {
-                std::map<std::string, const Nav2dProblem *> byId;
+                std::map<std::string, ProblemPtr> byId;
                 for (const ProblemRecord &record : records)
-                    byId[record.problem.id] = &record.problem;
+                    byId[record.problem->id()] = record.problem;
                 for (const std::string &id : file.ids)
                 {
                     auto it = byId.find(id);
                     if (it == byId.end())
                         throw Error(at(config, file.idsLine) + "problem '" + id + "' is not in " + file.path);
-                    selected.push_back(*it->second);
+                    selected.push_back(it->second);
                 }
                 return selected;
             }
@@ -213,10 +213,7 @@ namespace ompl_portfolio
                 std::vector<std::string> known;
                 si.params().getParamNames(known);
                 known.push_back("sampler");
-                std::string list;
-                for (const std::string &name : known)
-                    list += (list.empty() ? "" : ", ") + name;
-                throw Error(where + "unknown problem setting '" + setting.name + "' (known: " + list + ")");
+                throw Error(where + "unknown problem setting '" + setting.name + "' (known: " + joined(known) + ")");
             }
             bool accepted = false;
             try
@@ -320,30 +317,25 @@ namespace ompl_portfolio
         }
     } // namespace
 
-    BenchmarkExperiment nav2dExperiment(const Nav2dProblem &problem)
+    BenchmarkExperiment problemExperiment(const Problem &problem)
     {
-        BenchmarkExperiment experiment = experimentOf(problem.id, makePlanningContext(problem),
-                                                      RigidBodySceneProvider::forProblem(problem));
-        experiment.properties["problem_id"] = problem.id;
-        experiment.properties["family"] = problem.family;
-        experiment.collidesWith = [problem](const ompl::base::State *state)
+        const PlanningContext context = problem.planningContext();
+        BenchmarkExperiment experiment;
+        experiment.name = problem.id();
+        experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
+        // SimpleSetup owns its problem definition: give it the context's start and goal.
+        experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
+        experiment.setup->setGoal(context.pdef->getGoal());
+        experiment.scene = problem.sceneProvider();
+        experiment.takeValidityChecks = [context]
         {
-            const auto *se2 = state->as<ompl::base::SE2StateSpace::StateType>();
-            const OrientedBox2D block =
-                problem.robotAt(PlanarPose{se2->getX(), se2->getY(), se2->getYaw()}).toOrientedBox();
-            std::string hits;
-            for (std::size_t i = 0; i < problem.obstacles.size(); ++i)
-            {
-                const PlanarBox &box = problem.obstacles[i];
-                if (!block.intersects(box.toOrientedBox()))
-                    continue;
-                char text[160];
-                std::snprintf(text, sizeof text, "obstacle %zu (centre %.6g, %.6g, size %.6g x %.6g)", i,
-                              box.pose.x, box.pose.y, box.width, box.height);
-                hits += (hits.empty() ? "" : ", ") + std::string(text);
-            }
-            return hits;
+            const std::uint64_t checks = context.validityChecks();
+            context.resetValidityChecks();
+            return checks;
         };
+        experiment.collidesWith = context.describeCollision;
+        experiment.properties["problem_id"] = problem.id();
+        experiment.properties["family"] = problem.family();
         return experiment;
     }
 
@@ -352,9 +344,9 @@ namespace ompl_portfolio
         std::vector<BenchmarkExperiment> experiments;
         if (config.problem.problems)
         {
-            for (const Nav2dProblem &problem : selectedProblems(config, *config.problem.problems))
+            for (const ProblemPtr &problem : selectedProblems(config, *config.problem.problems))
             {
-                experiments.push_back(nav2dExperiment(problem));
+                experiments.push_back(problemExperiment(*problem));
                 experiments.back().where = config.origin + " (" + config.problem.problems->path + ")";
             }
         }

@@ -2,11 +2,12 @@
 #include "ompl_portfolio/benchmark/BenchmarkRunner.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 
-#include "../core/SqliteStatement.h"
+#include "../dataset/SqliteStatement.h"
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -49,14 +50,6 @@ namespace ompl_portfolio
     namespace
     {
         namespace fs = std::filesystem;
-
-        std::string joined(const std::vector<std::string> &names)
-        {
-            std::string result;
-            for (const std::string &name : names)
-                result += (result.empty() ? "" : ", ") + name;
-            return result;
-        }
 
         /// Experiment names become file names: keep them portable.
         std::string fileNameOf(const std::string &name)
@@ -144,7 +137,7 @@ namespace ompl_portfolio
             return table;
         }
 
-        /// OMPL 1.5.2 geometric planners a .cfg can name that planners() does not hold (the
+        /// OMPL 1.5.2 geometric planners a .cfg can name that plannerFactories() does not hold (the
         /// extra_planners plugin registers some of them; then its factory is used).
         const std::map<std::string, PlannerFactory> &omplOnlyPlanners()
         {
@@ -375,18 +368,18 @@ namespace ompl_portfolio
         auto safe = safeOmplPlanners().find(type);
         if (safe != safeOmplPlanners().end())
             return safe->second(si);
-        if (!planners().contains(type))
+        if (!plannerFactories().contains(type))
         {
             auto it = omplOnlyPlanners().find(type);
             if (it != omplOnlyPlanners().end())
                 return it->second(si);
         }
-        return planners().get(type)(si); // throws for an unknown name, listing the known ones
+        return plannerFactories().get(type)(si); // throws for an unknown name, listing the known ones
     }
 
     bool isBenchmarkPlanner(const std::string &type)
     {
-        return planners().contains(type) || omplOnlyPlanners().count(type) > 0 ||
+        return plannerFactories().contains(type) || omplOnlyPlanners().count(type) > 0 ||
                safeOmplPlanners().count(type) > 0;
     }
 

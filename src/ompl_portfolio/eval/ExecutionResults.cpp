@@ -4,8 +4,9 @@
 #include "ExecutionJson.h"
 #include "ompl_portfolio/benchmark/BenchmarkRunner.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Strings.h"
 
-#include "../core/SqliteStatement.h"
+#include "../dataset/SqliteStatement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,14 +27,6 @@ namespace ompl_portfolio
 
         /// ompl::tools::Benchmark names geometric planners "geometric_<name>".
         constexpr const char *kGeometricPrefix = "geometric_";
-
-        std::string joined(const std::vector<std::string> &names)
-        {
-            std::string text;
-            for (const std::string &name : names)
-                text += (text.empty() ? "" : ", ") + name;
-            return text;
-        }
 
         std::string fixed(double v, int digits)
         {
@@ -182,7 +175,7 @@ namespace ompl_portfolio
     {
         std::unordered_map<std::string, std::size_t> byId;
         for (std::size_t i = 0; i < dataset.problems.size(); ++i)
-            byId.emplace(dataset.problems[i].problem.id, i);
+            byId.emplace(dataset.problems[i].problem->id(), i);
         const std::set<std::size_t> heldOutSet(heldOut.begin(), heldOut.end());
         std::vector<std::size_t> labelled;
         std::size_t inHeldOut = 0;

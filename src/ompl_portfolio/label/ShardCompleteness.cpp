@@ -37,25 +37,25 @@ namespace ompl_portfolio
         std::vector<const ProblemRecord *> shard;
         std::map<std::string, const ProblemRecord *> byId;
         for (const ProblemRecord &record : problems)
-            if (inShard(record.problem.id, options.shardIndex, options.shardCount))
+            if (inShard(record.problem->id(), options.shardIndex, options.shardCount))
             {
                 shard.push_back(&record);
-                byId[record.problem.id] = &record;
+                byId[record.problem->id()] = &record;
             }
         result.problems = shard.size();
 
         std::set<std::string> stored;
         for (const ProblemRecord &record : db.problems())
         {
-            const auto it = byId.find(record.problem.id);
+            const auto it = byId.find(record.problem->id());
             if (it == byId.end())
-                result.mismatches.push_back("problem '" + record.problem.id + "' is not in shard " +
+                result.mismatches.push_back("problem '" + record.problem->id() + "' is not in shard " +
                                             shardName + " of the problem file");
             else if (record.line != it->second->line)
-                result.mismatches.push_back("problem '" + record.problem.id +
+                result.mismatches.push_back("problem '" + record.problem->id() +
                                             "' is stored with another definition than the problem file's");
             else
-                stored.insert(record.problem.id);
+                stored.insert(record.problem->id());
         }
         result.storedProblems = stored.size();
 

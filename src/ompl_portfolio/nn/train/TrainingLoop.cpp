@@ -3,9 +3,9 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 
-#include "../ModelDocument.h"
+#include "TrainingRecord.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/planning/Nav2dSetup.h"
+#include "ompl_portfolio/problems/Nav2dSetup.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -53,5 +53,18 @@ namespace ompl_portfolio
         context.pdef = std::make_shared<ompl::base::ProblemDefinition>(context.si);
         context.pdef->setStartAndGoalStates(start, goal);
         return context;
+    }
+
+    std::shared_ptr<RigidBodySceneProvider> makeNav2dSceneProvider(const Nav2dProblem &problem)
+    {
+        Scene scene = problem.scene();
+        std::vector<WorkspaceObject> obstacles;
+        for (WorkspaceObject &object : scene.objects)
+            if (object.kind == ObjectKind::Obstacle)
+                obstacles.push_back(std::move(object));
+        WorkspaceObject block;
+        block.extents = Eigen::Vector3d(problem.robotWidth, problem.robotHeight, 0.0);
+        return std::make_shared<RigidBodySceneProvider>(false, scene.bounds, std::move(obstacles),
+                                                        std::move(block));
     }
 } // namespace ompl_portfolio

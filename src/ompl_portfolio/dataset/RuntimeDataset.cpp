@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/dataset/RuntimeDataset.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <algorithm>
 #include <cstring>
@@ -44,7 +45,7 @@ namespace ompl_portfolio
             bool complete = true;
             for (const std::string &name : dataset.planners)
             {
-                auto it = statistics.find({record.problem.id, name});
+                auto it = statistics.find({record.problem->id(), name});
                 if (it == statistics.end())
                 {
                     complete = false;
@@ -80,7 +81,7 @@ namespace ompl_portfolio
         for (std::size_t i = 0; i < dataset.problems.size(); ++i)
         {
             // A uniform number in [0, 1) from (seed, id): the problem's place in the split.
-            const std::uint64_t h = mix64(fnv1a64(dataset.problems[i].problem.id, fnv1a64(salt)));
+            const std::uint64_t h = mix64(fnv1a64(dataset.problems[i].problem->id(), fnv1a64(salt)));
             const double u = static_cast<double>(h >> 11) * 0x1.0p-53;
             if (u < testFraction)
                 split.test.push_back(i);
@@ -113,11 +114,28 @@ namespace ompl_portfolio
                                                                                : split.test;
         std::unordered_set<std::string> ids;
         for (std::size_t i : side)
-            ids.insert(dataset.problems[i].problem.id);
+            ids.insert(dataset.problems[i].problem->id());
         std::vector<ProblemRecord> records;
         for (ProblemRecord &record : db.problems())
-            if (ids.count(record.problem.id))
+            if (ids.count(record.problem->id()))
                 records.push_back(std::move(record));
         return records;
+    }
+
+    std::vector<std::size_t> singleBestRanking(const RuntimeDataset &dataset,
+                                               const std::vector<std::size_t> &problems)
+    {
+        if (problems.empty() || dataset.planners.empty())
+            throw Error("single best planner: no training problems");
+        std::vector<double> totals(dataset.planners.size(), 0.0);
+        for (std::size_t i : problems)
+        {
+            if (i >= dataset.problems.size())
+                throw Error("single best planner: training index " + std::to_string(i) + " outside the " +
+                            std::to_string(dataset.problems.size()) + " problems");
+            for (std::size_t p = 0; p < totals.size(); ++p)
+                totals[p] += dataset.problems[i].meanSeconds[p];
+        }
+        return rankingOf(totals);
     }
 } // namespace ompl_portfolio

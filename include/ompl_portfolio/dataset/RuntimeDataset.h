@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include "ompl_portfolio/label/LabelDatabase.h"
-#include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/dataset/LabelDatabase.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
 #include <cstdint>
@@ -15,7 +14,7 @@ namespace ompl_portfolio
     /// time (unsolved runs counted as the timeout) and the number of solved runs.
     struct LabelledProblem
     {
-        Nav2dProblem problem;
+        ProblemPtr problem; ///< of any registered family
         std::vector<double> meanSeconds;
         std::vector<int> solvedRuns;
         std::vector<int> runs;
@@ -39,14 +38,27 @@ namespace ompl_portfolio
     /// Throws Error if a requested planner has no runs.
     RuntimeDataset loadDataset(const LabelDatabase &db, const std::vector<std::string> &planners = {});
 
+    /// The single best solver's (SBS) planner ranking, the one definition every user shares:
+    /// planner indices by total mean time over `problems` (indices into dataset.problems), lowest
+    /// first; ties keep dataset planner order. Throws Error if `problems` is empty or holds an
+    /// index outside the dataset.
+    std::vector<std::size_t> singleBestRanking(const RuntimeDataset &dataset,
+                                               const std::vector<std::size_t> &problems);
+
+    /// The split every trainer, `info --export-split` and `evaluate` use unless told otherwise.
+    inline constexpr std::uint64_t kDefaultSplitSeed = 1;
+    inline constexpr double kDefaultTestFraction = 0.2;
+    inline constexpr double kDefaultValidationFraction = 0.1;
+
     /// Problem indices of a seeded split by problem. A problem's side depends only on its id
     /// and the seed, so adding problems never moves existing ones between sides.
     struct DatasetSplit
     {
         std::vector<std::size_t> train, validation, test;
     };
-    DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed, double testFraction = 0.2,
-                                double validationFraction = 0.1);
+    DatasetSplit splitByProblem(const RuntimeDataset &dataset, std::uint64_t seed,
+                                double testFraction = kDefaultTestFraction,
+                                double validationFraction = kDefaultValidationFraction);
 
     /// One side of a DatasetSplit.
     enum class SplitPart
@@ -65,5 +77,6 @@ namespace ompl_portfolio
     /// them (e.g. for a benchmark of the held-out problems) labels and benchmarks as the same
     /// problems.
     std::vector<ProblemRecord> splitProblems(const LabelDatabase &db, std::uint64_t seed, SplitPart part,
-                                             double testFraction = 0.2, double validationFraction = 0.1);
+                                             double testFraction = kDefaultTestFraction,
+                                             double validationFraction = kDefaultValidationFraction);
 } // namespace ompl_portfolio

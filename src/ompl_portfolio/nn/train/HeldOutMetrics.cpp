@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/eval/HeldOutMetrics.h"
+#include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 
-#include "ompl_portfolio/baselines/SimpleBaselines.h"
 #include "ompl_portfolio/core/Error.h"
-#include "ompl_portfolio/eval/SelectionMetrics.h"
+#include "ompl_portfolio/dataset/SelectionMetrics.h"
 
 #include <nlohmann/json.hpp>
 
@@ -25,17 +24,16 @@ namespace ompl_portfolio
         metrics["test_problems"] = split.test.size();
         metrics["test_accuracy"] = quality.accuracy;
         metrics["test_selected_s"] = quality.selectedSeconds;
-        metrics["test_oracle_s"] = quality.bestSeconds;
+        metrics["test_oracle_s"] = quality.oracleSeconds;
 
         // Single best solver: the planner with the lowest total on the training split.
-        const std::size_t sbs =
-            SingleBestPredictor::fromTraining(dataset, split.train).fixedRanking().front();
+        const std::size_t sbs = singleBestRanking(dataset, split.train).front();
         double sbsSeconds = 0.0;
         for (const auto &t : times)
             sbsSeconds += t[sbs];
         metrics["sbs"] = dataset.planners[sbs];
         metrics["test_sbs_s"] = sbsSeconds;
-        if (const auto gap = gapClosed(sbsSeconds, quality.bestSeconds, quality.selectedSeconds))
+        if (const auto gap = gapClosed(sbsSeconds, quality.oracleSeconds, quality.selectedSeconds))
             metrics["test_gap_closed"] = *gap;
         if (scoresAreTimes)
         {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/dataset/LabelDatabase.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "support/Problems.h"
@@ -74,7 +74,7 @@ namespace
             EXPECT_EQ(db.problemCount(), 2U);
             const auto problems = db.problems();
             ASSERT_EQ(problems.size(), 2U);
-            EXPECT_EQ(problems[0].problem.id, "p1");
+            EXPECT_EQ(problems[0].problem->id(), "p1");
             EXPECT_EQ(problems[0].line, toJsonLine(openProblem("p1")));
             const auto runs = db.runs();
             ASSERT_EQ(runs.size(), 2U);

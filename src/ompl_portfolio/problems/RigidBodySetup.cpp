@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/planning/RigidBodySetup.h"
+#include "ompl_portfolio/problems/RigidBodySetup.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
@@ -89,8 +89,15 @@ namespace ompl_portfolio
     {
         checkProblem(problem);
         // As OMPL.app: the robot's frame is centred on its vertices, the world stays as read.
-        const auto robot = toBvh(readRobotMesh(problem.robotMesh, !problem.se3).mesh);
-        const auto world = loadMesh(problem.worldMesh);
+        return makeRigidBodyContext(problem, toBvh(readRobotMesh(problem.robotMesh, !problem.se3).mesh),
+                                    loadMesh(problem.worldMesh));
+    }
+
+    RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem,
+                                                  std::shared_ptr<const MeshBvh> robot,
+                                                  std::shared_ptr<const MeshBvh> world)
+    {
+        checkProblem(problem);
 
         ompl::base::StateSpacePtr space;
         const int axes = problem.se3 ? 3 : 2;
