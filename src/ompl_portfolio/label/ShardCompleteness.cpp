@@ -106,10 +106,10 @@ namespace ompl_portfolio
                 for (int r = 0; r < options.runs; ++r)
                 {
                     ++result.expectedRuns;
-                    if (present.count({record->problem.id, planner, r}))
+                    if (present.count({record->problem->id(), planner, r}))
                         ++result.presentRuns;
                     else
-                        result.missing.push_back({record->problem.id, planner, r});
+                        result.missing.push_back({record->problem->id(), planner, r});
                 }
         return result;
     }
