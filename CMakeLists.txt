@@ -39,6 +39,10 @@ find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Robot descriptions (src/ompl_portfolio/robot/): URDF through urdfdom (a variables-only config;
+# its imported targets link TinyXML 1 and console_bridge), SRDF through TinyXML2.
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
 # Gradient-boosted trees for the classical baseline. Debian 12's XGBoost CMake config points at
 # /usr/bin/xgboost from another package, so use the C API's header and library directly.
 find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
@@ -75,6 +79,11 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/MeshLoader.cpp
   src/ompl_portfolio/scene/MeshWriter.cpp
   src/ompl_portfolio/geometry/OrientedBox2D.cpp
+  src/ompl_portfolio/robot/RobotModel.cpp
+  src/ompl_portfolio/robot/PlanningGroup.cpp
+  src/ompl_portfolio/robot/SemanticDescription.cpp
+  src/ompl_portfolio/robot/RobotCollisionChecker.cpp
+  src/ompl_portfolio/robot/GroupStateSpace.cpp
   src/ompl_portfolio/problems/Nav2dProblem.cpp
   src/ompl_portfolio/problems/Nav2dGenerator.cpp
   src/ompl_portfolio/problems/ProblemFamily.cpp
@@ -131,7 +140,8 @@ target_include_directories(ompl_portfolio PUBLIC
 target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
   PUBLIC ompl::ompl Eigen3::Eigen fcl
-  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp ${CMAKE_DL_LIBS})
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp ${CMAKE_DL_LIBS}
+          urdfdom::urdfdom_model tinyxml2::tinyxml2)
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- command-line program -------------------------------------------------

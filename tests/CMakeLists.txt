@@ -125,3 +125,11 @@ set_tests_properties(PackageOwnership PROPERTIES TIMEOUT 300)
 add_test(NAME RepositoryHygiene
   COMMAND ${OMPL_PORTFOLIO_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/repo/repository_hygiene.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(RepositoryHygiene PROPERTIES SKIP_RETURN_CODE 77)
+
+# Robot descriptions (URDF, SRDF), forward kinematics, the FCL collision checker and the group
+# state space; reads the shipped data/robots/ files.
+ompl_portfolio_add_test(test_robot
+  SOURCES robot/RobotModelTest.cpp robot/SemanticDescriptionTest.cpp robot/RobotCollisionCheckerTest.cpp
+          robot/GroupStateSpaceTest.cpp
+  LIBRARIES fcl Threads::Threads)
+target_compile_definitions(test_robot PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,309 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <ompl_portfolio/robot/RobotModel.h>
+
+#include <ompl_portfolio/core/Error.h>
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+namespace ompl_portfolio::robot
+{
+    namespace
+    {
+        /// Collects urdfdom's messages (it reports through console_bridge and returns null) so
+        /// the one-line error can say what urdfdom found. console_bridge's handler is global,
+        /// hence the mutex around a parse.
+        class CapturingHandler : public console_bridge::OutputHandler
+        {
+        public:
+            void log(const std::string &text, console_bridge::LogLevel level, const char *, int) override
+            {
+                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError.empty())
+                    firstError = text;
+            }
+            std::string firstError;
+        };
+
+        std::mutex &parseMutex()
+        {
+            static std::mutex m;
+            return m;
+        }
+
+        Eigen::Isometry3d toIsometry(const urdf::Pose &pose)
+        {
+            Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+            t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+            t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                             .normalized()
+                             .toRotationMatrix();
+            return t;
+        }
+
+        std::string oneLine(std::string s)
+        {
+            for (char &c : s)
+                if (c == '\n' || c == '\r')
+                    c = ' ';
+            while (!s.empty() && s.back() == ' ')
+                s.pop_back();
+            return s;
+        }
+
+        std::string knownNames(const std::vector<std::string> &names)
+        {
+            std::string out;
+            for (const auto &n : names)
+                out += (out.empty() ? "" : ", ") + n;
+            return out;
+        }
+    } // namespace
+
+    RobotModel RobotModel::fromUrdfFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw Error(path + ": cannot open URDF file");
+        std::ostringstream text;
+        text << in.rdbuf();
+        return fromUrdfString(text.str(), path);
+    }
+
+    RobotModel RobotModel::fromUrdfString(const std::string &xml, const std::string &source)
+    {
+        urdf::ModelInterfaceSharedPtr urdfModel;
+        {
+            std::lock_guard<std::mutex> lock(parseMutex());
+            CapturingHandler handler;
+            console_bridge::OutputHandler *previous = console_bridge::getOutputHandler();
+            console_bridge::useOutputHandler(&handler);
+            try
+            {
+                urdfModel = urdf::parseURDF(xml);
+            }
+            catch (const std::exception &e)
+            {
+                handler.firstError = e.what();
+            }
+            console_bridge::useOutputHandler(previous);
+            if (!urdfModel)
+                throw Error(source + ": malformed URDF: " +
+                            oneLine(handler.firstError.empty() ? "urdfdom could not parse it" : handler.firstError));
+        }
+
+        RobotModel model;
+        model.name_ = urdfModel->getName();
+        model.source_ = source;
+        const urdf::LinkConstSharedPtr root = urdfModel->getRoot();
+        if (!root)
+            throw Error(source + ": malformed URDF: no root link");
+
+        // Breadth-first from the root: parents before children, so forward kinematics is one pass.
+        std::vector<urdf::LinkConstSharedPtr> queue{root};
+        for (std::size_t head = 0; head < queue.size(); ++head)
+        {
+            const urdf::LinkConstSharedPtr &ul = queue[head];
+            Link link;
+            link.name = ul->name;
+            if (ul->parent_joint)
+                link.parentJoint = model.findJoint(ul->parent_joint->name);
+            for (const auto &collision : ul->collision_array)
+            {
+                if (!collision || !collision->geometry)
+                    continue;
+                CollisionShape shape;
+                shape.origin = toIsometry(collision->origin);
+                const urdf::Geometry &g = *collision->geometry;
+                switch (g.type)
+                {
+                    case urdf::Geometry::BOX:
+                    {
+                        const auto &box = static_cast<const urdf::Box &>(g);
+                        shape.kind = CollisionShape::Kind::Box;
+                        shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+                        break;
+                    }
+                    case urdf::Geometry::CYLINDER:
+                    {
+                        const auto &cyl = static_cast<const urdf::Cylinder &>(g);
+                        shape.kind = CollisionShape::Kind::Cylinder;
+                        shape.size = Eigen::Vector3d(cyl.radius, cyl.length, 0.0);
+                        break;
+                    }
+                    case urdf::Geometry::SPHERE:
+                    {
+                        const auto &sphere = static_cast<const urdf::Sphere &>(g);
+                        shape.kind = CollisionShape::Kind::Sphere;
+                        shape.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
+                        break;
+                    }
+                    case urdf::Geometry::MESH:
+                    {
+                        const auto &mesh = static_cast<const urdf::Mesh &>(g);
+                        throw Error(source + ": link '" + ul->name + "': <collision><geometry><mesh filename='" +
+                                    mesh.filename + "'/> is not yet supported (use box, cylinder or sphere)");
+                    }
+                    default:
+                        throw Error(source + ": link '" + ul->name + "': unknown collision geometry type");
+                }
+                if (!(shape.size.array() >= 0.0).all() || !shape.size.allFinite())
+                    throw Error(source + ": link '" + ul->name + "': collision geometry with negative size");
+                link.shapes.push_back(shape);
+            }
+            model.links_.push_back(std::move(link));
+            const int linkIndex = static_cast<int>(model.links_.size()) - 1;
+
+            for (const auto &uj : ul->child_joints)
+            {
+                Joint joint;
+                joint.name = uj->name;
+                joint.parentLink = linkIndex;
+                joint.origin = toIsometry(uj->parent_to_joint_origin_transform);
+                const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+                switch (uj->type)
+                {
+                    case urdf::Joint::FIXED:
+                        joint.type = Joint::Type::Fixed;
+                        break;
+                    case urdf::Joint::REVOLUTE:
+                        joint.type = Joint::Type::Revolute;
+                        break;
+                    case urdf::Joint::CONTINUOUS:
+                        joint.type = Joint::Type::Continuous;
+                        break;
+                    case urdf::Joint::PRISMATIC:
+                        joint.type = Joint::Type::Prismatic;
+                        break;
+                    default:
+                        throw Error(source + ": joint '" + uj->name +
+                                    "': type not supported (revolute, continuous, prismatic, fixed)");
+                }
+                if (joint.movable())
+                {
+                    if (!(axis.norm() > 1e-9) || !axis.allFinite())
+                        throw Error(source + ": joint '" + uj->name + "': <axis> has zero length");
+                    joint.axis = axis.normalized();
+                }
+                if (joint.type == Joint::Type::Continuous)
+                {
+                    joint.lower = -std::numeric_limits<double>::infinity();
+                    joint.upper = std::numeric_limits<double>::infinity();
+                }
+                else if (joint.movable())
+                {
+                    if (!uj->limits)
+                        throw Error(source + ": joint '" + uj->name + "': <limit> missing");
+                    joint.lower = uj->limits->lower;
+                    joint.upper = uj->limits->upper;
+                    if (!(joint.lower <= joint.upper) || !std::isfinite(joint.lower) || !std::isfinite(joint.upper))
+                        throw Error(source + ": joint '" + uj->name + "': <limit> lower " +
+                                    std::to_string(joint.lower) + " > upper " + std::to_string(joint.upper));
+                }
+                joint.childLink = -1; // set below, once the child link is created
+                model.joints_.push_back(joint);
+                queue.push_back(urdfModel->getLink(uj->child_link_name));
+                if (!queue.back())
+                    throw Error(source + ": joint '" + uj->name + "': unknown child link '" + uj->child_link_name + "'");
+            }
+        }
+        // Breadth-first order creates links in the order their parent joints were appended, so
+        // link i + 1 is the child of joint i.
+        for (std::size_t j = 0; j < model.joints_.size(); ++j)
+            model.joints_[j].childLink = static_cast<int>(j) + 1;
+        for (std::size_t l = 1; l < model.links_.size(); ++l)
+            model.links_[l].parentJoint = static_cast<int>(l) - 1;
+        return model;
+    }
+
+    int RobotModel::findLink(const std::string &name) const
+    {
+        for (std::size_t i = 0; i < links_.size(); ++i)
+            if (links_[i].name == name)
+                return static_cast<int>(i);
+        return -1;
+    }
+
+    int RobotModel::findJoint(const std::string &name) const
+    {
+        for (std::size_t i = 0; i < joints_.size(); ++i)
+            if (joints_[i].name == name)
+                return static_cast<int>(i);
+        return -1;
+    }
+
+    int RobotModel::linkIndex(const std::string &name) const
+    {
+        const int i = findLink(name);
+        if (i < 0)
+        {
+            std::vector<std::string> names;
+            for (const auto &l : links_)
+                names.push_back(l.name);
+            throw Error(source_ + ": unknown link '" + name + "' (known: " + knownNames(names) + ")");
+        }
+        return i;
+    }
+
+    int RobotModel::jointIndex(const std::string &name) const
+    {
+        const int i = findJoint(name);
+        if (i < 0)
+        {
+            std::vector<std::string> names;
+            for (const auto &j : joints_)
+                names.push_back(j.name);
+            throw Error(source_ + ": unknown joint '" + name + "' (known: " + knownNames(names) + ")");
+        }
+        return i;
+    }
+
+    std::vector<double> RobotModel::defaultConfiguration() const
+    {
+        std::vector<double> q(joints_.size(), 0.0);
+        for (std::size_t i = 0; i < joints_.size(); ++i)
+            if (joints_[i].type == Joint::Type::Revolute || joints_[i].type == Joint::Type::Prismatic)
+                q[i] = std::min(std::max(0.0, joints_[i].lower), joints_[i].upper);
+        return q;
+    }
+
+    Eigen::Isometry3d RobotModel::jointTransform(const Joint &joint, double value)
+    {
+        switch (joint.type)
+        {
+            case Joint::Type::Revolute:
+            case Joint::Type::Continuous:
+                return joint.origin * Eigen::AngleAxisd(value, joint.axis);
+            case Joint::Type::Prismatic:
+                return joint.origin * Eigen::Translation3d(value * joint.axis);
+            case Joint::Type::Fixed:
+                break;
+        }
+        return joint.origin;
+    }
+
+    void RobotModel::forwardKinematics(const double *jointValues, Eigen::Isometry3d *linkPoses) const
+    {
+        linkPoses[0] = Eigen::Isometry3d::Identity();
+        for (std::size_t j = 0; j < joints_.size(); ++j)
+        {
+            const Joint &joint = joints_[j];
+            linkPoses[joint.childLink] = linkPoses[joint.parentLink] * jointTransform(joint, jointValues[j]);
+        }
+    }
+
+    std::vector<Eigen::Isometry3d> RobotModel::forwardKinematics(const std::vector<double> &jointValues) const
+    {
+        if (jointValues.size() != joints_.size())
+            throw Error(source_ + ": forwardKinematics: " + std::to_string(jointValues.size()) +
+                        " joint values, expected " + std::to_string(joints_.size()));
+        std::vector<Eigen::Isometry3d> poses(links_.size());
+        forwardKinematics(jointValues.data(), poses.data());
+        return poses;
+    }
+} // namespace ompl_portfolio::robot

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "RobotFiles.h"
+
+#include <ompl_portfolio/core/Error.h>
+#include <ompl_portfolio/core/SplitMix64.h>
+#include <ompl_portfolio/robot/RobotCollisionChecker.h>
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <thread>
+
+using namespace ompl_portfolio;
+using namespace ompl_portfolio::robot;
+
+namespace
+{
+    CollisionShape box(Eigen::Vector3d size, Eigen::Vector3d centre, double yaw = 0.0)
+    {
+        CollisionShape s;
+        s.kind = CollisionShape::Kind::Box;
+        s.size = size;
+        s.origin = Eigen::Translation3d(centre) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+        return s;
+    }
+
+    CollisionShape cylinder(double radius, double length, Eigen::Vector3d centre)
+    {
+        CollisionShape s;
+        s.kind = CollisionShape::Kind::Cylinder;
+        s.size = Eigen::Vector3d(radius, length, 0.0);
+        s.origin = Eigen::Isometry3d(Eigen::Translation3d(centre));
+        return s;
+    }
+
+    /// A table in front of the robot (top, four legs), a can and a tall box on it: the
+    /// table_pick family's sizes from manipulation.md.
+    std::vector<CollisionShape> tableScene()
+    {
+        std::vector<CollisionShape> scene{box({1.2, 2.0, 0.04}, {1.05, 0.0, 0.7})};
+        for (double x : {0.5, 1.6})
+            for (double y : {-0.95, 0.95})
+                scene.push_back(box({0.05, 0.05, 0.7}, {x, y, 0.35}));
+        scene.push_back(cylinder(0.03, 0.12, {0.7, 0.2, 0.78}));
+        scene.push_back(box({0.2, 0.02, 0.4}, {0.8, -0.3, 0.92}, 0.4));
+        return scene;
+    }
+
+    /// Uniform joint values within limits ([-pi, pi) for continuous joints).
+    std::vector<double> randomConfiguration(const RobotModel &model, SplitMix64 &rng)
+    {
+        std::vector<double> q(model.joints().size(), 0.0);
+        for (std::size_t j = 0; j < q.size(); ++j)
+        {
+            const Joint &joint = model.joints()[j];
+            if (!joint.movable())
+                continue;
+            const double lo = joint.type == Joint::Type::Continuous ? -M_PI : joint.lower;
+            const double hi = joint.type == Joint::Type::Continuous ? M_PI : joint.upper;
+            q[j] = lo + (hi - lo) * rng.unit();
+        }
+        return q;
+    }
+
+    /// The reference: every checked pair with plain FCL collision objects, no bounding-box pre-test.
+    bool bruteForceInCollision(const RobotModel &model, const std::set<std::pair<int, int>> &selfPairs,
+                               const std::vector<CollisionShape> &scene, const std::vector<double> &q)
+    {
+        const auto poses = model.forwardKinematics(q);
+        std::vector<std::pair<int, std::unique_ptr<fcl::CollisionObjectd>>> robot;
+        for (std::size_t l = 0; l < model.links().size(); ++l)
+            for (const auto &s : model.links()[l].shapes)
+                robot.emplace_back(static_cast<int>(l), std::make_unique<fcl::CollisionObjectd>(
+                                                            RobotCollisionChecker::makeGeometry(s), poses[l] * s.origin));
+        const auto collide = [](const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
+        {
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            return fcl::collide(&a, &b, request, result) > 0;
+        };
+        for (const auto &[link, object] : robot)
+            for (const auto &o : scene)
+                if (collide(*object, fcl::CollisionObjectd(RobotCollisionChecker::makeGeometry(o), o.origin)))
+                    return true;
+        for (std::size_t i = 0; i < robot.size(); ++i)
+            for (std::size_t k = i + 1; k < robot.size(); ++k)
+            {
+                const int a = std::min(robot[i].first, robot[k].first), b = std::max(robot[i].first, robot[k].first);
+                if (selfPairs.count({a, b}) && collide(*robot[i].second, *robot[k].second))
+                    return true;
+            }
+        return false;
+    }
+} // namespace
+
+TEST(RobotCollisionChecker, SkipsAdjacentDisabledAndRigidlyAttachedLinks)
+{
+    const test::ShippedRobot fetch = test::loadShippedRobot("fetch");
+    const RobotModel &m = fetch.model;
+    const auto group = fetch.srdf.planningGroup(m, "arm"); // torso fixed: base and torso are one body
+    const RobotCollisionChecker checker(m, fetch.srdf.disabledCollisions, {}, group.jointIndices());
+    const auto pairs = checker.selfCheckedLinkPairs();
+    const auto has = [&](const std::string &a, const std::string &b)
+    {
+        const int i = m.linkIndex(a), k = m.linkIndex(b);
+        return std::find(pairs.begin(), pairs.end(), std::make_pair(std::min(i, k), std::max(i, k))) != pairs.end();
+    };
+    EXPECT_FALSE(has("base_link", "torso_lift_link"));           // adjacent (and rigid here)
+    EXPECT_FALSE(has("upperarm_roll_link", "elbow_flex_link"));  // adjacent
+    EXPECT_FALSE(has("base_link", "shoulder_pan_link"));         // SRDF
+    EXPECT_TRUE(has("base_link", "elbow_flex_link"));
+    EXPECT_TRUE(has("torso_lift_link", "gripper_link"));
+    EXPECT_TRUE(has("shoulder_lift_link", "wrist_flex_link"));
+    EXPECT_FALSE(has("wrist_roll_link", "gripper_link"));        // fixed joint: adjacent
+
+    EXPECT_THROW(RobotCollisionChecker(m, {{"base_link", "no_such_link"}}, {}), Error);
+}
+
+TEST(RobotCollisionChecker, NamedConfigurationsAreCollisionFree)
+{
+    for (const std::string name : {"fetch", "panda"})
+    {
+        const test::ShippedRobot robot = test::loadShippedRobot(name);
+        const RobotCollisionChecker checker(robot.model, robot.srdf.disabledCollisions, {});
+        for (const std::string state : {"tucked", "ready"})
+            EXPECT_FALSE(checker.inCollision(robot.srdf.configuration(robot.model, state, robot.model.defaultConfiguration())))
+                << name << " " << state;
+    }
+}
+
+TEST(RobotCollisionChecker, DetectsSceneAndSelfCollision)
+{
+    const test::ShippedRobot fetch = test::loadShippedRobot("fetch");
+    const RobotModel &m = fetch.model;
+    std::vector<double> q = fetch.srdf.configuration(m, "ready", m.defaultConfiguration());
+    const Eigen::Vector3d gripper = m.forwardKinematics(q)[static_cast<std::size_t>(m.linkIndex("gripper_link"))].translation();
+    const RobotCollisionChecker free(m, fetch.srdf.disabledCollisions, {box({0.1, 0.1, 0.1}, gripper + Eigen::Vector3d(0, 1, 0))});
+    EXPECT_FALSE(free.inCollision(q));
+    const RobotCollisionChecker blocked(m, fetch.srdf.disabledCollisions, {box({0.1, 0.1, 0.1}, gripper)});
+    EXPECT_TRUE(blocked.inCollision(q));
+    // The elbow folded fully back brings the wrist into the upper arm.
+    q[static_cast<std::size_t>(m.jointIndex("elbow_flex_joint"))] = 2.251;
+    q[static_cast<std::size_t>(m.jointIndex("wrist_flex_joint"))] = 2.16;
+    EXPECT_TRUE(free.inCollision(q));
+}
+
+TEST(RobotCollisionChecker, AgreesWithBruteForceFclOnRandomConfigurations)
+{
+    for (const std::string name : {"fetch", "panda"})
+    {
+        const test::ShippedRobot robot = test::loadShippedRobot(name);
+        const auto scene = tableScene();
+        const RobotCollisionChecker checker(robot.model, robot.srdf.disabledCollisions, scene);
+        const auto pairVector = checker.selfCheckedLinkPairs();
+        const std::set<std::pair<int, int>> pairs(pairVector.begin(), pairVector.end());
+        SplitMix64 rng(name == "fetch" ? 13 : 14);
+        int colliding = 0;
+        const int n = 2000;
+        for (int i = 0; i < n; ++i)
+        {
+            const auto q = randomConfiguration(robot.model, rng);
+            const bool expected = bruteForceInCollision(robot.model, pairs, scene, q);
+            ASSERT_EQ(checker.inCollision(q), expected) << name << " sample " << i;
+            colliding += expected;
+        }
+        // Both outcomes are well represented, so the comparison means something.
+        EXPECT_GT(colliding, n / 10) << name;
+        EXPECT_LT(colliding, n * 9 / 10) << name;
+    }
+}
+
+TEST(RobotCollisionChecker, ConcurrentChecksGiveTheSameAnswers)
+{
+    const test::ShippedRobot panda = test::loadShippedRobot("panda");
+    const RobotCollisionChecker checker(panda.model, panda.srdf.disabledCollisions, tableScene());
+    SplitMix64 rng(5);
+    std::vector<std::vector<double>> qs;
+    for (int i = 0; i < 500; ++i)
+        qs.push_back(randomConfiguration(panda.model, rng));
+    std::vector<char> serial;
+    for (const auto &q : qs)
+        serial.push_back(checker.inCollision(q));
+    std::vector<char> a(qs.size()), b(qs.size());
+    std::thread ta([&] { for (std::size_t i = 0; i < qs.size(); ++i) a[i] = checker.inCollision(qs[i]); });
+    std::thread tb([&] { for (std::size_t i = qs.size(); i-- > 0;) b[i] = checker.inCollision(qs[i]); });
+    ta.join();
+    tb.join();
+    EXPECT_EQ(a, serial);
+    EXPECT_EQ(b, serial);
+}

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "RobotFiles.h"
+
+#include <ompl_portfolio/core/Error.h>
+#include <ompl_portfolio/robot/SemanticDescription.h>
+
+#include <gtest/gtest.h>
+
+using namespace ompl_portfolio;
+using namespace ompl_portfolio::robot;
+
+namespace
+{
+    std::string messageOf(const std::string &srdf, const RobotModel &model)
+    {
+        try
+        {
+            SemanticDescription::fromString(srdf, "x.srdf", model);
+        }
+        catch (const Error &e)
+        {
+            return e.what();
+        }
+        return "(no error)";
+    }
+} // namespace
+
+TEST(SemanticDescription, ReadsGroupsStatesAndDisabledPairs)
+{
+    const test::ShippedRobot fetch = test::loadShippedRobot("fetch");
+    ASSERT_EQ(fetch.srdf.groups.size(), 2u);
+    EXPECT_EQ(fetch.srdf.groups[0].joints,
+              (std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",
+                                        "elbow_flex_joint", "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint"}));
+    EXPECT_EQ(fetch.srdf.disabledCollisions.size(), 2u);
+    const auto tucked = fetch.srdf.configuration(fetch.model, "tucked", fetch.model.defaultConfiguration());
+    EXPECT_DOUBLE_EQ(tucked[static_cast<std::size_t>(fetch.model.jointIndex("torso_lift_joint"))], 0.1);
+    EXPECT_DOUBLE_EQ(tucked[static_cast<std::size_t>(fetch.model.jointIndex("elbow_flex_joint"))], 1.72);
+    EXPECT_THROW(fetch.srdf.configuration(fetch.model, "no_state", fetch.model.defaultConfiguration()), Error);
+    EXPECT_THROW(fetch.srdf.planningGroup(fetch.model, "no_group"), Error);
+
+    // Explicit joint lists keep their order and drop fixed joints.
+    const auto srdf = SemanticDescription::fromString(R"(<robot name="fetch_arm">
+      <group name="wrist"><joint name="wrist_roll_joint"/><joint name="wrist_flex_joint"/><joint name="gripper_axis"/></group>
+      <virtual_joint name="world" type="fixed" parent_frame="world" child_link="base_link"/>
+    </robot>)",
+                                                      "inline.srdf", fetch.model);
+    EXPECT_EQ(srdf.groups.at(0).joints, (std::vector<std::string>{"wrist_roll_joint", "wrist_flex_joint"}));
+}
+
+TEST(SemanticDescription, MalformedFilesNameFileLineAndElement)
+{
+    const RobotModel model = test::loadShippedRobot("fetch").model;
+    EXPECT_EQ(messageOf("<robot><group name='a'>", model).rfind("x.srdf:1: malformed SRDF", 0), 0u);
+    EXPECT_EQ(messageOf("<robt/>", model), "x.srdf:1: malformed SRDF: root element is not <robot>");
+    EXPECT_EQ(messageOf("<robot>\n<disable_collisions link1='base_link' link2='nope'/></robot>", model),
+              "x.srdf:2: <disable_collisions>: link 'nope' not in robot 'fetch_arm'");
+    EXPECT_EQ(messageOf("<robot>\n<disable_collisions link1='base_link'/></robot>", model),
+              "x.srdf:2: <disable_collisions> missing attribute 'link2'");
+    EXPECT_EQ(messageOf("<robot><group name='g'>\n<chain base_link='gripper_link' tip_link='base_link'/></group></robot>", model),
+              "x.srdf:2: <chain>: link 'base_link' does not descend from 'gripper_link'");
+    EXPECT_EQ(messageOf("<robot><group name='g'>\n<joint name='elbow'/></group></robot>", model),
+              "x.srdf:2: <joint>: joint 'elbow' not in robot 'fetch_arm'");
+    EXPECT_EQ(messageOf("<robot><group name='g'>\n<link name='base_link'/></group></robot>", model),
+              "x.srdf:2: <group> 'g': <link> is not yet supported (use <chain> or <joint>)");
+    EXPECT_EQ(messageOf("<robot><group name='g'><joint name='elbow_flex_joint'/></group>\n<group_state name='s' group='g'>"
+                        "<joint name='elbow_flex_joint' value='abc'/></group_state></robot>",
+                        model),
+              "x.srdf:2: <joint> 'elbow_flex_joint': value 'abc' is not a number");
+    EXPECT_EQ(messageOf("<robot><group_state name='s' group='g'/></robot>", model),
+              "x.srdf: <group_state> 's': unknown group 'g'");
+    try
+    {
+        SemanticDescription::fromFile("/nonexistent/x.srdf", model);
+        FAIL();
+    }
+    catch (const Error &e)
+    {
+        EXPECT_STREQ(e.what(), "/nonexistent/x.srdf: cannot open SRDF file");
+    }
+}
