@@ -4,3 +4,9 @@ find_package(benchmark REQUIRED)
 add_executable(bench_inference inference_benchmark.cpp)
 target_compile_options(bench_inference PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(bench_inference PRIVATE ompl_portfolio benchmark::benchmark)
+
+# Arm state checks per second: Fetch and Panda in table_pick and bookshelf_tall (issue 13).
+add_executable(bench_arm_collision arm_collision_benchmark.cpp)
+target_compile_options(bench_arm_collision PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+target_compile_definitions(bench_arm_collision PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(bench_arm_collision PRIVATE ompl_portfolio benchmark::benchmark)
