@@ -40,7 +40,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # Robot descriptions (src/ompl_portfolio/robot/): URDF through urdfdom (a variables-only config;
-# its imported targets link TinyXML 1 and console_bridge), SRDF through TinyXML2.
+# its imported targets link TinyXML 1 and console_bridge), SRDF through TinyXML2; the arm collision
+# checker calls libccd (FCL's GJK backend, target `ccd` from FCL's dependency libccd-dev) directly.
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 # Gradient-boosted trees for the classical baseline. Debian 12's XGBoost CMake config points at
@@ -141,7 +142,7 @@ target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
   PUBLIC ompl::ompl Eigen3::Eigen fcl
   PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp ${CMAKE_DL_LIBS}
-          urdfdom::urdfdom_model tinyxml2::tinyxml2)
+          urdfdom::urdfdom_model tinyxml2::tinyxml2 ccd)
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- command-line program -------------------------------------------------

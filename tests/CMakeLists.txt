@@ -133,3 +133,10 @@ ompl_portfolio_add_test(test_robot
           robot/GroupStateSpaceTest.cpp
   LIBRARIES fcl Threads::Threads)
 target_compile_definitions(test_robot PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Counts heap allocations of a state check with a replaced operator new: its own executable, and
+# not under sanitizers (they replace the allocator themselves).
+if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
+  ompl_portfolio_add_test(test_robot_allocation
+    SOURCES robot/CheckAllocationTest.cpp)
+  target_compile_definitions(test_robot_allocation PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

@@ -13,8 +13,10 @@
 
 namespace ompl_portfolio::robot
 {
-    /// Collision test of a robot configuration against itself and a static scene of primitives,
-    /// with FCL's narrow phase behind a per-shape axis-aligned bounding box pre-test.
+    /// Collision test of a robot configuration against itself and a static scene of primitives:
+    /// a per-shape axis-aligned bounding box pre-test, then GJK from libccd (FCL's default narrow
+    /// phase, called directly with our support functions because fcl::collide allocates per pair).
+    /// The tests cross-check it against plain fcl::collide on random configurations.
     ///
     /// Self-collision skips: adjacent links (a link and its nearest ancestor that has geometry),
     /// the pairs given as disabled (an SRDF's `<disable_collisions>`), and links that no moving
@@ -41,7 +43,7 @@ namespace ompl_portfolio::robot
         const RobotModel &model() const { return model_; }
         std::size_t obstacleCount() const { return obstacles_.size(); }
 
-        /// FCL geometry of a primitive (shared by the brute-force cross-check in the tests).
+        /// FCL geometry of a primitive (for FCL users, e.g. the brute-force cross-check in the tests).
         static std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const CollisionShape &shape);
         /// Half extents, in the shape frame, of the primitive's bounding box.
         static Eigen::Vector3d halfExtents(const CollisionShape &shape);
@@ -50,15 +52,16 @@ namespace ompl_portfolio::robot
         struct RobotShape
         {
             int link;
+            CollisionShape::Kind kind;
             Eigen::Isometry3d origin; ///< in the link frame
-            Eigen::Vector3d half;     ///< bounding box half extents in the shape frame
-            std::shared_ptr<fcl::CollisionGeometryd> geometry;
+            Eigen::Vector3d half;     ///< halfExtents() of the shape
         };
         struct SceneShape
         {
+            CollisionShape::Kind kind;
             Eigen::Isometry3d pose;
-            Eigen::AlignedBox3d box;
-            std::shared_ptr<fcl::CollisionGeometryd> geometry;
+            Eigen::Vector3d half;
+            Eigen::AlignedBox3d box; ///< world bounding box
         };
 
         RobotModel model_;

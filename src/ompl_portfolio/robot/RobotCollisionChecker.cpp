@@ -6,9 +6,11 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
-#include <fcl/narrowphase/collision.h>
+
+#include <ccd/ccd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace ompl_portfolio::robot
@@ -21,8 +23,6 @@ namespace ompl_portfolio::robot
             std::vector<Eigen::Isometry3d> linkPoses;
             std::vector<Eigen::Isometry3d> shapePoses;
             std::vector<Eigen::AlignedBox3d> shapeBoxes;
-            fcl::CollisionRequestd request;
-            fcl::CollisionResultd result;
         };
 
         Scratch &scratch(std::size_t links, std::size_t shapes)
@@ -42,6 +42,73 @@ namespace ompl_portfolio::robot
         {
             const Eigen::Vector3d extent = pose.linear().cwiseAbs() * half;
             return Eigen::AlignedBox3d(pose.translation() - extent, pose.translation() + extent);
+        }
+
+        /// A posed primitive as libccd's GJK sees it: a support function over kind, pose and size.
+        struct PosedShape
+        {
+            CollisionShape::Kind kind;
+            const Eigen::Isometry3d *pose;
+            const Eigen::Vector3d *half; ///< halfExtents(); for a sphere x is the radius
+        };
+
+        /// The point of the shape farthest along `dir` (world frame), as FCL's own libccd
+        /// support functions compute it.
+        void support(const void *object, const ccd_vec3_t *dir, ccd_vec3_t *out)
+        {
+            const auto &shape = *static_cast<const PosedShape *>(object);
+            const Eigen::Vector3d d(dir->v[0], dir->v[1], dir->v[2]);
+            const Eigen::Isometry3d &pose = *shape.pose;
+            const Eigen::Vector3d &half = *shape.half;
+            Eigen::Vector3d p = pose.translation();
+            switch (shape.kind)
+            {
+                case CollisionShape::Kind::Sphere:
+                {
+                    const double n = d.norm();
+                    if (n > 0.0)
+                        p += (half.x() / n) * d;
+                    break;
+                }
+                case CollisionShape::Kind::Box:
+                {
+                    const Eigen::Vector3d local = pose.linear().transpose() * d;
+                    const Eigen::Vector3d corner((local.x() >= 0 ? 1 : -1) * half.x(), (local.y() >= 0 ? 1 : -1) * half.y(),
+                                                 (local.z() >= 0 ? 1 : -1) * half.z());
+                    p = pose * corner;
+                    break;
+                }
+                case CollisionShape::Kind::Cylinder:
+                {
+                    const Eigen::Vector3d local = pose.linear().transpose() * d;
+                    const double radial = std::hypot(local.x(), local.y());
+                    Eigen::Vector3d point(0.0, 0.0, (local.z() >= 0 ? 1 : -1) * half.z());
+                    if (radial > 0.0)
+                    {
+                        point.x() = half.x() * local.x() / radial;
+                        point.y() = half.x() * local.y() / radial;
+                    }
+                    p = pose * point;
+                    break;
+                }
+            }
+            out->v[0] = p.x();
+            out->v[1] = p.y();
+            out->v[2] = p.z();
+        }
+
+        const ccd_t &gjkSettings()
+        {
+            static const ccd_t settings = []
+            {
+                ccd_t c;
+                CCD_INIT(&c);
+                c.support1 = support;
+                c.support2 = support;
+                c.max_iterations = 500; // FCL's default for its libccd solver
+                return c;
+            }();
+            return settings;
         }
     } // namespace
 
@@ -83,9 +150,9 @@ namespace ompl_portfolio::robot
         const auto &joints = model_.joints();
         for (std::size_t l = 0; l < links.size(); ++l)
             for (const auto &s : links[l].shapes)
-                shapes_.push_back({static_cast<int>(l), s.origin, halfExtents(s), makeGeometry(s)});
+                shapes_.push_back({static_cast<int>(l), s.kind, s.origin, halfExtents(s)});
         for (const auto &o : obstacles)
-            obstacles_.push_back({o.origin, worldBox(o.origin, halfExtents(o)), makeGeometry(o)});
+            obstacles_.push_back({o.kind, o.origin, halfExtents(o), worldBox(o.origin, halfExtents(o))});
 
         std::vector<bool> moving(joints.size(), movingJoints.empty());
         for (int j : movingJoints)
@@ -146,21 +213,24 @@ namespace ompl_portfolio::robot
             s.shapePoses[i] = s.linkPoses[shapes_[i].link] * shapes_[i].origin;
             s.shapeBoxes[i] = worldBox(s.shapePoses[i], shapes_[i].half);
         }
-        const auto narrow = [&s](const fcl::CollisionGeometryd *a, const Eigen::Isometry3d &ta,
-                                 const fcl::CollisionGeometryd *b, const Eigen::Isometry3d &tb)
-        {
-            s.result.clear();
-            return fcl::collide(a, ta, b, tb, s.request, s.result) > 0;
-        };
+        // Narrow phase: GJK of libccd (the solver behind FCL's default narrow phase) on our own
+        // support functions. fcl::collide would allocate two GJK objects per primitive pair
+        // (GJKInitializer::createGJKObject) and a contact vector per box-box hit; this does not.
+        const ccd_t &gjk = gjkSettings();
+        const auto narrow = [&gjk](const PosedShape &a, const PosedShape &b)
+        { return ccdGJKIntersect(&a, &b, &gjk) != 0; };
         // Scene first: in cluttered problems most invalid states touch the scene.
         for (std::size_t i = 0; i < shapes_.size(); ++i)
+        {
+            const PosedShape link{shapes_[i].kind, &s.shapePoses[i], &shapes_[i].half};
             for (const auto &o : obstacles_)
-                if (s.shapeBoxes[i].intersects(o.box) &&
-                    narrow(shapes_[i].geometry.get(), s.shapePoses[i], o.geometry.get(), o.pose))
+                if (s.shapeBoxes[i].intersects(o.box) && narrow(link, {o.kind, &o.pose, &o.half}))
                     return true;
+        }
         for (const auto &[a, b] : selfShapePairs_)
             if (s.shapeBoxes[a].intersects(s.shapeBoxes[b]) &&
-                narrow(shapes_[a].geometry.get(), s.shapePoses[a], shapes_[b].geometry.get(), s.shapePoses[b]))
+                narrow({shapes_[a].kind, &s.shapePoses[a], &shapes_[a].half},
+                       {shapes_[b].kind, &s.shapePoses[b], &shapes_[b].half}))
                 return true;
         return false;
     }
