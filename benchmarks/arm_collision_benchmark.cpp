@@ -87,7 +87,8 @@ namespace
 
     Setup load(const std::string &robot)
     {
-        const std::string base = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/data/robots/" + robot + "/" + robot + "_arm.";
+        const std::string base =
+            std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/data/robots/" + robot + "/" + robot + "_arm.";
         RobotModel model = RobotModel::fromUrdfFile(base + "urdf");
         SemanticDescription srdf = SemanticDescription::fromFile(base + "srdf", model);
         return {std::move(model), std::move(srdf)};
@@ -100,8 +101,8 @@ namespace
     {
         const Setup s = load(robot);
         const PlanningGroup g = s.srdf.planningGroup(s.model, group);
-        auto checker = std::make_shared<const RobotCollisionChecker>(s.model, s.srdf.disabledCollisions,
-                                                                     placed(scene(), robot), g.jointIndices());
+        auto checker = std::make_shared<const RobotCollisionChecker>(
+            s.model, s.srdf.disabledCollisions, placed(scene(), robot), g.jointIndices());
         auto space = std::make_shared<GroupStateSpace>(s.model, g);
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         const std::vector<double> base = s.srdf.configuration(s.model, robot == "fetch" ? "tucked" : "ready",
@@ -135,11 +136,15 @@ namespace
     }
 } // namespace
 
-BENCHMARK_CAPTURE(checks, fetch_table_pick, std::string("fetch"), std::string("arm_with_torso"), tablePick, false);
-BENCHMARK_CAPTURE(checks, fetch_bookshelf_tall, std::string("fetch"), std::string("arm_with_torso"), bookshelfTall, false);
+BENCHMARK_CAPTURE(checks, fetch_table_pick, std::string("fetch"), std::string("arm_with_torso"), tablePick,
+                  false);
+BENCHMARK_CAPTURE(checks, fetch_bookshelf_tall, std::string("fetch"), std::string("arm_with_torso"),
+                  bookshelfTall, false);
 BENCHMARK_CAPTURE(checks, panda_table_pick, std::string("panda"), std::string("arm"), tablePick, false);
-BENCHMARK_CAPTURE(checks, panda_bookshelf_tall, std::string("panda"), std::string("arm"), bookshelfTall, false);
-BENCHMARK_CAPTURE(checks, fetch_table_pick_valid, std::string("fetch"), std::string("arm_with_torso"), tablePick, true);
+BENCHMARK_CAPTURE(checks, panda_bookshelf_tall, std::string("panda"), std::string("arm"), bookshelfTall,
+                  false);
+BENCHMARK_CAPTURE(checks, fetch_table_pick_valid, std::string("fetch"), std::string("arm_with_torso"),
+                  tablePick, true);
 BENCHMARK_CAPTURE(checks, panda_table_pick_valid, std::string("panda"), std::string("arm"), tablePick, true);
 
 BENCHMARK_MAIN();

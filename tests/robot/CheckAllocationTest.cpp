@@ -46,8 +46,9 @@ TEST_P(StateCheck, AllocatesNothingAfterWarmUp)
     using namespace ompl_portfolio::robot;
     const std::string name = GetParam();
     const auto robot = ompl_portfolio::test::loadShippedRobot(name);
-    const PlanningGroup group = robot.srdf.groups.size() > 1 ? robot.srdf.planningGroup(robot.model, "arm_with_torso")
-                                                             : robot.srdf.planningGroup(robot.model, "arm");
+    const PlanningGroup group = robot.srdf.groups.size() > 1
+                                    ? robot.srdf.planningGroup(robot.model, "arm_with_torso")
+                                    : robot.srdf.planningGroup(robot.model, "arm");
     // Boxes, a cylinder and a sphere, so every primitive pair FCL dispatches to is exercised.
     std::vector<CollisionShape> scene(3);
     scene[0].size = Eigen::Vector3d(1.2, 2.0, 0.04);
@@ -58,8 +59,8 @@ TEST_P(StateCheck, AllocatesNothingAfterWarmUp)
     scene[2].kind = CollisionShape::Kind::Sphere;
     scene[2].size = Eigen::Vector3d(0.1, 0.0, 0.0);
     scene[2].origin = Eigen::Isometry3d(Eigen::Translation3d(0.4, -0.3, 0.9));
-    auto checker = std::make_shared<const RobotCollisionChecker>(robot.model, robot.srdf.disabledCollisions, scene,
-                                                                 group.jointIndices());
+    auto checker = std::make_shared<const RobotCollisionChecker>(robot.model, robot.srdf.disabledCollisions,
+                                                                 scene, group.jointIndices());
     auto space = std::make_shared<GroupStateSpace>(robot.model, group);
     auto si = std::make_shared<ompl::base::SpaceInformation>(space);
     si->setStateValidityChecker(

@@ -84,12 +84,13 @@ TEST(GroupStateSpace, RRTConnectPlansAroundABoxBetweenTwoConfigurations)
     CollisionShape wall;
     wall.size = Eigen::Vector3d(0.6, 0.05, 0.5);
     wall.origin = Eigen::Isometry3d(Eigen::Translation3d(0.45, 0.0, 0.35));
-    auto checker = std::make_shared<const RobotCollisionChecker>(model, panda.srdf.disabledCollisions,
-                                                                 std::vector<CollisionShape>{wall}, group.jointIndices());
+    auto checker = std::make_shared<const RobotCollisionChecker>(
+        model, panda.srdf.disabledCollisions, std::vector<CollisionShape>{wall}, group.jointIndices());
 
     auto space = std::make_shared<GroupStateSpace>(model, group);
     og::SimpleSetup ss(space);
-    ss.setStateValidityChecker(std::make_shared<RobotValidityChecker>(ss.getSpaceInformation(), checker, group, base));
+    ss.setStateValidityChecker(
+        std::make_shared<RobotValidityChecker>(ss.getSpaceInformation(), checker, group, base));
     std::vector<double> startValues(7), goalValues(7);
     for (std::size_t i = 0; i < 7; ++i)
         startValues[i] = goalValues[i] = base[static_cast<std::size_t>(group.jointIndices()[i])];
@@ -124,6 +125,7 @@ TEST(GroupStateSpace, ValidityCheckerRejectsAMismatchedSpace)
                                                                  std::vector<CollisionShape>{});
     auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(7));
     EXPECT_THROW(RobotValidityChecker(si, checker, group, panda.model.defaultConfiguration()), Error);
-    auto groupSi = std::make_shared<ob::SpaceInformation>(std::make_shared<GroupStateSpace>(panda.model, group));
+    auto groupSi =
+        std::make_shared<ob::SpaceInformation>(std::make_shared<GroupStateSpace>(panda.model, group));
     EXPECT_THROW(RobotValidityChecker(groupSi, checker, group, {0.0}), Error);
 }

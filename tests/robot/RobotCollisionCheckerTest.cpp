@@ -74,8 +74,9 @@ namespace
         std::vector<std::pair<int, std::unique_ptr<fcl::CollisionObjectd>>> robot;
         for (std::size_t l = 0; l < model.links().size(); ++l)
             for (const auto &s : model.links()[l].shapes)
-                robot.emplace_back(static_cast<int>(l), std::make_unique<fcl::CollisionObjectd>(
-                                                            RobotCollisionChecker::makeGeometry(s), poses[l] * s.origin));
+                robot.emplace_back(static_cast<int>(l),
+                                   std::make_unique<fcl::CollisionObjectd>(
+                                       RobotCollisionChecker::makeGeometry(s), poses[l] * s.origin));
         const auto collide = [](const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
         {
             fcl::CollisionRequestd request;
@@ -89,7 +90,8 @@ namespace
         for (std::size_t i = 0; i < robot.size(); ++i)
             for (std::size_t k = i + 1; k < robot.size(); ++k)
             {
-                const int a = std::min(robot[i].first, robot[k].first), b = std::max(robot[i].first, robot[k].first);
+                const int a = std::min(robot[i].first, robot[k].first),
+                          b = std::max(robot[i].first, robot[k].first);
                 if (selfPairs.count({a, b}) && collide(*robot[i].second, *robot[k].second))
                     return true;
             }
@@ -107,15 +109,16 @@ TEST(RobotCollisionChecker, SkipsAdjacentDisabledAndRigidlyAttachedLinks)
     const auto has = [&](const std::string &a, const std::string &b)
     {
         const int i = m.linkIndex(a), k = m.linkIndex(b);
-        return std::find(pairs.begin(), pairs.end(), std::make_pair(std::min(i, k), std::max(i, k))) != pairs.end();
+        return std::find(pairs.begin(), pairs.end(), std::make_pair(std::min(i, k), std::max(i, k))) !=
+               pairs.end();
     };
-    EXPECT_FALSE(has("base_link", "torso_lift_link"));           // adjacent (and rigid here)
-    EXPECT_FALSE(has("upperarm_roll_link", "elbow_flex_link"));  // adjacent
-    EXPECT_FALSE(has("base_link", "shoulder_pan_link"));         // SRDF
+    EXPECT_FALSE(has("base_link", "torso_lift_link"));          // adjacent (and rigid here)
+    EXPECT_FALSE(has("upperarm_roll_link", "elbow_flex_link")); // adjacent
+    EXPECT_FALSE(has("base_link", "shoulder_pan_link"));        // SRDF
     EXPECT_TRUE(has("base_link", "elbow_flex_link"));
     EXPECT_TRUE(has("torso_lift_link", "gripper_link"));
     EXPECT_TRUE(has("shoulder_lift_link", "wrist_flex_link"));
-    EXPECT_FALSE(has("wrist_roll_link", "gripper_link"));        // fixed joint: adjacent
+    EXPECT_FALSE(has("wrist_roll_link", "gripper_link")); // fixed joint: adjacent
 
     EXPECT_THROW(RobotCollisionChecker(m, {{"base_link", "no_such_link"}}, {}), Error);
 }
@@ -127,7 +130,8 @@ TEST(RobotCollisionChecker, NamedConfigurationsAreCollisionFree)
         const test::ShippedRobot robot = test::loadShippedRobot(name);
         const RobotCollisionChecker checker(robot.model, robot.srdf.disabledCollisions, {});
         for (const std::string state : {"tucked", "ready"})
-            EXPECT_FALSE(checker.inCollision(robot.srdf.configuration(robot.model, state, robot.model.defaultConfiguration())))
+            EXPECT_FALSE(checker.inCollision(
+                robot.srdf.configuration(robot.model, state, robot.model.defaultConfiguration())))
                 << name << " " << state;
     }
 }
@@ -137,8 +141,10 @@ TEST(RobotCollisionChecker, DetectsSceneAndSelfCollision)
     const test::ShippedRobot fetch = test::loadShippedRobot("fetch");
     const RobotModel &m = fetch.model;
     std::vector<double> q = fetch.srdf.configuration(m, "ready", m.defaultConfiguration());
-    const Eigen::Vector3d gripper = m.forwardKinematics(q)[static_cast<std::size_t>(m.linkIndex("gripper_link"))].translation();
-    const RobotCollisionChecker free(m, fetch.srdf.disabledCollisions, {box({0.1, 0.1, 0.1}, gripper + Eigen::Vector3d(0, 1, 0))});
+    const Eigen::Vector3d gripper =
+        m.forwardKinematics(q)[static_cast<std::size_t>(m.linkIndex("gripper_link"))].translation();
+    const RobotCollisionChecker free(m, fetch.srdf.disabledCollisions,
+                                     {box({0.1, 0.1, 0.1}, gripper + Eigen::Vector3d(0, 1, 0))});
     EXPECT_FALSE(free.inCollision(q));
     const RobotCollisionChecker blocked(m, fetch.srdf.disabledCollisions, {box({0.1, 0.1, 0.1}, gripper)});
     EXPECT_TRUE(blocked.inCollision(q));
@@ -185,8 +191,18 @@ TEST(RobotCollisionChecker, ConcurrentChecksGiveTheSameAnswers)
     for (const auto &q : qs)
         serial.push_back(checker.inCollision(q));
     std::vector<char> a(qs.size()), b(qs.size());
-    std::thread ta([&] { for (std::size_t i = 0; i < qs.size(); ++i) a[i] = checker.inCollision(qs[i]); });
-    std::thread tb([&] { for (std::size_t i = qs.size(); i-- > 0;) b[i] = checker.inCollision(qs[i]); });
+    std::thread ta(
+        [&]
+        {
+            for (std::size_t i = 0; i < qs.size(); ++i)
+                a[i] = checker.inCollision(qs[i]);
+        });
+    std::thread tb(
+        [&]
+        {
+            for (std::size_t i = qs.size(); i-- > 0;)
+                b[i] = checker.inCollision(qs[i]);
+        });
     ta.join();
     tb.join();
     EXPECT_EQ(a, serial);

@@ -17,13 +17,15 @@ namespace ompl_portfolio::test
 
     inline std::string robotFile(const std::string &robot, const std::string &extension)
     {
-        return std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/data/robots/" + robot + "/" + robot + "_arm." + extension;
+        return std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/data/robots/" + robot + "/" + robot + "_arm." +
+               extension;
     }
 
     inline ShippedRobot loadShippedRobot(const std::string &robot)
     {
         robot::RobotModel model = robot::RobotModel::fromUrdfFile(robotFile(robot, "urdf"));
-        robot::SemanticDescription srdf = robot::SemanticDescription::fromFile(robotFile(robot, "srdf"), model);
+        robot::SemanticDescription srdf =
+            robot::SemanticDescription::fromFile(robotFile(robot, "srdf"), model);
         return {std::move(model), std::move(srdf)};
     }
 } // namespace ompl_portfolio::test

@@ -18,8 +18,8 @@ namespace
 
     void expectNear(const Eigen::Vector3d &actual, const Eigen::Vector3d &expected, double tol = kTol)
     {
-        EXPECT_NEAR((actual - expected).norm(), 0.0, tol) << "actual " << actual.transpose() << " expected "
-                                                          << expected.transpose();
+        EXPECT_NEAR((actual - expected).norm(), 0.0, tol)
+            << "actual " << actual.transpose() << " expected " << expected.transpose();
     }
 
     std::string messageOf(const std::function<void()> &f)
@@ -78,8 +78,10 @@ TEST(RobotModel, ForwardKinematicsComposesOriginsAndMotions)
     // along its own x.
     const auto poses = model.forwardKinematics({M_PI / 2, 0.25});
     const int c = model.linkIndex("c");
-    expectNear(poses[static_cast<std::size_t>(c)].translation(), Eigen::Vector3d(0, 1, 1) + Eigen::Vector3d(-0.25, 0, 0));
-    expectNear(poses[static_cast<std::size_t>(c)].linear() * Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX());
+    expectNear(poses[static_cast<std::size_t>(c)].translation(),
+               Eigen::Vector3d(0, 1, 1) + Eigen::Vector3d(-0.25, 0, 0));
+    expectNear(poses[static_cast<std::size_t>(c)].linear() * Eigen::Vector3d::UnitX(),
+               -Eigen::Vector3d::UnitX());
     EXPECT_THROW(model.forwardKinematics({0.0}), Error);
 }
 
@@ -88,7 +90,8 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
     const std::string missing = messageOf([] { RobotModel::fromUrdfFile("/nonexistent/robot.urdf"); });
     EXPECT_NE(missing.find("/nonexistent/robot.urdf"), std::string::npos) << missing;
 
-    const std::string notXml = messageOf([] { RobotModel::fromUrdfString("<robot name='x'><link", "bad.urdf"); });
+    const std::string notXml =
+        messageOf([] { RobotModel::fromUrdfString("<robot name='x'><link", "bad.urdf"); });
     EXPECT_EQ(notXml.rfind("bad.urdf: malformed URDF", 0), 0u) << notXml;
     EXPECT_EQ(notXml.find('\n'), std::string::npos);
 
@@ -146,14 +149,16 @@ namespace
     {
         std::vector<double> q(model.joints().size(), 0.0);
         q[static_cast<std::size_t>(model.jointIndex("torso_lift_joint"))] = torso;
-        const char *names[] = {"shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint", "elbow_flex_joint",
-                               "forearm_roll_joint", "wrist_flex_joint",    "wrist_roll_joint"};
+        const char *names[] = {"shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",
+                               "elbow_flex_joint",   "forearm_roll_joint",  "wrist_flex_joint",
+                               "wrist_roll_joint"};
         for (std::size_t i = 0; i < 7; ++i)
             q[static_cast<std::size_t>(model.jointIndex(names[i]))] = arm[i];
         return q;
     }
 
-    Eigen::Vector3d linkPosition(const RobotModel &model, const std::vector<double> &q, const std::string &link)
+    Eigen::Vector3d linkPosition(const RobotModel &model, const std::vector<double> &q,
+                                 const std::string &link)
     {
         return model.forwardKinematics(q)[static_cast<std::size_t>(model.linkIndex(link))].translation();
     }
@@ -179,8 +184,9 @@ TEST(FetchRobot, LoadsEightMovableJointsAndGroups)
     EXPECT_EQ(continuous, 3);
     EXPECT_EQ(fetch.srdf.planningGroup(fetch.model, "arm").size(), 7u);
     EXPECT_EQ(fetch.srdf.planningGroup(fetch.model, "arm_with_torso").size(), 8u);
-    EXPECT_EQ(fetch.model.joints()[static_cast<std::size_t>(
-                                        fetch.srdf.planningGroup(fetch.model, "arm_with_torso").jointIndices()[0])]
+    EXPECT_EQ(fetch.model
+                  .joints()[static_cast<std::size_t>(
+                      fetch.srdf.planningGroup(fetch.model, "arm_with_torso").jointIndices()[0])]
                   .name,
               "torso_lift_joint");
     for (const auto &l : fetch.model.links())
@@ -196,11 +202,13 @@ TEST(FetchRobot, ForwardKinematicsMatchesHandComputedPoses)
 
     // Torso raised 0.3: everything above it moves up by 0.3.
     const auto raised = fetchConfiguration(model, 0.3, {0, 0, 0, 0, 0, 0, 0});
-    expectNear(linkPosition(model, raised, "gripper_link"), kFetchLift + Eigen::Vector3d(kFetchReach, 0, 0.3));
+    expectNear(linkPosition(model, raised, "gripper_link"),
+               kFetchLift + Eigen::Vector3d(kFetchReach, 0, 0.3));
 
     // Pan pi/2: the arm points along +y from the pan axis.
     const auto pan = fetchConfiguration(model, 0.0, {M_PI / 2, 0, 0, 0, 0, 0, 0});
-    expectNear(linkPosition(model, pan, "gripper_link"), kFetchPan + Eigen::Vector3d(0, 0.117 + kFetchReach, 0.06));
+    expectNear(linkPosition(model, pan, "gripper_link"),
+               kFetchPan + Eigen::Vector3d(0, 0.117 + kFetchReach, 0.06));
 
     // Lift pi/2 about +y: the arm points straight down from the lift axis.
     const auto lift = fetchConfiguration(model, 0.0, {0, M_PI / 2, 0, 0, 0, 0, 0});
@@ -254,7 +262,8 @@ TEST(PandaRobot, ForwardKinematicsMatchesHandComputedPoses)
     // positive turn about +y takes the upper arm from +z to +x; the elbow's two 0.0825 offsets
     // (forward, then back) now cancel in z.
     const auto tipped = model.forwardKinematics(pandaConfiguration(model, {0, M_PI / 2, 0, 0, 0, 0, 0}));
-    expectNear(at(tipped, "panda_link5").translation(), Eigen::Vector3d(0.316 + 0.384, 0, 0.333 - 0.0825 + 0.0825));
+    expectNear(at(tipped, "panda_link5").translation(),
+               Eigen::Vector3d(0.316 + 0.384, 0, 0.333 - 0.0825 + 0.0825));
 
     // Joint 4 at -pi/2 folds the forearm: it points forward (+x) from the elbow, 0.384 long.
     const auto folded = model.forwardKinematics(pandaConfiguration(model, {0, 0, 0, -M_PI / 2, 0, 0, 0}));

@@ -31,12 +31,14 @@ TEST(SemanticDescription, ReadsGroupsStatesAndDisabledPairs)
     ASSERT_EQ(fetch.srdf.groups.size(), 2u);
     EXPECT_EQ(fetch.srdf.groups[0].joints,
               (std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",
-                                        "elbow_flex_joint", "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint"}));
+                                        "elbow_flex_joint", "forearm_roll_joint", "wrist_flex_joint",
+                                        "wrist_roll_joint"}));
     EXPECT_EQ(fetch.srdf.disabledCollisions.size(), 2u);
     const auto tucked = fetch.srdf.configuration(fetch.model, "tucked", fetch.model.defaultConfiguration());
     EXPECT_DOUBLE_EQ(tucked[static_cast<std::size_t>(fetch.model.jointIndex("torso_lift_joint"))], 0.1);
     EXPECT_DOUBLE_EQ(tucked[static_cast<std::size_t>(fetch.model.jointIndex("elbow_flex_joint"))], 1.72);
-    EXPECT_THROW(fetch.srdf.configuration(fetch.model, "no_state", fetch.model.defaultConfiguration()), Error);
+    EXPECT_THROW(fetch.srdf.configuration(fetch.model, "no_state", fetch.model.defaultConfiguration()),
+                 Error);
     EXPECT_THROW(fetch.srdf.planningGroup(fetch.model, "no_group"), Error);
 
     // Explicit joint lists keep their order and drop fixed joints.
@@ -57,13 +59,17 @@ TEST(SemanticDescription, MalformedFilesNameFileLineAndElement)
               "x.srdf:2: <disable_collisions>: link 'nope' not in robot 'fetch_arm'");
     EXPECT_EQ(messageOf("<robot>\n<disable_collisions link1='base_link'/></robot>", model),
               "x.srdf:2: <disable_collisions> missing attribute 'link2'");
-    EXPECT_EQ(messageOf("<robot><group name='g'>\n<chain base_link='gripper_link' tip_link='base_link'/></group></robot>", model),
-              "x.srdf:2: <chain>: link 'base_link' does not descend from 'gripper_link'");
+    EXPECT_EQ(
+        messageOf(
+            "<robot><group name='g'>\n<chain base_link='gripper_link' tip_link='base_link'/></group></robot>",
+            model),
+        "x.srdf:2: <chain>: link 'base_link' does not descend from 'gripper_link'");
     EXPECT_EQ(messageOf("<robot><group name='g'>\n<joint name='elbow'/></group></robot>", model),
               "x.srdf:2: <joint>: joint 'elbow' not in robot 'fetch_arm'");
     EXPECT_EQ(messageOf("<robot><group name='g'>\n<link name='base_link'/></group></robot>", model),
               "x.srdf:2: <group> 'g': <link> is not yet supported (use <chain> or <joint>)");
-    EXPECT_EQ(messageOf("<robot><group name='g'><joint name='elbow_flex_joint'/></group>\n<group_state name='s' group='g'>"
+    EXPECT_EQ(messageOf("<robot><group name='g'><joint name='elbow_flex_joint'/></group>\n<group_state "
+                        "name='s' group='g'>"
                         "<joint name='elbow_flex_joint' value='abc'/></group_state></robot>",
                         model),
               "x.srdf:2: <joint> 'elbow_flex_joint': value 'abc' is not a number");

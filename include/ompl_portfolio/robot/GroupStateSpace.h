@@ -50,8 +50,9 @@ namespace ompl_portfolio::robot
     class RobotValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
-        RobotValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const RobotCollisionChecker> checker,
-                             PlanningGroup group, std::vector<double> baseConfiguration);
+        RobotValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                             std::shared_ptr<const RobotCollisionChecker> checker, PlanningGroup group,
+                             std::vector<double> baseConfiguration);
 
         bool isValid(const ompl::base::State *state) const override;
 

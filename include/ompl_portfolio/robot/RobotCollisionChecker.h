@@ -30,8 +30,10 @@ namespace ompl_portfolio::robot
         /// `obstacles`: scene primitives, `origin` = pose in the robot's root frame.
         /// `movingJoints`: joint indices that may change between checks (a planning group); empty
         /// means every movable joint. Unknown link names in `disabledPairs` throw.
-        RobotCollisionChecker(RobotModel model, const std::vector<std::pair<std::string, std::string>> &disabledPairs,
-                              const std::vector<CollisionShape> &obstacles, const std::vector<int> &movingJoints = {});
+        RobotCollisionChecker(RobotModel model,
+                              const std::vector<std::pair<std::string, std::string>> &disabledPairs,
+                              const std::vector<CollisionShape> &obstacles,
+                              const std::vector<int> &movingJoints = {});
 
         /// True when the configuration (one value per model joint) is in self- or scene collision.
         bool inCollision(const double *jointValues) const;

@@ -44,9 +44,10 @@ namespace ompl_portfolio::robot
         Type type = Type::Fixed;
         int parentLink = -1;
         int childLink = -1;
-        Eigen::Isometry3d origin = Eigen::Isometry3d::Identity(); ///< child frame at value 0, in the parent frame
-        Eigen::Vector3d axis = Eigen::Vector3d::UnitX();         ///< unit axis in the child frame
-        double lower = 0.0; ///< limits; continuous joints have none (-inf, inf)
+        Eigen::Isometry3d origin =
+            Eigen::Isometry3d::Identity();               ///< child frame at value 0, in the parent frame
+        Eigen::Vector3d axis = Eigen::Vector3d::UnitX(); ///< unit axis in the child frame
+        double lower = 0.0;                              ///< limits; continuous joints have none (-inf, inf)
         double upper = 0.0;
 
         /// True for revolute, continuous and prismatic joints.

@@ -52,8 +52,8 @@ namespace ompl_portfolio::robot
         }
         lock();
         if (!(longestValidSegmentFraction > 0.0 && longestValidSegmentFraction <= 1.0))
-            throw Error("GroupStateSpace: longest valid segment fraction " + std::to_string(longestValidSegmentFraction) +
-                        " not in (0, 1]");
+            throw Error("GroupStateSpace: longest valid segment fraction " +
+                        std::to_string(longestValidSegmentFraction) + " not in (0, 1]");
         setLongestValidSegmentFraction(longestValidSegmentFraction);
     }
 
@@ -85,11 +85,9 @@ namespace ompl_portfolio::robot
     RobotValidityChecker::RobotValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                std::shared_ptr<const RobotCollisionChecker> checker,
                                                PlanningGroup group, std::vector<double> baseConfiguration)
-      : ompl::base::StateValidityChecker(si)
-      , space_(dynamic_cast<const GroupStateSpace *>(si->getStateSpace().get()))
-      , checker_(std::move(checker))
-      , group_(std::move(group))
-      , base_(std::move(baseConfiguration))
+        : ompl::base::StateValidityChecker(si),
+          space_(dynamic_cast<const GroupStateSpace *>(si->getStateSpace().get())),
+          checker_(std::move(checker)), group_(std::move(group)), base_(std::move(baseConfiguration))
     {
         if (!space_)
             throw Error("RobotValidityChecker: the space information's state space is not a GroupStateSpace");

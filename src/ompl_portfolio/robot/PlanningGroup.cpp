@@ -7,8 +7,9 @@
 
 namespace ompl_portfolio::robot
 {
-    PlanningGroup::PlanningGroup(const RobotModel &model, std::string name, const std::vector<std::string> &jointNames)
-      : name_(std::move(name))
+    PlanningGroup::PlanningGroup(const RobotModel &model, std::string name,
+                                 const std::vector<std::string> &jointNames)
+        : name_(std::move(name))
     {
         if (jointNames.empty())
             throw Error(model.source() + ": planning group '" + name_ + "' has no joints");
@@ -16,9 +17,11 @@ namespace ompl_portfolio::robot
         {
             const int j = model.jointIndex(jointName);
             if (!model.joints()[j].movable())
-                throw Error(model.source() + ": planning group '" + name_ + "': joint '" + jointName + "' is fixed");
+                throw Error(model.source() + ": planning group '" + name_ + "': joint '" + jointName +
+                            "' is fixed");
             if (std::find(joints_.begin(), joints_.end(), j) != joints_.end())
-                throw Error(model.source() + ": planning group '" + name_ + "': joint '" + jointName + "' repeated");
+                throw Error(model.source() + ": planning group '" + name_ + "': joint '" + jointName +
+                            "' repeated");
             joints_.push_back(j);
         }
     }
@@ -33,7 +36,8 @@ namespace ompl_portfolio::robot
         {
             const int j = model.links()[link].parentJoint;
             if (j < 0)
-                throw Error(model.source() + ": chain: link '" + tipLink + "' does not descend from '" + baseLink + "'");
+                throw Error(model.source() + ": chain: link '" + tipLink + "' does not descend from '" +
+                            baseLink + "'");
             if (model.joints()[j].movable())
                 names.push_back(model.joints()[j].name);
             link = model.joints()[j].parentLink;

@@ -63,34 +63,35 @@ namespace ompl_portfolio::robot
             Eigen::Vector3d p = pose.translation();
             switch (shape.kind)
             {
-                case CollisionShape::Kind::Sphere:
+            case CollisionShape::Kind::Sphere:
+            {
+                const double n = d.norm();
+                if (n > 0.0)
+                    p += (half.x() / n) * d;
+                break;
+            }
+            case CollisionShape::Kind::Box:
+            {
+                const Eigen::Vector3d local = pose.linear().transpose() * d;
+                const Eigen::Vector3d corner((local.x() >= 0 ? 1 : -1) * half.x(),
+                                             (local.y() >= 0 ? 1 : -1) * half.y(),
+                                             (local.z() >= 0 ? 1 : -1) * half.z());
+                p = pose * corner;
+                break;
+            }
+            case CollisionShape::Kind::Cylinder:
+            {
+                const Eigen::Vector3d local = pose.linear().transpose() * d;
+                const double radial = std::hypot(local.x(), local.y());
+                Eigen::Vector3d point(0.0, 0.0, (local.z() >= 0 ? 1 : -1) * half.z());
+                if (radial > 0.0)
                 {
-                    const double n = d.norm();
-                    if (n > 0.0)
-                        p += (half.x() / n) * d;
-                    break;
+                    point.x() = half.x() * local.x() / radial;
+                    point.y() = half.x() * local.y() / radial;
                 }
-                case CollisionShape::Kind::Box:
-                {
-                    const Eigen::Vector3d local = pose.linear().transpose() * d;
-                    const Eigen::Vector3d corner((local.x() >= 0 ? 1 : -1) * half.x(), (local.y() >= 0 ? 1 : -1) * half.y(),
-                                                 (local.z() >= 0 ? 1 : -1) * half.z());
-                    p = pose * corner;
-                    break;
-                }
-                case CollisionShape::Kind::Cylinder:
-                {
-                    const Eigen::Vector3d local = pose.linear().transpose() * d;
-                    const double radial = std::hypot(local.x(), local.y());
-                    Eigen::Vector3d point(0.0, 0.0, (local.z() >= 0 ? 1 : -1) * half.z());
-                    if (radial > 0.0)
-                    {
-                        point.x() = half.x() * local.x() / radial;
-                        point.y() = half.x() * local.y() / radial;
-                    }
-                    p = pose * point;
-                    break;
-                }
+                p = pose * point;
+                break;
+            }
             }
             out->v[0] = p.x();
             out->v[1] = p.y();
@@ -116,12 +117,12 @@ namespace ompl_portfolio::robot
     {
         switch (shape.kind)
         {
-            case CollisionShape::Kind::Box:
-                return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-            case CollisionShape::Kind::Cylinder:
-                return std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.y());
-            case CollisionShape::Kind::Sphere:
-                return std::make_shared<fcl::Sphered>(shape.size.x());
+        case CollisionShape::Kind::Box:
+            return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+        case CollisionShape::Kind::Cylinder:
+            return std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.y());
+        case CollisionShape::Kind::Sphere:
+            return std::make_shared<fcl::Sphered>(shape.size.x());
         }
         throw Error("RobotCollisionChecker: unknown shape kind");
     }
@@ -130,21 +131,20 @@ namespace ompl_portfolio::robot
     {
         switch (shape.kind)
         {
-            case CollisionShape::Kind::Box:
-                return 0.5 * shape.size;
-            case CollisionShape::Kind::Cylinder:
-                return Eigen::Vector3d(shape.size.x(), shape.size.x(), 0.5 * shape.size.y());
-            case CollisionShape::Kind::Sphere:
-                return Eigen::Vector3d::Constant(shape.size.x());
+        case CollisionShape::Kind::Box:
+            return 0.5 * shape.size;
+        case CollisionShape::Kind::Cylinder:
+            return Eigen::Vector3d(shape.size.x(), shape.size.x(), 0.5 * shape.size.y());
+        case CollisionShape::Kind::Sphere:
+            return Eigen::Vector3d::Constant(shape.size.x());
         }
         return Eigen::Vector3d::Zero();
     }
 
-    RobotCollisionChecker::RobotCollisionChecker(RobotModel model,
-                                                 const std::vector<std::pair<std::string, std::string>> &disabledPairs,
-                                                 const std::vector<CollisionShape> &obstacles,
-                                                 const std::vector<int> &movingJoints)
-      : model_(std::move(model))
+    RobotCollisionChecker::RobotCollisionChecker(
+        RobotModel model, const std::vector<std::pair<std::string, std::string>> &disabledPairs,
+        const std::vector<CollisionShape> &obstacles, const std::vector<int> &movingJoints)
+        : model_(std::move(model))
     {
         const auto &links = model_.links();
         const auto &joints = model_.joints();
@@ -158,7 +158,8 @@ namespace ompl_portfolio::robot
         for (int j : movingJoints)
         {
             if (j < 0 || j >= static_cast<int>(joints.size()))
-                throw Error(model_.source() + ": RobotCollisionChecker: joint index " + std::to_string(j) + " out of range");
+                throw Error(model_.source() + ": RobotCollisionChecker: joint index " + std::to_string(j) +
+                            " out of range");
             moving[j] = true;
         }
         // The nearest ancestor link with geometry (adjacency) and the rigid body (the nearest
@@ -180,7 +181,8 @@ namespace ompl_portfolio::robot
         for (std::size_t s = 0; s < shapes_.size(); ++s)
             for (std::size_t t = s + 1; t < shapes_.size(); ++t)
             {
-                const int a = std::min(shapes_[s].link, shapes_[t].link), b = std::max(shapes_[s].link, shapes_[t].link);
+                const int a = std::min(shapes_[s].link, shapes_[t].link),
+                          b = std::max(shapes_[s].link, shapes_[t].link);
                 if (a == b || geometricParent[b] == a || geometricParent[a] == b || body[a] == body[b] ||
                     skipped.count({a, b}))
                     continue;
@@ -192,7 +194,8 @@ namespace ompl_portfolio::robot
     {
         std::set<std::pair<int, int>> pairs;
         for (const auto &[s, t] : selfShapePairs_)
-            pairs.insert({std::min(shapes_[s].link, shapes_[t].link), std::max(shapes_[s].link, shapes_[t].link)});
+            pairs.insert(
+                {std::min(shapes_[s].link, shapes_[t].link), std::max(shapes_[s].link, shapes_[t].link)});
         return {pairs.begin(), pairs.end()};
     }
 

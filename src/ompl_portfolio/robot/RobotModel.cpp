@@ -40,9 +40,10 @@ namespace ompl_portfolio::robot
         {
             Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
             t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-            t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                             .normalized()
-                             .toRotationMatrix();
+            t.linear() =
+                Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                    .normalized()
+                    .toRotationMatrix();
             return t;
         }
 
@@ -93,8 +94,9 @@ namespace ompl_portfolio::robot
             }
             console_bridge::useOutputHandler(previous);
             if (!urdfModel)
-                throw Error(source + ": malformed URDF: " +
-                            oneLine(handler.firstError.empty() ? "urdfdom could not parse it" : handler.firstError));
+                throw Error(
+                    source + ": malformed URDF: " +
+                    oneLine(handler.firstError.empty() ? "urdfdom could not parse it" : handler.firstError));
         }
 
         RobotModel model;
@@ -122,35 +124,35 @@ namespace ompl_portfolio::robot
                 const urdf::Geometry &g = *collision->geometry;
                 switch (g.type)
                 {
-                    case urdf::Geometry::BOX:
-                    {
-                        const auto &box = static_cast<const urdf::Box &>(g);
-                        shape.kind = CollisionShape::Kind::Box;
-                        shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
-                        break;
-                    }
-                    case urdf::Geometry::CYLINDER:
-                    {
-                        const auto &cyl = static_cast<const urdf::Cylinder &>(g);
-                        shape.kind = CollisionShape::Kind::Cylinder;
-                        shape.size = Eigen::Vector3d(cyl.radius, cyl.length, 0.0);
-                        break;
-                    }
-                    case urdf::Geometry::SPHERE:
-                    {
-                        const auto &sphere = static_cast<const urdf::Sphere &>(g);
-                        shape.kind = CollisionShape::Kind::Sphere;
-                        shape.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
-                        break;
-                    }
-                    case urdf::Geometry::MESH:
-                    {
-                        const auto &mesh = static_cast<const urdf::Mesh &>(g);
-                        throw Error(source + ": link '" + ul->name + "': <collision><geometry><mesh filename='" +
-                                    mesh.filename + "'/> is not yet supported (use box, cylinder or sphere)");
-                    }
-                    default:
-                        throw Error(source + ": link '" + ul->name + "': unknown collision geometry type");
+                case urdf::Geometry::BOX:
+                {
+                    const auto &box = static_cast<const urdf::Box &>(g);
+                    shape.kind = CollisionShape::Kind::Box;
+                    shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+                    break;
+                }
+                case urdf::Geometry::CYLINDER:
+                {
+                    const auto &cyl = static_cast<const urdf::Cylinder &>(g);
+                    shape.kind = CollisionShape::Kind::Cylinder;
+                    shape.size = Eigen::Vector3d(cyl.radius, cyl.length, 0.0);
+                    break;
+                }
+                case urdf::Geometry::SPHERE:
+                {
+                    const auto &sphere = static_cast<const urdf::Sphere &>(g);
+                    shape.kind = CollisionShape::Kind::Sphere;
+                    shape.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
+                    break;
+                }
+                case urdf::Geometry::MESH:
+                {
+                    const auto &mesh = static_cast<const urdf::Mesh &>(g);
+                    throw Error(source + ": link '" + ul->name + "': <collision><geometry><mesh filename='" +
+                                mesh.filename + "'/> is not yet supported (use box, cylinder or sphere)");
+                }
+                default:
+                    throw Error(source + ": link '" + ul->name + "': unknown collision geometry type");
                 }
                 if (!(shape.size.array() >= 0.0).all() || !shape.size.allFinite())
                     throw Error(source + ": link '" + ul->name + "': collision geometry with negative size");
@@ -168,21 +170,21 @@ namespace ompl_portfolio::robot
                 const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
                 switch (uj->type)
                 {
-                    case urdf::Joint::FIXED:
-                        joint.type = Joint::Type::Fixed;
-                        break;
-                    case urdf::Joint::REVOLUTE:
-                        joint.type = Joint::Type::Revolute;
-                        break;
-                    case urdf::Joint::CONTINUOUS:
-                        joint.type = Joint::Type::Continuous;
-                        break;
-                    case urdf::Joint::PRISMATIC:
-                        joint.type = Joint::Type::Prismatic;
-                        break;
-                    default:
-                        throw Error(source + ": joint '" + uj->name +
-                                    "': type not supported (revolute, continuous, prismatic, fixed)");
+                case urdf::Joint::FIXED:
+                    joint.type = Joint::Type::Fixed;
+                    break;
+                case urdf::Joint::REVOLUTE:
+                    joint.type = Joint::Type::Revolute;
+                    break;
+                case urdf::Joint::CONTINUOUS:
+                    joint.type = Joint::Type::Continuous;
+                    break;
+                case urdf::Joint::PRISMATIC:
+                    joint.type = Joint::Type::Prismatic;
+                    break;
+                default:
+                    throw Error(source + ": joint '" + uj->name +
+                                "': type not supported (revolute, continuous, prismatic, fixed)");
                 }
                 if (joint.movable())
                 {
@@ -201,7 +203,8 @@ namespace ompl_portfolio::robot
                         throw Error(source + ": joint '" + uj->name + "': <limit> missing");
                     joint.lower = uj->limits->lower;
                     joint.upper = uj->limits->upper;
-                    if (!(joint.lower <= joint.upper) || !std::isfinite(joint.lower) || !std::isfinite(joint.upper))
+                    if (!(joint.lower <= joint.upper) || !std::isfinite(joint.lower) ||
+                        !std::isfinite(joint.upper))
                         throw Error(source + ": joint '" + uj->name + "': <limit> lower " +
                                     std::to_string(joint.lower) + " > upper " + std::to_string(joint.upper));
                 }
@@ -209,7 +212,8 @@ namespace ompl_portfolio::robot
                 model.joints_.push_back(joint);
                 queue.push_back(urdfModel->getLink(uj->child_link_name));
                 if (!queue.back())
-                    throw Error(source + ": joint '" + uj->name + "': unknown child link '" + uj->child_link_name + "'");
+                    throw Error(source + ": joint '" + uj->name + "': unknown child link '" +
+                                uj->child_link_name + "'");
             }
         }
         // Breadth-first order creates links in the order their parent joints were appended, so
@@ -276,13 +280,13 @@ namespace ompl_portfolio::robot
     {
         switch (joint.type)
         {
-            case Joint::Type::Revolute:
-            case Joint::Type::Continuous:
-                return joint.origin * Eigen::AngleAxisd(value, joint.axis);
-            case Joint::Type::Prismatic:
-                return joint.origin * Eigen::Translation3d(value * joint.axis);
-            case Joint::Type::Fixed:
-                break;
+        case Joint::Type::Revolute:
+        case Joint::Type::Continuous:
+            return joint.origin * Eigen::AngleAxisd(value, joint.axis);
+        case Joint::Type::Prismatic:
+            return joint.origin * Eigen::Translation3d(value * joint.axis);
+        case Joint::Type::Fixed:
+            break;
         }
         return joint.origin;
     }

@@ -28,7 +28,8 @@ namespace ompl_portfolio::robot
         {
             if (model.findLink(link) < 0)
                 throw fileError(source, static_cast<std::size_t>(e.GetLineNum()),
-                                std::string("<") + e.Name() + ">: link '" + link + "' not in robot '" + model.name() + "'");
+                                std::string("<") + e.Name() + ">: link '" + link + "' not in robot '" +
+                                    model.name() + "'");
         }
     } // namespace
 
@@ -81,7 +82,8 @@ namespace ompl_portfolio::robot
                         catch (const Error &)
                         {
                             throw fileError(source, static_cast<std::size_t>(c->GetLineNum()),
-                                            "<chain>: link '" + tip + "' does not descend from '" + base + "'");
+                                            "<chain>: link '" + tip + "' does not descend from '" + base +
+                                                "'");
                         }
                     }
                     else if (childTag == "joint")
@@ -90,7 +92,8 @@ namespace ompl_portfolio::robot
                         const int j = model.findJoint(name);
                         if (j < 0)
                             throw fileError(source, static_cast<std::size_t>(c->GetLineNum()),
-                                            "<joint>: joint '" + name + "' not in robot '" + model.name() + "'");
+                                            "<joint>: joint '" + name + "' not in robot '" + model.name() +
+                                                "'");
                         if (model.joints()[j].movable())
                             group.joints.push_back(name);
                     }
@@ -108,7 +111,8 @@ namespace ompl_portfolio::robot
                 GroupState state;
                 state.name = attribute(source, *e, "name");
                 state.group = attribute(source, *e, "group");
-                for (const tinyxml2::XMLElement *c = e->FirstChildElement("joint"); c; c = c->NextSiblingElement("joint"))
+                for (const tinyxml2::XMLElement *c = e->FirstChildElement("joint"); c;
+                     c = c->NextSiblingElement("joint"))
                 {
                     const std::string name = attribute(source, *c, "name");
                     const std::string text = attribute(source, *c, "value");
@@ -140,7 +144,8 @@ namespace ompl_portfolio::robot
             for (const auto &g : srdf.groups)
                 found = found || g.name == state.group;
             if (!found)
-                throw Error(source + ": <group_state> '" + state.name + "': unknown group '" + state.group + "'");
+                throw Error(source + ": <group_state> '" + state.name + "': unknown group '" + state.group +
+                            "'");
         }
         return srdf;
     }
@@ -157,7 +162,8 @@ namespace ompl_portfolio::robot
         throw Error(source + ": unknown group '" + name + "' (known: " + known + ")");
     }
 
-    std::vector<double> SemanticDescription::configuration(const RobotModel &model, const std::string &stateName,
+    std::vector<double> SemanticDescription::configuration(const RobotModel &model,
+                                                           const std::string &stateName,
                                                            std::vector<double> base) const
     {
         if (base.size() != model.joints().size())
