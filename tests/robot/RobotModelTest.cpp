@@ -92,7 +92,7 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
 
     const std::string notXml =
         messageOf([] { RobotModel::fromUrdfString("<robot name='x'><link", "bad.urdf"); });
-    EXPECT_EQ(notXml.rfind("bad.urdf: malformed URDF", 0), 0u) << notXml;
+    EXPECT_EQ(notXml.rfind("bad.urdf:1: malformed URDF: not well-formed XML", 0), 0u) << notXml;
     EXPECT_EQ(notXml.find('\n'), std::string::npos);
 
     const std::string noLimit = messageOf(
@@ -126,6 +126,27 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
                                        "limits.urdf");
         });
     EXPECT_NE(badLimits.find("joint 'j'"), std::string::npos) << badLimits;
+
+    const std::string shortBox = messageOf(
+        []
+        {
+            RobotModel::fromUrdfString(
+                R"(<robot name="r"><link name="a"><collision><geometry><box size="1 1"/></geometry></collision></link></robot>)",
+                "box.urdf");
+        });
+    EXPECT_EQ(shortBox.rfind("box.urdf: malformed URDF: ", 0), 0u) << shortBox; // urdfdom drops it, we do not
+    EXPECT_THROW(RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"><collision><geometry>
+                   <cylinder radius="0.1" length="0"/></geometry></collision></link></robot>)",
+                                            "cyl.urdf"),
+                 Error);
+    const std::string brokenTree = messageOf(
+        []
+        {
+            RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/>
+              <joint name="j" type="fixed"><parent link="a"/><child link="zz"/></joint></robot>)",
+                                       "tree.urdf");
+        });
+    EXPECT_NE(brokenTree.find("[zz]"), std::string::npos) << brokenTree;
 }
 
 TEST(RobotModel, PlanningGroupRejectsFixedUnknownAndRepeatedJoints)

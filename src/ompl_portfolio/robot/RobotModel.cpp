@@ -4,6 +4,8 @@
 #include <ompl_portfolio/core/Error.h>
 
 #include <console_bridge/console.h>
+#include <ompl/util/Console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -22,12 +24,21 @@ namespace ompl_portfolio::robot
         class CapturingHandler : public console_bridge::OutputHandler
         {
         public:
+            explicit CapturingHandler(const std::string &source) : source_(source) {}
             void log(const std::string &text, console_bridge::LogLevel level, const char *, int) override
             {
-                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError.empty())
-                    firstError = text;
+                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+                {
+                    // urdfdom reports the innermost problem first, then the enclosing elements.
+                    errors += (errors.empty() ? "" : "; ") + text;
+                }
+                else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+                    OMPL_WARN("%s: urdfdom: %s", source_.c_str(), text.c_str());
             }
-            std::string firstError;
+            std::string errors;
+
+        private:
+            const std::string &source_;
         };
 
         std::mutex &parseMutex()
@@ -78,10 +89,17 @@ namespace ompl_portfolio::robot
 
     RobotModel RobotModel::fromUrdfString(const std::string &xml, const std::string &source)
     {
+        {
+            // urdfdom's XML errors carry no line; TinyXML2's do.
+            tinyxml2::XMLDocument doc;
+            if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
+                throw fileError(source, static_cast<std::size_t>(doc.ErrorLineNum()),
+                                std::string("malformed URDF: not well-formed XML (") + doc.ErrorName() + ")");
+        }
         urdf::ModelInterfaceSharedPtr urdfModel;
         {
             std::lock_guard<std::mutex> lock(parseMutex());
-            CapturingHandler handler;
+            CapturingHandler handler(source);
             console_bridge::OutputHandler *previous = console_bridge::getOutputHandler();
             console_bridge::useOutputHandler(&handler);
             try
@@ -90,13 +108,14 @@ namespace ompl_portfolio::robot
             }
             catch (const std::exception &e)
             {
-                handler.firstError = e.what();
+                handler.errors = e.what();
             }
             console_bridge::useOutputHandler(previous);
-            if (!urdfModel)
-                throw Error(
-                    source + ": malformed URDF: " +
-                    oneLine(handler.firstError.empty() ? "urdfdom could not parse it" : handler.firstError));
+            // urdfdom drops some bad elements (e.g. `<box size="1 1"/>`) with an error message
+            // and still returns a model: any error it reports makes the file malformed.
+            if (!urdfModel || !handler.errors.empty())
+                throw Error(source + ": malformed URDF: " +
+                            oneLine(handler.errors.empty() ? "urdfdom could not parse it" : handler.errors));
         }
 
         RobotModel model;
@@ -154,8 +173,21 @@ namespace ompl_portfolio::robot
                 default:
                     throw Error(source + ": link '" + ul->name + "': unknown collision geometry type");
                 }
-                if (!(shape.size.array() >= 0.0).all() || !shape.size.allFinite())
-                    throw Error(source + ": link '" + ul->name + "': collision geometry with negative size");
+                // urdfdom fills missing numbers with 0 (`<box size="1 1"/>` reads as 1 1 0), so a
+                // degenerate primitive is the sign of a malformed attribute.
+                const int used = shape.kind == CollisionShape::Kind::Box        ? 3
+                                 : shape.kind == CollisionShape::Kind::Cylinder ? 2
+                                                                                : 1;
+                if (!(shape.size.head(used).array() > 0.0).all() || !shape.size.allFinite())
+                {
+                    std::ostringstream size;
+                    size << shape.size.head(used).transpose();
+                    throw Error(source + ": link '" + ul->name + "': <collision> " +
+                                (used == 3   ? "<box size"
+                                 : used == 2 ? "<cylinder radius/length"
+                                             : "<sphere radius") +
+                                "> '" + size.str() + "' must be positive numbers");
+                }
                 link.shapes.push_back(shape);
             }
             model.links_.push_back(std::move(link));
