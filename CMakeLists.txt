@@ -96,6 +96,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/nn/EnsembleModel.cpp
   src/ompl_portfolio/nn/ModelDocument.cpp
   src/ompl_portfolio/nn/RuntimePredictor.cpp
+  src/ompl_portfolio/nn/Applicability.cpp
   src/ompl_portfolio/nn/RuntimeDataset.cpp
   src/ompl_portfolio/nn/train/TrainingLoop.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
@@ -147,6 +148,7 @@ add_executable(ompl_portfolio_cli
   src/cli/EvaluateCommand.cpp
   src/cli/ExplainCommand.cpp
   src/cli/EnsembleCommand.cpp
+  src/cli/CalibrateCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

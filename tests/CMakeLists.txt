@@ -48,7 +48,7 @@ ompl_portfolio_add_test(test_graph
 
 ompl_portfolio_add_test(test_nn
   SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/FcNetworkTest.cpp
-          nn/FcModelTest.cpp nn/RuntimeDatasetTest.cpp
+          nn/FcModelTest.cpp nn/RuntimeDatasetTest.cpp nn/ApplicabilityTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 # Loads the shipped models/ files (old-format compatibility).
 target_compile_definitions(test_nn PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -17,4 +17,5 @@ namespace ompl_portfolio::cli
     void addEvaluateCommand(CLI::App &app);
     void addExplainCommand(CLI::App &app);
     void addEnsembleCommand(CLI::App &app);
+    void addCalibrateCommand(CLI::App &app);
 } // namespace ompl_portfolio::cli

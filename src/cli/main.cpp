@@ -26,6 +26,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addEvaluateCommand(app);
     ompl_portfolio::cli::addExplainCommand(app);
     ompl_portfolio::cli::addEnsembleCommand(app);
+    ompl_portfolio::cli::addCalibrateCommand(app);
     try
     {
         app.parse(argc, argv);

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/scene/Scene.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    struct RuntimeDataset;
+    struct DatasetSplit;
+    class LabelDatabase;
+
+    /// What a model was trained on, so a problem unlike its training data gets the fallback
+    /// instead of a guess: the scene kind (planar or spatial), the state space, the range of
+    /// every hand-made feature (baselines/ProblemFeatures.h) on the training split, a
+    /// Mahalanobis distance of those features to the training split with a threshold chosen on
+    /// the validation split, and the range the labels (mean seconds) can take. Stored as the
+    /// `applicability` section of a model file (docs/formats.md); `ompl_portfolio calibrate`
+    /// adds it to a trained model without changing its weights.
+    struct Applicability
+    {
+        static constexpr const char *kFormat = "ompl_portfolio.applicability/1";
+
+        /// 2 (planar scenes) or 3 (spatial).
+        int sceneDimension{2};
+        /// The state space type the labels were made in: "SE2", "SE3" (stateSpaceTypeName()).
+        std::string stateSpace{"SE2"};
+        /// handMadeFeatureNames() when the record was made; a reader checks they still agree.
+        std::vector<std::string> featureNames;
+        /// Per feature, the smallest and largest value on the training split.
+        std::vector<double> featureMin, featureMax;
+        /// A value further than rangeTolerance x (max - min) outside [min, max] is outside.
+        double rangeTolerance{0.1};
+        /// Standardisation of the features for the distance: z = (x - mean) / scale.
+        std::vector<double> featureMean, featureScale;
+        /// Inverse of the (shrunk) covariance of z on the training split, features x features.
+        Eigen::MatrixXd precision;
+        /// Shrinkage towards the identity used for the covariance (makes it invertible when a
+        /// feature is constant or two are collinear).
+        double shrinkage{0.05};
+        /// A Mahalanobis distance above this is outside: thresholdMargin x the largest distance
+        /// of a validation problem.
+        double distanceThreshold{0.0};
+        double thresholdMargin{1.25};
+        /// Smallest label (mean seconds) on the training split and the labelling time limit.
+        double labelMinSeconds{0.0};
+        double labelMaxSeconds{0.0};
+        /// Predicted seconds are clamped to [labelMin / clampMargin, labelMax x clampMargin].
+        double clampMargin{1.5};
+        /// A prediction more than absurdFactor x outside the label range is a fallback, not a choice.
+        double absurdFactor{100.0};
+        /// The training data's fingerprint (as in the model's training record) and split sizes.
+        std::string dataFingerprint;
+        std::size_t trainProblems{0}, validationProblems{0};
+
+        /// Why a problem with this scene, planned in a space of type `stateSpace`, is outside
+        /// the record; empty if it is inside. Cheap: the hand-made features and one
+        /// matrix-vector product.
+        std::string outsideReason(const Scene &scene, const std::string &stateSpace) const;
+        /// Mahalanobis distance of hand-made features to the training split.
+        double distance(const std::vector<float> &features) const;
+        /// Checks predicted log seconds and clamps them into the label range. Returns why the
+        /// prediction cannot be used (a non-finite or absurd value), empty if it can.
+        std::string clampLogSeconds(std::vector<double> &logSeconds, const std::vector<std::string> &planners) const;
+
+        /// The section as compact JSON text (an object).
+        std::string toJsonText() const;
+        /// Reads the section; throws Error "model 'ORIGIN': field 'applicability.x' ...".
+        static Applicability fromJsonText(const std::string &text, const std::string &origin);
+    };
+
+    /// "SE2", "SE3", "RealVector", ... for an OMPL state space type (ompl::base::StateSpaceType).
+    std::string stateSpaceTypeName(int type);
+
+    /// The record of a model trained on `dataset` with `split`: features of the training
+    /// problems (ranges, mean, covariance), the threshold from the validation problems, the
+    /// label range from the training problems and the dataset's timeout. Throws Error if a side
+    /// of the split is empty.
+    Applicability calibrateApplicability(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                         const std::string &stateSpace = "SE2");
+
+    /// The model document `modelText` with `record` as its `applicability` section (replacing
+    /// one already there) and its checksum recomputed; every other byte of meaning unchanged.
+    std::string withApplicability(const std::string &modelText, const Applicability &record,
+                                  const std::string &origin);
+
+    /// What calibrateModel() did.
+    struct Calibration
+    {
+        /// The model document with its new `applicability` section.
+        std::string modelText;
+        Applicability record;
+        /// Held-out (test split) problems, and how many of them the record puts outside: for the
+        /// report only, the threshold is chosen on the validation split.
+        std::size_t testProblems{0}, testOutside{0};
+    };
+
+    /// Adds an applicability record to a trained model (any kind) without touching its weights:
+    /// reloads the model's training data from `db` (its planners; the data fingerprint must match
+    /// the model's training record), re-makes the model's split (its seed and fractions) and
+    /// calibrates on it. Throws Error naming the model or the database.
+    Calibration calibrateModel(const std::string &modelText, const std::string &origin, const LabelDatabase &db,
+                               const std::string &stateSpace = "SE2");
+
+    /// The `applicability` section of a model document, if it has one (checked as fromJsonText).
+    /// Throws Error naming `origin` for a malformed section.
+    bool applicabilityOfModel(const std::string &modelText, const std::string &origin, Applicability &record);
+} // namespace ompl_portfolio

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands.h"
+
+#include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/nn/Applicability.h"
+
+#include <cstdio>
+
+namespace ompl_portfolio::cli
+{
+    void addCalibrateCommand(CLI::App &app)
+    {
+        struct Options
+        {
+            std::string model, db, out, stateSpace{"SE2"};
+        };
+        auto o = std::make_shared<Options>();
+        CLI::App *cmd = app.add_subcommand(
+            "calibrate", "Add an applicability record to a trained model (what it was trained on, so the "
+                         "PortfolioPlanner falls back on problems unlike it); the weights are not changed");
+        cmd->add_option("model", o->model, "Model file (any kind)")->required();
+        cmd->add_option("--db", o->db, "The label database the model was trained on")->required();
+        cmd->add_option("--out", o->out, "Model file to write (default: MODEL itself)");
+        cmd->add_option("--state-space", o->stateSpace, "State space type the labels were made in")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"SE2", "SE3"}));
+        cmd->callback(
+            [o]
+            {
+                const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
+                const Calibration c = calibrateModel(readFile(o->model, "model"), o->model, db, o->stateSpace);
+                const std::string out = o->out.empty() ? o->model : o->out;
+                writeFileAtomically(out, c.modelText, "model");
+                std::printf("wrote %s: %s %s scenes, %zu hand-made features (train %zu, validation %zu problems), "
+                            "Mahalanobis threshold %.4g, labels %.4g .. %.4g s; %zu of %zu test problems outside\n",
+                            out.c_str(), c.record.sceneDimension == 2 ? "planar" : "spatial",
+                            c.record.stateSpace.c_str(), c.record.featureNames.size(), c.record.trainProblems,
+                            c.record.validationProblems, c.record.distanceThreshold, c.record.labelMinSeconds,
+                            c.record.labelMaxSeconds, c.testOutside, c.testProblems);
+            });
+    }
+} // namespace ompl_portfolio::cli

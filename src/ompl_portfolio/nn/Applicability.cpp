@@ -1,0 +1,437 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/nn/Applicability.h"
+
+#include "ompl_portfolio/baselines/ProblemFeatures.h"
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/label/LabelDatabase.h"
+#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
+#include "ModelDocument.h"
+
+#include <ompl/base/StateSpaceTypes.h>
+
+#include <nlohmann/json.hpp>
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace ompl_portfolio
+{
+    using nlohmann::ordered_json;
+
+    namespace
+    {
+        std::string number(double value)
+        {
+            std::ostringstream out;
+            out.precision(4);
+            out << value;
+            return out.str();
+        }
+
+        const char *sceneKindName(int dimension)
+        {
+            return dimension == 2 ? "planar" : "spatial";
+        }
+
+        /// Tolerance around [lo, hi]: a fraction of the span, never below a relative epsilon
+        /// (a feature constant on the training split must still match exactly up to rounding).
+        double toleranceOf(double lo, double hi, double fraction)
+        {
+            const double magnitude = std::max({1.0, std::abs(lo), std::abs(hi)});
+            return std::max(fraction * (hi - lo), 1e-6 * magnitude);
+        }
+
+        std::vector<double> featuresOf(const Scene &scene)
+        {
+            const std::vector<float> f = handMadeFeatures(scene);
+            return std::vector<double>(f.begin(), f.end());
+        }
+
+        /// Checked reading of the section; errors are "model 'ORIGIN': field 'applicability.x' ...".
+        class SectionReader
+        {
+        public:
+            explicit SectionReader(std::string origin) : origin_(std::move(origin)) {}
+
+            [[noreturn]] void fail(const std::string &field, const std::string &what) const
+            {
+                throw Error("model '" + origin_ + "': field 'applicability" + (field.empty() ? "" : "." + field) +
+                            "' " + what);
+            }
+            const ordered_json &at(const ordered_json &j, const std::string &path, const char *key) const
+            {
+                if (!j.is_object() || !j.contains(key))
+                    fail(path + key, "is missing");
+                return j.at(key);
+            }
+            double real(const ordered_json &j, const std::string &path, const char *key, double lo,
+                        double hi) const
+            {
+                const ordered_json &v = at(j, path, key);
+                if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < lo ||
+                    v.get<double>() > hi)
+                    fail(path + key, "must be a finite number in [" + number(lo) + ", " + number(hi) + "]");
+                return v.get<double>();
+            }
+            std::size_t count(const ordered_json &j, const std::string &path, const char *key) const
+            {
+                const ordered_json &v = at(j, path, key);
+                if (!v.is_number_unsigned() || v.get<unsigned long long>() > (1ULL << 40))
+                    fail(path + key, "must be a non-negative integer");
+                return static_cast<std::size_t>(v.get<unsigned long long>());
+            }
+            std::string text(const ordered_json &j, const std::string &path, const char *key) const
+            {
+                const ordered_json &v = at(j, path, key);
+                if (!v.is_string())
+                    fail(path + key, "must be a string");
+                return v.get<std::string>();
+            }
+            std::vector<double> reals(const ordered_json &j, const std::string &path, const char *key,
+                                      std::size_t size, bool positive) const
+            {
+                const ordered_json &v = at(j, path, key);
+                if (!v.is_array() || v.size() != size)
+                    fail(path + key, "must hold " + std::to_string(size) + " numbers");
+                std::vector<double> values;
+                for (const ordered_json &x : v)
+                {
+                    if (!x.is_number() || !std::isfinite(x.get<double>()) || (positive && !(x.get<double>() > 0.0)))
+                        fail(path + key, positive ? "must hold positive finite numbers" : "must hold finite numbers");
+                    values.push_back(x.get<double>());
+                }
+                return values;
+            }
+
+        private:
+            std::string origin_;
+        };
+    } // namespace
+
+    std::string stateSpaceTypeName(int type)
+    {
+        switch (type)
+        {
+        case ompl::base::STATE_SPACE_REAL_VECTOR:
+            return "RealVector";
+        case ompl::base::STATE_SPACE_SO2:
+            return "SO2";
+        case ompl::base::STATE_SPACE_SO3:
+            return "SO3";
+        case ompl::base::STATE_SPACE_SE2:
+            return "SE2";
+        case ompl::base::STATE_SPACE_SE3:
+            return "SE3";
+        case ompl::base::STATE_SPACE_TIME:
+            return "Time";
+        case ompl::base::STATE_SPACE_DISCRETE:
+            return "Discrete";
+        default:
+            return "type " + std::to_string(type);
+        }
+    }
+
+    double Applicability::distance(const std::vector<float> &features) const
+    {
+        const Eigen::Index n = static_cast<Eigen::Index>(featureMean.size());
+        Eigen::VectorXd z(n);
+        for (Eigen::Index i = 0; i < n; ++i)
+        {
+            const std::size_t k = static_cast<std::size_t>(i);
+            z[i] = (static_cast<double>(features[k]) - featureMean[k]) / featureScale[k];
+        }
+        return std::sqrt(std::max(0.0, z.dot(precision * z)));
+    }
+
+    std::string Applicability::outsideReason(const Scene &scene, const std::string &space) const
+    {
+        if (scene.dimension != sceneDimension)
+            return std::string("the model was trained on ") + sceneKindName(sceneDimension) + " scenes, this one is " +
+                   sceneKindName(scene.dimension);
+        if (space != stateSpace)
+            return "the model was trained in " + stateSpace + " state spaces, this problem's is " + space;
+        std::vector<float> features;
+        try
+        {
+            features = handMadeFeatures(scene);
+        }
+        catch (const std::exception &e)
+        {
+            return std::string("cannot compute the hand-made features (") + e.what() + ")";
+        }
+        for (std::size_t i = 0; i < featureNames.size(); ++i)
+        {
+            const double v = features[i], lo = featureMin[i], hi = featureMax[i];
+            const double tolerance = toleranceOf(lo, hi, rangeTolerance);
+            if (!std::isfinite(v) || v < lo - tolerance || v > hi + tolerance)
+                return "feature '" + featureNames[i] + "' = " + number(v) + " is outside the training range [" +
+                       number(lo) + ", " + number(hi) + "]";
+        }
+        const double d = distance(features);
+        if (!(d <= distanceThreshold))
+            return "Mahalanobis distance " + number(d) + " of the hand-made features to the training set is above " +
+                   number(distanceThreshold) + " (" + number(thresholdMargin) + " x the validation maximum)";
+        return {};
+    }
+
+    std::string Applicability::clampLogSeconds(std::vector<double> &logSeconds,
+                                               const std::vector<std::string> &planners) const
+    {
+        const double lo = std::log(labelMinSeconds), hi = std::log(labelMaxSeconds);
+        const double absurd = std::log(absurdFactor), clamp = std::log(clampMargin);
+        for (std::size_t i = 0; i < logSeconds.size(); ++i)
+        {
+            double &s = logSeconds[i];
+            const std::string &name = i < planners.size() ? planners[i] : std::to_string(i);
+            if (!std::isfinite(s))
+                return "the model predicted a non-finite time for " + name;
+            if (s > hi + absurd || s < lo - absurd)
+                return "the model predicted " + number(std::exp(s)) + " s for " + name + ", more than " +
+                       number(absurdFactor) + " x outside the label range [" + number(labelMinSeconds) + ", " +
+                       number(labelMaxSeconds) + "] s";
+            s = std::clamp(s, lo - clamp, hi + clamp);
+        }
+        return {};
+    }
+
+    std::string Applicability::toJsonText() const
+    {
+        ordered_json j;
+        j["format"] = kFormat;
+        j["scene"] = sceneKindName(sceneDimension);
+        j["state_space"] = stateSpace;
+        j["data_fingerprint"] = dataFingerprint;
+        j["train_problems"] = trainProblems;
+        j["validation_problems"] = validationProblems;
+        j["features"] = {{"source", "hand-made"},
+                         {"names", featureNames},
+                         {"min", featureMin},
+                         {"max", featureMax},
+                         {"range_tolerance", rangeTolerance},
+                         {"mean", featureMean},
+                         {"scale", featureScale}};
+        std::vector<double> flat(precision.data(), precision.data() + precision.size());
+        j["distance"] = {{"kind", "mahalanobis"},
+                         {"shrinkage", shrinkage},
+                         {"precision", flat},
+                         {"threshold", distanceThreshold},
+                         {"threshold_margin", thresholdMargin}};
+        j["labels"] = {{"min_s", labelMinSeconds},
+                       {"max_s", labelMaxSeconds},
+                       {"clamp_margin", clampMargin},
+                       {"absurd_factor", absurdFactor}};
+        return j.dump();
+    }
+
+    Applicability Applicability::fromJsonText(const std::string &text, const std::string &origin)
+    {
+        const SectionReader r(origin);
+        const ordered_json j = ordered_json::parse(text, nullptr, false);
+        if (!j.is_object())
+            r.fail("", "must be a JSON object");
+        Applicability a;
+        const std::string format = r.text(j, "", "format");
+        if (format != kFormat)
+            r.fail("format", "is '" + format + "', this program reads '" + std::string(kFormat) + "'");
+        const std::string scene = r.text(j, "", "scene");
+        if (scene != "planar" && scene != "spatial")
+            r.fail("scene", "must be \"planar\" or \"spatial\"");
+        a.sceneDimension = scene == "planar" ? 2 : 3;
+        a.stateSpace = r.text(j, "", "state_space");
+        a.dataFingerprint = r.text(j, "", "data_fingerprint");
+        a.trainProblems = r.count(j, "", "train_problems");
+        a.validationProblems = r.count(j, "", "validation_problems");
+
+        const ordered_json &f = r.at(j, "", "features");
+        if (r.text(f, "features.", "source") != "hand-made")
+            r.fail("features.source", "must be \"hand-made\"");
+        const ordered_json &names = r.at(f, "features.", "names");
+        if (!names.is_array() || names.size() != handMadeFeatureNames().size())
+            r.fail("features.names", "must list the " + std::to_string(handMadeFeatureNames().size()) +
+                                         " hand-made features");
+        for (std::size_t i = 0; i < names.size(); ++i)
+        {
+            if (!names[i].is_string() || names[i].get<std::string>() != handMadeFeatureNames()[i])
+                r.fail("features.names", "must be the hand-made features of this program, in order (" +
+                                             std::to_string(i) + ": expected '" + handMadeFeatureNames()[i] + "')");
+            a.featureNames.push_back(names[i].get<std::string>());
+        }
+        const std::size_t n = a.featureNames.size();
+        a.featureMin = r.reals(f, "features.", "min", n, false);
+        a.featureMax = r.reals(f, "features.", "max", n, false);
+        for (std::size_t i = 0; i < n; ++i)
+            if (a.featureMin[i] > a.featureMax[i])
+                r.fail("features.min", "is above features.max for '" + a.featureNames[i] + "'");
+        a.rangeTolerance = r.real(f, "features.", "range_tolerance", 0.0, 100.0);
+        a.featureMean = r.reals(f, "features.", "mean", n, false);
+        a.featureScale = r.reals(f, "features.", "scale", n, true);
+
+        const ordered_json &d = r.at(j, "", "distance");
+        if (r.text(d, "distance.", "kind") != "mahalanobis")
+            r.fail("distance.kind", "must be \"mahalanobis\"");
+        a.shrinkage = r.real(d, "distance.", "shrinkage", 0.0, 1.0);
+        const std::vector<double> flat = r.reals(d, "distance.", "precision", n * n, false);
+        a.precision = Eigen::Map<const Eigen::MatrixXd>(flat.data(), static_cast<Eigen::Index>(n),
+                                                        static_cast<Eigen::Index>(n));
+        a.distanceThreshold = r.real(d, "distance.", "threshold", 0.0, 1e12);
+        a.thresholdMargin = r.real(d, "distance.", "threshold_margin", 1.0, 1e6);
+
+        const ordered_json &l = r.at(j, "", "labels");
+        a.labelMinSeconds = r.real(l, "labels.", "min_s", 1e-12, 1e9);
+        a.labelMaxSeconds = r.real(l, "labels.", "max_s", a.labelMinSeconds, 1e9);
+        a.clampMargin = r.real(l, "labels.", "clamp_margin", 1.0, 1e6);
+        a.absurdFactor = r.real(l, "labels.", "absurd_factor", 1.0, 1e12);
+        return a;
+    }
+
+    Applicability calibrateApplicability(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                         const std::string &stateSpace)
+    {
+        if (split.train.empty() || split.validation.empty())
+            throw Error("calibration needs problems on the training and the validation split (train " +
+                        std::to_string(split.train.size()) + ", validation " +
+                        std::to_string(split.validation.size()) + ")");
+        if (!(dataset.timeoutSeconds > 0.0))
+            throw Error("the label database records no timeout_s; the label range is unknown");
+        Applicability a;
+        a.stateSpace = stateSpace;
+        a.featureNames = handMadeFeatureNames();
+        a.dataFingerprint = dataset.fingerprint;
+        a.trainProblems = split.train.size();
+        a.validationProblems = split.validation.size();
+        const std::size_t n = a.featureNames.size();
+
+        std::vector<std::vector<double>> train;
+        int dimension = 0;
+        a.labelMinSeconds = dataset.timeoutSeconds;
+        for (std::size_t index : split.train)
+        {
+            const LabelledProblem &p = dataset.problems[index];
+            const Scene scene = p.problem.scene();
+            if (dimension != 0 && scene.dimension != dimension)
+                throw Error("the training split mixes planar and spatial scenes");
+            dimension = scene.dimension;
+            train.push_back(featuresOf(scene));
+            for (double t : p.meanSeconds)
+                if (t > 0.0)
+                    a.labelMinSeconds = std::min(a.labelMinSeconds, t);
+        }
+        a.sceneDimension = dimension;
+        a.labelMaxSeconds = dataset.timeoutSeconds;
+
+        a.featureMin.assign(n, std::numeric_limits<double>::infinity());
+        a.featureMax.assign(n, -std::numeric_limits<double>::infinity());
+        a.featureMean.assign(n, 0.0);
+        for (const auto &x : train)
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                a.featureMin[i] = std::min(a.featureMin[i], x[i]);
+                a.featureMax[i] = std::max(a.featureMax[i], x[i]);
+                a.featureMean[i] += x[i] / static_cast<double>(train.size());
+            }
+        a.featureScale.assign(n, 1.0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            double variance = 0.0;
+            for (const auto &x : train)
+                variance += (x[i] - a.featureMean[i]) * (x[i] - a.featureMean[i]);
+            variance /= static_cast<double>(std::max<std::size_t>(1, train.size() - 1));
+            // A constant feature keeps scale 1: the range check already pins it.
+            if (std::sqrt(variance) > 1e-9 * std::max(1.0, std::abs(a.featureMean[i])))
+                a.featureScale[i] = std::sqrt(variance);
+        }
+        const Eigen::Index m = static_cast<Eigen::Index>(n);
+        Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(m, m);
+        for (const auto &x : train)
+        {
+            Eigen::VectorXd z(m);
+            for (Eigen::Index i = 0; i < m; ++i)
+                z[i] = (x[static_cast<std::size_t>(i)] - a.featureMean[static_cast<std::size_t>(i)]) /
+                       a.featureScale[static_cast<std::size_t>(i)];
+            covariance += z * z.transpose();
+        }
+        covariance /= static_cast<double>(std::max<std::size_t>(1, train.size() - 1));
+        const Eigen::MatrixXd shrunk =
+            (1.0 - a.shrinkage) * covariance + a.shrinkage * Eigen::MatrixXd::Identity(m, m);
+        a.precision = shrunk.ldlt().solve(Eigen::MatrixXd::Identity(m, m));
+        a.precision = 0.5 * (a.precision + a.precision.transpose()).eval();
+
+        double largest = 0.0;
+        for (std::size_t index : split.validation)
+        {
+            const std::vector<float> f = handMadeFeatures(dataset.problems[index].problem.scene());
+            largest = std::max(largest, a.distance(f));
+        }
+        a.distanceThreshold = a.thresholdMargin * largest;
+        return a;
+    }
+
+    std::string withApplicability(const std::string &modelText, const Applicability &record,
+                                  const std::string &origin)
+    {
+        ordered_json j = ordered_json::parse(modelText, nullptr, false);
+        if (!j.is_object() || !j.contains("fnv1a64") || !j["fnv1a64"].is_string())
+            throw Error("model '" + origin + "': not a model document (a JSON object with field 'fnv1a64')");
+        if (j["fnv1a64"].get<std::string>() != modelDocumentChecksum(j))
+            throw Error("model '" + origin + "': checksum mismatch: the file is corrupted or was edited");
+        j.erase("fnv1a64");
+        j.erase("applicability");
+        j["applicability"] = ordered_json::parse(record.toJsonText());
+        j["fnv1a64"] = modelDocumentChecksum(j);
+        return j.dump() + "\n";
+    }
+
+    Calibration calibrateModel(const std::string &modelText, const std::string &origin, const LabelDatabase &db,
+                               const std::string &stateSpace)
+    {
+        const std::unique_ptr<RuntimePredictor> predictor = predictorFromText(modelText, origin); // validates
+        const ordered_json j = ordered_json::parse(modelText);
+        const ModelReader r(origin);
+        const ordered_json &training = r.at(j, "training");
+        const std::string fingerprint = r.string(training, "data_fingerprint", "training.");
+        const ordered_json &seed = r.at(training, "split_seed", "training.");
+        if (!seed.is_number_unsigned())
+            r.fail("field 'training.split_seed' must be a non-negative integer");
+        auto fraction = [&](const char *key)
+        {
+            const ordered_json &v = r.at(training, key, "training.");
+            if (!v.is_number() || !(v.get<double>() > 0.0 && v.get<double>() < 1.0))
+                r.fail(std::string("field 'training.") + key + "' must be a number in (0, 1)");
+            return v.get<double>();
+        };
+        const double testFraction = fraction("test_fraction"), validationFraction = fraction("validation_fraction");
+
+        const RuntimeDataset dataset = loadDataset(db, predictor->planners());
+        if (dataset.fingerprint != fingerprint)
+            throw Error("model '" + origin + "' was trained on data " + fingerprint + ", label database '" + db.path() +
+                        "' holds data " + dataset.fingerprint + " for its planners");
+        const DatasetSplit split =
+            splitByProblem(dataset, seed.get<std::uint64_t>(), testFraction, validationFraction);
+
+        Calibration result;
+        result.record = calibrateApplicability(dataset, split, stateSpace);
+        result.modelText = withApplicability(modelText, result.record, origin);
+        predictorFromText(result.modelText, origin); // the written document must load as the same model
+        result.testProblems = split.test.size();
+        for (std::size_t index : split.test)
+        {
+            const Scene scene = dataset.problems[index].problem.scene();
+            if (!result.record.outsideReason(scene, stateSpace).empty())
+                ++result.testOutside;
+        }
+        return result;
+    }
+
+    bool applicabilityOfModel(const std::string &modelText, const std::string &origin, Applicability &record)
+    {
+        const ordered_json j = ordered_json::parse(modelText, nullptr, false);
+        if (!j.is_object() || !j.contains("applicability"))
+            return false;
+        record = Applicability::fromJsonText(j["applicability"].dump(), origin);
+        return true;
+    }
+} // namespace ompl_portfolio

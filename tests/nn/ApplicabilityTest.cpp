@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/baselines/ProblemFeatures.h"
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/nn/Applicability.h"
+#include "ompl_portfolio/nn/GnnModel.h"
+#include "ompl_portfolio/nn/RuntimeDataset.h"
+#include "ompl_portfolio/problems/Nav2dGenerator.h"
+
+#include "support/ErrorOf.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+
+using namespace ompl_portfolio;
+
+namespace
+{
+    /// Generated nav2d problems with made-up labels (i-dependent, within (0, 1] s), split 40/10/10.
+    struct Calibrated
+    {
+        RuntimeDataset dataset;
+        DatasetSplit split;
+        Applicability record;
+    };
+
+    Calibrated calibrated()
+    {
+        Calibrated c;
+        c.dataset.planners = {"RRT", "RRTConnect"};
+        c.dataset.timeoutSeconds = 1.0;
+        c.dataset.fingerprint = "0123456789abcdef";
+        for (std::uint64_t i = 0; i < 60; ++i)
+        {
+            LabelledProblem p;
+            p.problem = Nav2dGenerator().generate(7, i);
+            p.meanSeconds = {0.001 * static_cast<double>(i + 1), 1.0};
+            p.solvedRuns = {1, 0};
+            p.runs = {1, 1};
+            c.dataset.problems.push_back(p);
+            (i < 40 ? c.split.train : i < 50 ? c.split.validation : c.split.test).push_back(i);
+        }
+        c.record = calibrateApplicability(c.dataset, c.split);
+        return c;
+    }
+
+    const Calibrated &shared()
+    {
+        static const Calibrated c = calibrated();
+        return c;
+    }
+
+    GnnModel smallModel()
+    {
+        GnnArchitecture a;
+        a.edgeConv = {{8}};
+        a.head = {4};
+        a.outputs = 2;
+        GnnModel model(a, GraphOptions{}, PredictionTask::Regress, {"RRT", "RRTConnect"});
+        model.network().initialize(5);
+        model.trainingJson = R"({"data_fingerprint":"0123456789abcdef"})";
+        return model;
+    }
+} // namespace
+
+TEST(Applicability, RecordsTheTrainingSplitAndAcceptsEveryValidationProblem)
+{
+    const Calibrated &c = shared();
+    const Applicability &a = c.record;
+    EXPECT_EQ(a.sceneDimension, 2);
+    EXPECT_EQ(a.stateSpace, "SE2");
+    EXPECT_EQ(a.featureNames, handMadeFeatureNames());
+    EXPECT_EQ(a.trainProblems, 40u);
+    EXPECT_EQ(a.validationProblems, 10u);
+    EXPECT_EQ(a.dataFingerprint, "0123456789abcdef");
+    EXPECT_DOUBLE_EQ(a.labelMinSeconds, 0.001); // the smallest training label
+    EXPECT_DOUBLE_EQ(a.labelMaxSeconds, 1.0);   // the labelling limit
+    for (std::size_t i : c.split.train)
+    {
+        const std::vector<float> f = handMadeFeatures(c.dataset.problems[i].problem.scene());
+        for (std::size_t k = 0; k < f.size(); ++k)
+        {
+            EXPECT_GE(f[k], a.featureMin[k]);
+            EXPECT_LE(f[k], a.featureMax[k]);
+        }
+    }
+    for (std::size_t i : c.split.validation)
+        EXPECT_EQ(a.outsideReason(c.dataset.problems[i].problem.scene(), "SE2"), "") << i;
+    EXPECT_GT(a.distanceThreshold, 0.0);
+}
+
+TEST(Applicability, SaysWhyAProblemIsOutside)
+{
+    const Applicability &a = shared().record;
+    const Nav2dProblem inside = Nav2dGenerator().generate(7, 0);
+
+    Scene spatial = inside.scene();
+    spatial.dimension = 3;
+    EXPECT_NE(a.outsideReason(spatial, "SE2").find("trained on planar scenes, this one is spatial"), std::string::npos);
+    EXPECT_NE(a.outsideReason(inside.scene(), "SE3").find("trained in SE2 state spaces, this problem's is SE3"),
+              std::string::npos);
+
+    Nav2dProblem crowded = inside;
+    crowded.obstacles.clear();
+    for (int i = 0; i < 12; ++i)
+        crowded.obstacles.push_back(PlanarBox{PlanarPose{0.05 + 0.07 * i, 0.2, 0.0}, 0.02, 0.3});
+    EXPECT_NE(a.outsideReason(crowded.scene(), "SE2").find("feature 'obstacles' = 12 is outside the training range"),
+              std::string::npos)
+        << a.outsideReason(crowded.scene(), "SE2");
+
+    Scene noGoal = inside.scene();
+    noGoal.objects.pop_back();
+    EXPECT_NE(a.outsideReason(noGoal, "SE2").find("cannot compute the hand-made features"), std::string::npos);
+}
+
+TEST(Applicability, TheDistanceGrowsAwayFromTheTrainingMeanAndTheThresholdBitesWithinTheRanges)
+{
+    Applicability a = shared().record;
+    std::vector<float> atMean(a.featureMean.begin(), a.featureMean.end());
+    EXPECT_NEAR(a.distance(atMean), 0.0, 1e-6);
+    double previous = 0.0;
+    for (int k = 1; k <= 3; ++k)
+    {
+        std::vector<float> shifted = atMean;
+        shifted[6] += static_cast<float>(k * a.featureScale[6]); // start_goal_distance
+        EXPECT_GT(a.distance(shifted), previous);
+        previous = a.distance(shifted);
+    }
+    // With a threshold of zero, every real problem is outside by distance, not by a range.
+    a.distanceThreshold = 0.0;
+    const std::string reason = a.outsideReason(Nav2dGenerator().generate(7, 45).scene(), "SE2");
+    EXPECT_NE(reason.find("Mahalanobis distance"), std::string::npos) << reason;
+}
+
+TEST(Applicability, ClampsPredictionsToTheLabelRangeAndRefusesAbsurdOnes)
+{
+    const Applicability &a = shared().record;
+    const std::vector<std::string> planners{"RRT", "RRTConnect"};
+    std::vector<double> scores{std::log(40.0), std::log(0.01)};
+    EXPECT_EQ(a.clampLogSeconds(scores, planners), "");
+    EXPECT_NEAR(std::exp(scores[0]), a.labelMaxSeconds * a.clampMargin, 1e-12);
+    EXPECT_NEAR(std::exp(scores[1]), 0.01, 1e-12);
+
+    std::vector<double> tiny{std::log(1e-6), 0.0};
+    EXPECT_EQ(a.clampLogSeconds(tiny, planners), "");
+    EXPECT_NEAR(std::exp(tiny[0]), a.labelMinSeconds / a.clampMargin, 1e-12);
+
+    std::vector<double> huge{std::log(1e269), 0.0};
+    EXPECT_NE(a.clampLogSeconds(huge, planners).find("for RRT, more than 100 x outside the label range"),
+              std::string::npos);
+    std::vector<double> nan{0.0, std::numeric_limits<double>::quiet_NaN()};
+    EXPECT_EQ(a.clampLogSeconds(nan, planners), "the model predicted a non-finite time for RRTConnect");
+}
+
+TEST(Applicability, TheSectionRoundTripsAndEveryBadFieldIsNamed)
+{
+    const Applicability &a = shared().record;
+    const Applicability b = Applicability::fromJsonText(a.toJsonText(), "m.json");
+    EXPECT_EQ(b.toJsonText(), a.toJsonText());
+    EXPECT_TRUE(b.precision.isApprox(a.precision));
+
+    const auto j = nlohmann::ordered_json::parse(a.toJsonText());
+    auto broken = [&](auto edit)
+    {
+        nlohmann::ordered_json copy = j;
+        edit(copy);
+        return test::errorOf([&] { Applicability::fromJsonText(copy.dump(), "m.json"); });
+    };
+    EXPECT_EQ(broken([](auto &d) { d["format"] = "ompl_portfolio.applicability/9"; }),
+              "model 'm.json': field 'applicability.format' is 'ompl_portfolio.applicability/9', this program "
+              "reads 'ompl_portfolio.applicability/1'");
+    EXPECT_EQ(broken([](auto &d) { d["labels"].erase("max_s"); }),
+              "model 'm.json': field 'applicability.labels.max_s' is missing");
+    EXPECT_NE(broken([](auto &d) { d["features"]["scale"][3] = 0.0; })
+                  .find("field 'applicability.features.scale' must hold positive finite numbers"),
+              std::string::npos);
+    EXPECT_NE(broken([](auto &d) { d["distance"]["precision"].erase(0); })
+                  .find("field 'applicability.distance.precision' must hold 100 numbers"),
+              std::string::npos);
+    EXPECT_NE(broken([](auto &d) { d["features"]["names"][0] = "boxes"; }).find("expected 'obstacles'"),
+              std::string::npos);
+    EXPECT_NE(broken([](auto &d) { d["scene"] = "flat"; }).find("field 'applicability.scene'"), std::string::npos);
+}
+
+TEST(Applicability, AddedToAModelFileWithoutChangingItsPredictions)
+{
+    const GnnModel model = smallModel();
+    const std::string text = model.toText();
+    Applicability none;
+    EXPECT_FALSE(applicabilityOfModel(text, "m.json", none)); // files without the section still load
+
+    const std::string calibrated = withApplicability(text, shared().record, "m.json");
+    const GnnModel reloaded = GnnModel::fromText(calibrated, "m.json"); // checksum recomputed
+    const Scene scene = Nav2dGenerator().generate(7, 3).scene();
+    EXPECT_EQ(reloaded.predict(scene), model.predict(scene));
+    Applicability read;
+    ASSERT_TRUE(applicabilityOfModel(calibrated, "m.json", read));
+    EXPECT_EQ(read.toJsonText(), shared().record.toJsonText());
+    // Calibrating again replaces the section instead of adding a second one.
+    EXPECT_EQ(withApplicability(calibrated, shared().record, "m.json"), calibrated);
+
+    std::string edited = text;
+    edited.replace(edited.find("\"regress\""), 9, "\"classify\"");
+    EXPECT_NE(test::errorOf([&] { withApplicability(edited, shared().record, "m.json"); }).find("checksum mismatch"),
+              std::string::npos);
+}
+
+TEST(Applicability, TheShippedModelsCarryARecordOfTheirTrainingData)
+{
+    for (const char *name : {"nav2d_gnn_regress.json", "nav2d_trees.json", "nav2d_gnn_trees_ensemble.json"})
+    {
+        const std::string path = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/models/" + name;
+        const std::string text = readFile(path, "model");
+        Applicability record;
+        ASSERT_TRUE(applicabilityOfModel(text, path, record)) << name;
+        const auto document = nlohmann::json::parse(text);
+        EXPECT_EQ(record.dataFingerprint, document["training"]["data_fingerprint"].get<std::string>()) << name;
+        EXPECT_EQ(record.labelMaxSeconds, 1.0) << name; // data/nav2d's labelling limit
+        EXPECT_EQ(record.sceneDimension, 2) << name;
+        EXPECT_EQ(record.stateSpace, "SE2") << name;
+    }
+}
