@@ -4,6 +4,7 @@
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/planning/Nav2dSetup.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
+#include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 #include "support/Problems.h"
 #include "support/TempDirectory.h"
@@ -11,6 +12,8 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
@@ -73,7 +76,9 @@ namespace
     protected:
         void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
 
-        Nav2dProblem problem{test::easyProblem("easy")};
+        // A problem like the default model's training data (the same generator and seed as
+        // data/nav2d; every planner solves it in under a millisecond), so the model applies.
+        Nav2dProblem problem{Nav2dGenerator().generate(2026, 2)};
         Nav2dPlanningContext context{makePlanningContext(problem)};
     };
 } // namespace
@@ -150,6 +155,23 @@ TEST_F(PortfolioPlannerTest, ParametersAreDeclaredTheOmplWay)
     EXPECT_THROW(planner.setChildren("RRT,Portfolio"), Error);
     EXPECT_THROW(planner.setFallback("Dijkstra"), Error);
     EXPECT_THROW(planner.setScheduleFactor(-1.0), Error);
+    EXPECT_THROW(planner.setSceneProviderName("no-such-provider"), Error);
+
+    // OMPL's contract: setParam() returns false for a refused value, never throws, and the
+    // value stays as it was.
+    EXPECT_FALSE(planner.params().setParam("schedule_factor", "-1"));
+    EXPECT_FALSE(planner.params().setParam("schedule_factor", "nan"));
+    EXPECT_FALSE(planner.params().setParam("schedule_factor", "2x"));
+    EXPECT_EQ(planner.getScheduleFactor(), 0.0);
+    EXPECT_TRUE(planner.params().setParam("schedule_factor", "2"));
+    EXPECT_EQ(planner.getScheduleFactor(), 2.0);
+    EXPECT_FALSE(planner.params().setParam("children", "Nope"));
+    EXPECT_EQ(planner.getChildren(), "RRTConnect,RRT");
+    EXPECT_FALSE(planner.params().setParam("fallback", "Nope"));
+    EXPECT_FALSE(planner.params().setParam("fallback", "Portfolio"));
+    EXPECT_EQ(planner.getFallback(), "");
+    EXPECT_FALSE(planner.params().setParam("scene_provider", "no-such-provider"));
+    EXPECT_EQ(planner.getSceneProviderName(), "");
 }
 
 TEST_F(PortfolioPlannerTest, SetupBeforeAProblemDefinitionExists)
@@ -184,23 +206,66 @@ TEST_F(PortfolioPlannerTest, WithoutSceneProviderFallsBackToTheSingleBestPlanner
         << selection.fallbackReason;
     EXPECT_EQ(selection.ranking.front(), defaultPredictor()->singleBestPlanner());
     EXPECT_EQ(defaultPredictor()->singleBestPlanner(), "RRTConnect"); // recorded in the shipped model
+    ompl::base::PlannerData data(context.si);
+    planner.getPlannerData(data);
+    EXPECT_EQ(data.properties.at("fallback BOOLEAN"), "1");
+    EXPECT_NE(data.properties.at("fallback reason VARCHAR(512)").find("no scene provider"), std::string::npos);
 }
 
-TEST_F(PortfolioPlannerTest, UnreadableModelFallsBackAndNamesTheFile)
+TEST_F(PortfolioPlannerTest, OmplDefaultFallbackRunsWhatSimpleSetupWouldRun)
+{
+    PortfolioPlanner planner(context.si);
+    ASSERT_TRUE(planner.params().setParam("fallback", kOmplDefaultFallback));
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    // What SimpleSetup would run without a planner: LBKPIECE1 for SE(2) with a goal state.
+    const std::string omplDefault = ompl::tools::SelfConfig::getDefaultPlanner(context.pdef->getGoal())->getName();
+    EXPECT_EQ(omplDefault, "LBKPIECE1");
+    EXPECT_EQ(planner.lastSelection().ran, std::vector<std::string>{omplDefault});
+    EXPECT_EQ(context.pdef->getSolutions().front().plannerName_, omplDefault);
+}
+
+TEST_F(PortfolioPlannerTest, UnreadableModelIsRefusedWhenSetAndTheOldModelStays)
 {
     ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
     test::TempDirectory dir;
     test::writeBytes(dir.file("model.json"), "{\"format\": \"ompl_portfolio.model/1\", \"kind\"");
     PortfolioPlanner planner(context.si);
-    planner.setModel(dir.file("model.json"));
-    planner.setFallback("TRRT");
+    try
+    {
+        planner.setModel(dir.file("model.json"));
+        ADD_FAILURE() << "a truncated model was accepted";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(dir.file("model.json")), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(planner.params().setParam("model", dir.file("model.json")));
+    EXPECT_FALSE(planner.params().setParam("model", dir.file("missing.json")));
+    EXPECT_EQ(planner.getModel(), "");
     planner.setProblemDefinition(context.pdef);
     ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
-    const auto &selection = planner.lastSelection();
-    EXPECT_NE(selection.fallbackReason.find(dir.file("model.json")), std::string::npos)
-        << selection.fallbackReason;
-    EXPECT_EQ(selection.ranking.front(), "TRRT");
-    EXPECT_TRUE(std::isnan(selection.predictedSeconds.front()));
+    EXPECT_TRUE(planner.lastSelection().fallbackReason.empty()) << planner.lastSelection().fallbackReason;
+}
+
+TEST_F(PortfolioPlannerTest, ABadModelThenTheDefaultLeavesNoStaleError)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setProblemDefinition(context.pdef);
+    EXPECT_FALSE(planner.params().setParam("model", "/bad"));
+    EXPECT_TRUE(planner.params().setParam("model", ""));
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(planner.lastSelection().fallbackReason.empty()) << planner.lastSelection().fallbackReason;
+    // A good file after a bad one, then back to the default.
+    test::TempDirectory dir;
+    test::writeBytes(dir.file("model.json"), defaultModelText());
+    EXPECT_TRUE(planner.params().setParam("model", dir.file("model.json")));
+    EXPECT_EQ(planner.getModel(), dir.file("model.json"));
+    planner.clear();
+    context.pdef->clearSolutionPaths();
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(planner.lastSelection().fallbackReason.empty()) << planner.lastSelection().fallbackReason;
 }
 
 TEST_F(PortfolioPlannerTest, ModelOfAnotherFeatureSchemaFallsBack)
@@ -346,4 +411,213 @@ TEST_F(PortfolioPlannerTest, ClearBetweenRunsStartsAFreshChild)
         child->getPlannerData(data);
         EXPECT_EQ(data.numVertices(), 0u) << child->getName(); // every child's tree was dropped
     }
+}
+
+namespace
+{
+    /// A state of the block inside the problem's first obstacle.
+    ompl::base::ScopedState<> stateInFirstObstacle(const Nav2dPlanningContext &context, const Nav2dProblem &problem)
+    {
+        ompl::base::ScopedState<ompl::base::SE2StateSpace> state(context.si);
+        state->setX(problem.obstacles.front().pose.x);
+        state->setY(problem.obstacles.front().pose.y);
+        state->setYaw(0.0);
+        return ompl::base::ScopedState<>(state);
+    }
+
+    std::vector<std::string> paperPlanners()
+    {
+        return {"RRT", "RRTConnect", "TRRT", "LazyRRT"};
+    }
+} // namespace
+
+TEST_F(PortfolioPlannerTest, AFallbackSetAfterSetupRuns)
+{
+    PortfolioPlanner planner(context.si); // no scene provider: every solve falls back
+    planner.setProblemDefinition(context.pdef);
+    planner.setup();
+    EXPECT_EQ(planner.children().size(), 4u);
+    ASSERT_TRUE(planner.params().setParam("fallback", "PRM"));
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner.lastSelection().ran, std::vector<std::string>{"PRM"});
+    EXPECT_EQ(context.pdef->getSolutions().front().plannerName_, "PRM");
+    ompl::base::PlannerData data(context.si);
+    planner.getPlannerData(data);
+    EXPECT_EQ(data.properties.at("chosen planner VARCHAR(128)"), "PRM");
+    EXPECT_EQ(planner.childNames()[std::stoul(data.properties.at("chosen planner index INTEGER"))], "PRM");
+}
+
+TEST_F(PortfolioPlannerTest, AFallbackWhoseNameDiffersFromItsRegistryNameRuns)
+{
+    // AnytimePathShortening calls itself "APS": children are looked up by registry name.
+    PortfolioPlanner planner(context.si);
+    planner.setFallback("AnytimePathShortening");
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION); // APS uses all of its time
+    EXPECT_EQ(planner.lastSelection().ran, std::vector<std::string>{"AnytimePathShortening"});
+    std::vector<std::string> expected = defaultPredictor()->planners();
+    expected.push_back("AnytimePathShortening"); // the fallback joins the model's children
+    EXPECT_EQ(planner.childNames(), expected);
+}
+
+TEST_F(PortfolioPlannerTest, ScheduleWithAnInvalidStartStopsEvenIfOnlyASolutionWouldStopIt)
+{
+    auto predictor =
+        std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.02, 0.01, 0.03, 0.04});
+    PortfolioPlanner planner(context.si, predictor);
+    planner.setSceneProvider(RigidBodySceneProvider::forProblem(problem));
+    planner.setScheduleFactor(2.0);
+    context.pdef->clearStartStates();
+    context.pdef->addStartState(stateInFirstObstacle(context, problem));
+    planner.setProblemDefinition(context.pdef);
+    // Only an exact solution (never possible) or, as a safety net for the test, 30 s end it.
+    const auto condition = ompl::base::plannerOrTerminationCondition(
+        ompl::base::exactSolnPlannerTerminationCondition(context.pdef),
+        ompl::base::timedPlannerTerminationCondition(30.0));
+    EXPECT_EQ(planner.solve(condition), ompl::base::PlannerStatus::INVALID_START);
+    // Found before any child ran (as it is for an invalid goal, which crashes OMPL's FMT).
+    EXPECT_EQ(planner.lastSelection().slices, 0);
+    EXPECT_TRUE(planner.lastSelection().ran.empty());
+    EXPECT_FALSE(planner.lastSelection().ranking.empty()); // the decision is still logged
+}
+
+TEST_F(PortfolioPlannerTest, APreTerminatedSolveReportsNoOldTree)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    context.pdef->clearSolutionPaths();
+    EXPECT_EQ(planner.solve(ompl::base::plannerAlwaysTerminatingCondition()), ompl::base::PlannerStatus::TIMEOUT);
+    ompl::base::PlannerData data(context.si);
+    planner.getPlannerData(data);
+    EXPECT_EQ(data.numVertices(), 0u);
+    EXPECT_EQ(data.properties.at("children run INTEGER"), "0");
+}
+
+TEST_F(PortfolioPlannerTest, NonFiniteWeightsGiveTheFallbackNeverAChoice)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    auto model = std::make_shared<GnnModel>(GnnArchitecture{}, GraphOptions{}, PredictionTask::Regress,
+                                            paperPlanners());
+    model->network().initialize(3);
+    for (float &w : model->network().parameters())
+        w = 1e30f; // as a weight of 1e300 in a file becomes: overflowing sums, NaN scores
+    PortfolioPlanner planner(context.si, model);
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto &selection = planner.lastSelection();
+    EXPECT_TRUE(selection.fallbackReason.find("non-finite") != std::string::npos ||
+                selection.fallbackReason.find("absurd") != std::string::npos)
+        << selection.fallbackReason;
+    EXPECT_TRUE(std::isnan(selection.predictedSeconds.front()));
+}
+
+TEST_F(PortfolioPlannerTest, AbsurdPredictionsFallBackWithoutARecord)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    auto predictor =
+        std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{1e-52, 0.01, 0.03, 1e269});
+    PortfolioPlanner planner(context.si, predictor);
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NE(planner.lastSelection().fallbackReason.find("absurd"), std::string::npos)
+        << planner.lastSelection().fallbackReason;
+}
+
+TEST_F(PortfolioPlannerTest, TheShippedModelKnowsWhatItWasTrainedOn)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setup();
+    ASSERT_NE(planner.applicability(), nullptr) << "the compiled-in model has no applicability section";
+    EXPECT_EQ(planner.applicability()->sceneDimension, 2);
+    EXPECT_EQ(planner.applicability()->stateSpace, "SE2");
+
+    // Ten barriers: more than the training data ever had.
+    Nav2dProblem crowded = problem;
+    crowded.id = "crowded";
+    crowded.obstacles.clear();
+    for (int i = 0; i < 10; ++i)
+        crowded.obstacles.push_back(PlanarBox{PlanarPose{0.05 + 0.08 * i, 0.2, 0.0}, 0.02, 0.3});
+    Nav2dPlanningContext crowdedContext = makePlanningContext(crowded);
+    PortfolioPlanner outside(crowdedContext.si);
+    outside.setSceneProvider(RigidBodySceneProvider::forProblem(crowded));
+    outside.setProblemDefinition(crowdedContext.pdef);
+    outside.solve(1.0);
+    EXPECT_NE(outside.lastSelection().fallbackReason.find("outside the training range"), std::string::npos)
+        << outside.lastSelection().fallbackReason;
+}
+
+TEST_F(PortfolioPlannerTest, PredictionsAreClampedToTheLabelRangeAndAbsurdOnesFallBack)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    auto record = std::make_shared<Applicability>();
+    PortfolioPlanner probe(context.si);
+    probe.setup();
+    ASSERT_NE(probe.applicability(), nullptr);
+    *record = *probe.applicability(); // the shipped model's record: labels up to 1 s
+    ASSERT_EQ(record->labelMaxSeconds, 1.0);
+
+    auto slow = std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.02, 0.01, 0.03, 40.0});
+    PortfolioPlanner clamped(context.si, slow);
+    clamped.setApplicability(record);
+    clamped.setProblemDefinition(context.pdef);
+    ASSERT_EQ(clamped.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(clamped.lastSelection().fallbackReason.empty()) << clamped.lastSelection().fallbackReason;
+    EXPECT_EQ(clamped.lastSelection().ranking.back(), "LazyRRT");
+    EXPECT_NEAR(clamped.lastSelection().predictedSeconds.back(), record->labelMaxSeconds * record->clampMargin, 1e-9);
+
+    auto absurd = std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.02, 0.01, 0.03, 1e5});
+    PortfolioPlanner refused(context.si, absurd);
+    refused.setApplicability(record);
+    context.pdef->clearSolutionPaths();
+    refused.setProblemDefinition(context.pdef);
+    ASSERT_EQ(refused.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NE(refused.lastSelection().fallbackReason.find("outside the label range"), std::string::npos)
+        << refused.lastSelection().fallbackReason;
+}
+
+TEST_F(PortfolioPlannerTest, ADecisionIsCachedPerSceneAndReportedAsSuch)
+{
+    ScopedProvider provider("boxes", RigidBodySceneProvider::forProblem(problem));
+    PortfolioPlanner planner(context.si);
+    planner.setProblemDefinition(context.pdef);
+    ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const PortfolioPlanner::Selection cold = planner.lastSelection();
+    EXPECT_FALSE(cold.cached);
+    for (int run = 0; run < 2; ++run)
+    {
+        planner.clear(); // as ompl::tools::Benchmark does before every run
+        context.pdef->clearSolutionPaths();
+        ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(planner.lastSelection().cached);
+        EXPECT_EQ(planner.lastSelection().ranking, cold.ranking);
+        EXPECT_EQ(planner.lastSelection().predictedSeconds, cold.predictedSeconds);
+        ompl::base::PlannerData data(context.si);
+        planner.getPlannerData(data);
+        EXPECT_EQ(data.properties.at("selection cached BOOLEAN"), "1");
+    }
+    // Another goal is another problem.
+    ompl::base::ScopedState<ompl::base::SE2StateSpace> goal(context.si);
+    goal->setX(problem.goal.x);
+    goal->setY(problem.goal.y);
+    goal->setYaw(problem.goal.theta + 0.5);
+    context.pdef->setGoalState(goal);
+    planner.clear();
+    planner.solve(5.0);
+    EXPECT_FALSE(planner.lastSelection().cached);
+    // A new model forgets every decision.
+    planner.setModel("");
+    planner.setChildren("RRT,RRTConnect");
+    planner.clear();
+    planner.solve(5.0);
+    EXPECT_FALSE(planner.lastSelection().cached);
+}
+
+TEST_F(PortfolioPlannerTest, SolveWithoutAProblemDefinitionIsAnError)
+{
+    PortfolioPlanner planner(context.si);
+    planner.setup();
+    EXPECT_THROW(planner.solve(0.1), Error);
 }

@@ -2,10 +2,14 @@
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/nn/DefaultModel.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
+#include "CheckedParam.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/String.h>
 #include <ompl/util/Time.h>
@@ -22,6 +26,54 @@ namespace ompl_portfolio
         {
             return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
         }
+
+        double parseFactor(const std::string &text)
+        {
+            std::size_t used = 0;
+            double value = 0.0;
+            try
+            {
+                value = std::stod(text, &used);
+            }
+            catch (const std::exception &)
+            {
+                used = 0;
+            }
+            if (used == 0 || text.find_first_not_of(" \t", used) != std::string::npos)
+                throw Error("schedule_factor '" + text + "' is not a number");
+            return value;
+        }
+
+        /// A benchmark log value may not contain "; " or a line break (OMPL's log grammar).
+        std::string logValue(std::string text)
+        {
+            for (char &c : text)
+                if (c == ';' || c == '\n' || c == '\r')
+                    c = ',';
+            return text;
+        }
+
+        bool problemLevelFailure(ompl::base::PlannerStatus status)
+        {
+            return status == ompl::base::PlannerStatus::INVALID_START ||
+                   status == ompl::base::PlannerStatus::INVALID_GOAL ||
+                   status == ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+
+        constexpr std::size_t kCacheCapacity = 4096;
+
+        /// The compiled-in model's applicability section, read once per process.
+        std::shared_ptr<const Applicability> defaultApplicability()
+        {
+            static const std::shared_ptr<const Applicability> record = []
+            {
+                auto parsed = std::make_shared<Applicability>();
+                return applicabilityOfModel(defaultModelText(), "the compiled-in default model", *parsed)
+                           ? std::shared_ptr<const Applicability>(std::move(parsed))
+                           : nullptr;
+            }();
+            return record;
+        }
     } // namespace
 
     PortfolioPlanner::PortfolioPlanner(const ompl::base::SpaceInformationPtr &si)
@@ -35,37 +87,88 @@ namespace ompl_portfolio
     {
         specs_.approximateSolutions = true; // children may report approximate solutions
         specs_.multithreaded = false;
-        declareParam<std::string>("model", this, &PortfolioPlanner::setModel, &PortfolioPlanner::getModel);
-        declareParam<std::string>("scene_provider", this, &PortfolioPlanner::setSceneProviderName,
-                                  &PortfolioPlanner::getSceneProviderName);
-        declareParam<std::string>("children", this, &PortfolioPlanner::setChildren,
-                                  &PortfolioPlanner::getChildren);
-        declareParam<std::string>("fallback", this, &PortfolioPlanner::setFallback,
-                                  &PortfolioPlanner::getFallback);
-        declareParam<double>("schedule_factor", this, &PortfolioPlanner::setScheduleFactor,
-                             &PortfolioPlanner::getScheduleFactor, "0.:0.5:100.");
+        auto declareCheckedParam = [this](const std::string &name, std::function<void(const std::string &)> set,
+                                          std::function<std::string()> get, const std::string &range = "")
+        { ompl_portfolio::declareCheckedParam(params(), getName(), name, std::move(set), std::move(get), range); };
+        declareCheckedParam(
+            "model", [this](const std::string &v) { setModel(v); }, [this] { return getModel(); });
+        declareCheckedParam(
+            "scene_provider", [this](const std::string &v) { setSceneProviderName(v); },
+            [this] { return getSceneProviderName(); });
+        declareCheckedParam(
+            "children", [this](const std::string &v) { setChildren(v); }, [this] { return getChildren(); });
+        declareCheckedParam(
+            "fallback", [this](const std::string &v) { setFallback(v); }, [this] { return getFallback(); });
+        declareCheckedParam(
+            "schedule_factor", [this](const std::string &v) { setScheduleFactor(parseFactor(v)); },
+            [this] { return ompl::toString(getScheduleFactor()); }, "0.:0.5:100.");
     }
 
     PortfolioPlanner::~PortfolioPlanner() = default;
 
+    void PortfolioPlanner::forgetChildren()
+    {
+        children_.clear();
+        childRegistryNames_.clear();
+        lastChild_.reset();
+        cache_.clear();
+        setup_ = false;
+    }
+
+    void PortfolioPlanner::loadModel(const std::string &path)
+    {
+        // Load first: a model that does not load leaves the planner as it was.
+        std::shared_ptr<const RuntimePredictor> predictor;
+        std::shared_ptr<const Applicability> record;
+        if (path.empty())
+        {
+            predictor = defaultPredictor();
+            record = defaultApplicability();
+        }
+        else
+        {
+            const std::string text = readFile(path, "model");
+            predictor = predictorFromText(text, path);
+            auto parsed = std::make_shared<Applicability>();
+            if (applicabilityOfModel(text, path, *parsed))
+                record = std::move(parsed);
+        }
+        modelPath_ = path;
+        explicitPredictor_.reset();
+        predictor_ = std::move(predictor);
+        if (!explicitApplicability_)
+            applicability_ = std::move(record);
+        predictorError_.clear();
+        cache_.clear();
+    }
+
     void PortfolioPlanner::setModel(const std::string &path)
     {
-        if (path == modelPath_)
+        if (path == modelPath_ && predictor_ && !explicitPredictor_)
             return;
-        modelPath_ = path;
-        predictor_.reset();
-        children_.clear();
-        setup_ = false;
+        loadModel(path);
+        forgetChildren(); // the model's planners may differ
     }
 
     void PortfolioPlanner::setSceneProviderName(const std::string &name)
     {
+        if (!name.empty())
+            sceneProviders().get(name); // throws for an unknown name, listing the known ones
         sceneProviderName_ = name;
+        cache_.clear();
     }
 
     void PortfolioPlanner::setSceneProvider(SceneProviderPtr provider)
     {
         sceneProvider_ = std::move(provider);
+        cache_.clear();
+    }
+
+    void PortfolioPlanner::setApplicability(std::shared_ptr<const Applicability> record)
+    {
+        applicability_ = std::move(record);
+        explicitApplicability_ = true;
+        cache_.clear();
     }
 
     void PortfolioPlanner::setChildren(const std::string &names)
@@ -74,31 +177,34 @@ namespace ompl_portfolio
         if (parsed == childNames_)
             return;
         childNames_ = std::move(parsed);
-        children_.clear();
-        setup_ = false;
+        forgetChildren();
     }
 
     std::string PortfolioPlanner::getChildren() const
     {
         if (!childNames_.empty())
             return joinPlannerNames(childNames_);
-        std::vector<std::string> names;
-        for (const auto &child : children_)
-            names.push_back(child->getName());
-        return joinPlannerNames(names);
+        return joinPlannerNames(childRegistryNames_);
     }
 
     void PortfolioPlanner::setFallback(const std::string &name)
     {
-        if (!name.empty())
-            planners().get(name);
+        if (!name.empty() && name != kOmplDefaultFallback)
+        {
+            if (!planners().contains(name))
+                throw Error("unknown fallback planner '" + name + "' (known: " + kOmplDefaultFallback + ", " +
+                            joinPlannerNames(planners().names()) + ")");
+            if (name == kPortfolioPlannerName)
+                throw Error("a Portfolio planner cannot be its own fallback");
+        }
         fallbackName_ = name;
+        cache_.clear(); // cached fallbacks name the old one; the child itself is made on demand
     }
 
     void PortfolioPlanner::setScheduleFactor(double factor)
     {
         if (!(factor >= 0.0) || !std::isfinite(factor))
-            throw Error("schedule_factor must be a finite number >= 0");
+            throw Error("schedule_factor must be a finite number >= 0, got " + ompl::toString(factor));
         scheduleFactor_ = factor;
     }
 
@@ -110,10 +216,8 @@ namespace ompl_portfolio
         {
             if (explicitPredictor_)
                 predictor_ = explicitPredictor_;
-            else if (modelPath_.empty())
-                predictor_ = defaultPredictor();
             else
-                predictor_ = loadPredictor(modelPath_);
+                loadModel(modelPath_);
         }
         catch (const std::exception &e)
         {
@@ -128,9 +232,57 @@ namespace ompl_portfolio
         std::vector<std::string> names = childNames_;
         if (names.empty())
             names = predictor_ ? predictor_->planners() : defaultPortfolio();
-        if (!fallbackName_.empty() && indexOf(names, fallbackName_) == names.size())
+        if (!fallbackName_.empty() && fallbackName_ != kOmplDefaultFallback && indexOf(names, fallbackName_) == names.size())
             names.push_back(fallbackName_); // a fallback outside the portfolio still has to run
         children_ = makePlanners(names, si_, pdef_);
+        childRegistryNames_ = names;
+    }
+
+    std::size_t PortfolioPlanner::ensureChild(const std::string &name)
+    {
+        const std::size_t index = indexOf(childRegistryNames_, name);
+        if (index < children_.size())
+            return index;
+        ompl::base::PlannerPtr child = makePlanners({name}, si_, pdef_).front();
+        children_.push_back(std::move(child));
+        childRegistryNames_.push_back(name);
+        return children_.size() - 1;
+    }
+
+    std::string PortfolioPlanner::omplDefaultPlanner() const
+    {
+        // What OMPL itself would run for this problem (SimpleSetup without a planner).
+        try
+        {
+            if (pdef_ && pdef_->getGoal())
+            {
+                const std::string name = ompl::tools::SelfConfig::getDefaultPlanner(pdef_->getGoal())->getName();
+                if (planners().contains(name))
+                    return name;
+            }
+        }
+        catch (const std::exception &e)
+        {
+            OMPL_WARN("%s: OMPL has no default planner for this problem (%s)", getName().c_str(), e.what());
+        }
+        return "RRTConnect";
+    }
+
+    std::string PortfolioPlanner::fallbackPlanner() const
+    {
+        if (fallbackName_ == kOmplDefaultFallback)
+            return omplDefaultPlanner();
+        if (!fallbackName_.empty())
+            return fallbackName_;
+        // Measured on problems the model does not fit (README, "Out of distribution"): the
+        // model's single best planner beat OMPL's default (LBKPIECE1 for SE(2)/SE(3)) there.
+        if (predictor_)
+        {
+            const std::string sbs = predictor_->singleBestPlanner();
+            if (indexOf(childRegistryNames_, sbs) < childRegistryNames_.size())
+                return sbs;
+        }
+        return omplDefaultPlanner();
     }
 
     void PortfolioPlanner::setup()
@@ -183,22 +335,45 @@ namespace ompl_portfolio
         return sceneProviders().get(names.front());
     }
 
-    PortfolioPlanner::Selection PortfolioPlanner::select() const
+    PortfolioPlanner::Selection PortfolioPlanner::select()
     {
         const ompl::time::point start = ompl::time::now();
         Selection selection;
-        std::vector<std::string> childNames;
-        for (const auto &child : children_)
-            childNames.push_back(child->getName());
+        const std::vector<std::string> &childNames = childRegistryNames_;
         const double unknown = std::numeric_limits<double>::quiet_NaN();
+        bool haveKey = false;
+        std::uint64_t key = 0;
 
         try
         {
             if (!predictor_)
-                throw Error(predictorError_);
+                throw Error(predictorError_.empty() ? std::string("no runtime model") : predictorError_);
             const Scene scene = sceneProvider()->sceneFor(*pdef_);
-            const std::vector<double> scores = predictor_->predict(scene);
+            key = sceneFingerprint(scene);
+            haveKey = true;
+            const auto hit = cache_.find(key);
+            if (hit != cache_.end())
+            {
+                selection = hit->second;
+                selection.cached = true;
+                selection.selectionSeconds = ompl::time::seconds(ompl::time::now() - start);
+                return selection;
+            }
+            if (applicability_)
+            {
+                const std::string outside =
+                    applicability_->outsideReason(scene, stateSpaceTypeName(si_->getStateSpace()->getType()));
+                if (!outside.empty())
+                    throw Error(outside);
+            }
+            std::vector<double> scores = predictor_->predict(scene);
             const std::vector<std::string> &modelPlanners = predictor_->planners();
+            if (predictor_->predictsTime() && applicability_)
+            {
+                const std::string absurd = applicability_->clampLogSeconds(scores, modelPlanners);
+                if (!absurd.empty())
+                    throw Error(absurd);
+            }
             // Children the model does not know go last, in the order given.
             std::vector<double> childScores(childNames.size(), std::numeric_limits<double>::infinity());
             for (std::size_t i = 0; i < childNames.size(); ++i)
@@ -208,29 +383,29 @@ namespace ompl_portfolio
                 {
                     if (!std::isfinite(scores[m]))
                         throw Error("the model predicted a non-finite score for " + childNames[i]);
+                    // Without a record of the label range, times beyond a nanosecond .. a
+                    // thousand hours are absurd, not a choice.
+                    if (predictor_->predictsTime() && !applicability_ && std::abs(scores[m]) > std::log(1e9))
+                        throw Error("the model predicted an absurd time " + ompl::toString(std::exp(scores[m])) +
+                                    " s for " + childNames[i]);
                     childScores[i] = scores[m];
                 }
             }
+            if (std::none_of(childScores.begin(), childScores.end(), [](double v) { return std::isfinite(v); }))
+                throw Error("the model predicts none of the children (" + joinPlannerNames(childNames) + ")");
             for (std::size_t i : rankingOf(childScores))
             {
                 selection.ranking.push_back(childNames[i]);
                 selection.predictedSeconds.push_back(
-                    predictor_->predictsTime() && std::isfinite(childScores[i]) ? std::exp(childScores[i])
-                                                                                : unknown);
+                    predictor_->predictsTime() && std::isfinite(childScores[i]) ? std::exp(childScores[i]) : unknown);
             }
-            if (std::none_of(childScores.begin(), childScores.end(),
-                             [](double v) { return std::isfinite(v); }))
-                throw Error("the model predicts none of the children (" + joinPlannerNames(childNames) + ")");
         }
         catch (const std::exception &e)
         {
             selection = Selection();
             selection.fallbackReason = e.what();
-            const std::string fallback =
-                !fallbackName_.empty() ? fallbackName_
-                : predictor_ && indexOf(childNames, predictor_->singleBestPlanner()) < childNames.size()
-                    ? predictor_->singleBestPlanner()
-                    : childNames.front();
+            const std::string fallback = fallbackPlanner();
+            ensureChild(fallback);
             selection.ranking.push_back(fallback);
             for (const std::string &name : childNames)
                 if (name != fallback)
@@ -238,33 +413,36 @@ namespace ompl_portfolio
             selection.predictedSeconds.assign(selection.ranking.size(), unknown);
         }
         selection.selectionSeconds = ompl::time::seconds(ompl::time::now() - start);
+        if (haveKey)
+        {
+            if (cache_.size() >= kCacheCapacity)
+                cache_.clear();
+            cache_.emplace(key, selection);
+        }
         return selection;
     }
 
     ompl::base::PlannerStatus PortfolioPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
+        if (!pdef_)
+            throw Error(getName() + ": solve() needs a problem definition (setProblemDefinition)");
         if (!isSetup())
             setup();
         checkValidity();
+        lastChild_.reset(); // getPlannerData() reports this solve's child only
 
         selection_ = select();
         if (!selection_.fallbackReason.empty())
-            OMPL_WARN("%s: cannot predict (%s); running %s", getName().c_str(),
-                      selection_.fallbackReason.c_str(), selection_.ranking.front().c_str());
+            OMPL_WARN("%s: cannot predict (%s); running %s", getName().c_str(), selection_.fallbackReason.c_str(),
+                      selection_.ranking.front().c_str());
         else
-            OMPL_DEBUG("%s: chose %s in %.1f us", getName().c_str(), selection_.ranking.front().c_str(),
-                       1e6 * selection_.selectionSeconds);
+            OMPL_DEBUG("%s: chose %s in %.1f us%s", getName().c_str(), selection_.ranking.front().c_str(),
+                       1e6 * selection_.selectionSeconds, selection_.cached ? " (cached)" : "");
 
-        auto childNamed = [this](const std::string &name)
-        {
-            return *std::find_if(children_.begin(), children_.end(),
-                                 [&](const ompl::base::PlannerPtr &child)
-                                 { return child->getName() == name; });
-        };
         auto run = [&](std::size_t rank, const ompl::base::PlannerTerminationCondition &condition)
         {
             const std::string &name = selection_.ranking[rank];
-            lastChild_ = childNamed(name);
+            lastChild_ = children_[ensureChild(name)];
             if (!lastChild_->isSetup())
                 lastChild_->setup();
             if (std::find(selection_.ran.begin(), selection_.ran.end(), name) == selection_.ran.end())
@@ -276,6 +454,10 @@ namespace ompl_portfolio
         ompl::base::PlannerStatus status = ompl::base::PlannerStatus::TIMEOUT;
         if (ptc())
             return status;
+        // Checked here, not left to the child: some of OMPL 1.5.2's planners crash on an invalid
+        // goal state (FMT dereferences the goal it could not add), and no child could solve it.
+        if (const ompl::base::PlannerStatus invalid = invalidStartOrGoal(); invalid != ompl::base::PlannerStatus::UNKNOWN)
+            return invalid;
         const bool schedule = scheduleFactor_ > 0.0 && std::isfinite(selection_.predictedSeconds.front());
         if (!schedule)
             return run(0, ptc);
@@ -294,6 +476,7 @@ namespace ompl_portfolio
         double slice = scheduleFactor_ * best;
         while (true)
         {
+            bool anyCanContinue = false;
             for (std::size_t i = 0; i < scheduled; ++i)
             {
                 if (ptc())
@@ -302,9 +485,39 @@ namespace ompl_portfolio
                                     ptc, ompl::base::timedPlannerTerminationCondition(slice)));
                 if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
                     return status;
+                // An invalid start or goal is the problem's, not the child's: no other slice
+                // can change it, and a condition that only stops on a solution would never end.
+                if (problemLevelFailure(status))
+                    return status;
+                anyCanContinue = anyCanContinue || status == ompl::base::PlannerStatus::TIMEOUT ||
+                                 status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
             }
+            if (!anyCanContinue) // every child crashed or aborted: more rounds would repeat that
+                return status;
             slice *= 2.0;
         }
+    }
+
+    ompl::base::PlannerStatus PortfolioPlanner::invalidStartOrGoal() const
+    {
+        auto valid = [this](const ompl::base::State *state)
+        { return state != nullptr && si_->satisfiesBounds(state) && si_->isValid(state); };
+        bool anyValidStart = false;
+        for (unsigned i = 0; i < pdef_->getStartStateCount() && !anyValidStart; ++i)
+            anyValidStart = valid(pdef_->getStartState(i));
+        if (!anyValidStart)
+        {
+            OMPL_ERROR("%s: no valid start state (%u given; in collision or out of bounds)", getName().c_str(),
+                       pdef_->getStartStateCount());
+            return ompl::base::PlannerStatus::INVALID_START;
+        }
+        if (const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
+            if (!valid(goal->getState()))
+            {
+                OMPL_ERROR("%s: the goal state is invalid (in collision or out of bounds)", getName().c_str());
+                return ompl::base::PlannerStatus::INVALID_GOAL;
+            }
+        return ompl::base::PlannerStatus::UNKNOWN;
     }
 
     void PortfolioPlanner::getPlannerData(ompl::base::PlannerData &data) const
@@ -316,13 +529,14 @@ namespace ompl_portfolio
             return;
         const std::string &chosen = selection_.ranking.front();
         data.properties["chosen planner VARCHAR(128)"] = chosen;
-        std::size_t chosenIndex = 0;
-        for (std::size_t i = 0; i < children_.size(); ++i)
-            if (children_[i]->getName() == chosen)
-                chosenIndex = i;
-        data.properties["chosen planner index INTEGER"] = std::to_string(chosenIndex);
+        const std::size_t chosenIndex = indexOf(childRegistryNames_, chosen);
+        data.properties["chosen planner index INTEGER"] =
+            std::to_string(chosenIndex < childRegistryNames_.size() ? chosenIndex : 0);
         data.properties["selection time us REAL"] = ompl::toString(1e6 * selection_.selectionSeconds);
+        data.properties["selection cached BOOLEAN"] = selection_.cached ? "1" : "0";
         data.properties["fallback BOOLEAN"] = selection_.fallbackReason.empty() ? "0" : "1";
+        if (!selection_.fallbackReason.empty())
+            data.properties["fallback reason VARCHAR(512)"] = logValue(selection_.fallbackReason);
         data.properties["children run INTEGER"] = std::to_string(selection_.ran.size());
         data.properties["child solve calls INTEGER"] = std::to_string(selection_.slices);
         for (std::size_t i = 0; i < selection_.ranking.size(); ++i)

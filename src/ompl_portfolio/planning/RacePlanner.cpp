@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
+#include "CheckedParam.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -37,7 +38,9 @@ namespace ompl_portfolio
     {
         specs_.approximateSolutions = true; // children may report approximate solutions
         specs_.multithreaded = true;
-        declareParam<std::string>("children", this, &RacePlanner::setChildren, &RacePlanner::getChildren);
+        declareCheckedParam(
+            params(), getName(), "children", [this](const std::string &names) { setChildren(names); },
+            [this] { return getChildren(); });
     }
 
     RacePlanner::~RacePlanner() = default;
