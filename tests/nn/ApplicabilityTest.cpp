@@ -144,7 +144,7 @@ TEST(Applicability, ClampsPredictionsToTheLabelRangeAndRefusesAbsurdOnes)
     EXPECT_NEAR(std::exp(scores[0]), a.labelMaxSeconds * a.clampMargin, 1e-12);
     EXPECT_NEAR(std::exp(scores[1]), 0.01, 1e-12);
 
-    std::vector<double> tiny{std::log(1e-6), 0.0};
+    std::vector<double> tiny{std::log(1e-4), 0.0}; // 10 x below the smallest label: clamped
     EXPECT_EQ(a.clampLogSeconds(tiny, planners), "");
     EXPECT_NEAR(std::exp(tiny[0]), a.labelMinSeconds / a.clampMargin, 1e-12);
 

@@ -360,13 +360,23 @@ namespace ompl_portfolio
         a.precision = shrunk.ldlt().solve(Eigen::MatrixXd::Identity(m, m));
         a.precision = 0.5 * (a.precision + a.precision.transpose()).eval();
 
-        double largest = 0.0;
+        // Both thresholds from the validation split: no validation problem is outside, with the
+        // same margin on the distance and on how far a feature may leave its training range.
+        double largest = 0.0, needed = 0.0;
         for (std::size_t index : split.validation)
         {
             const std::vector<float> f = handMadeFeatures(dataset.problems[index].problem.scene());
             largest = std::max(largest, a.distance(f));
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const double span = a.featureMax[i] - a.featureMin[i];
+                const double outside = std::max({0.0, a.featureMin[i] - f[i], f[i] - a.featureMax[i]});
+                if (outside > 0.0 && span > 0.0)
+                    needed = std::max(needed, outside / span);
+            }
         }
         a.distanceThreshold = a.thresholdMargin * largest;
+        a.rangeTolerance = std::max(a.rangeTolerance, a.thresholdMargin * needed);
         return a;
     }
 
