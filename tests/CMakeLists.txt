@@ -79,6 +79,10 @@ ompl_portfolio_add_test(test_planning
   SOURCES planning/PortfolioPlannerTest.cpp planning/RacePlannerTest.cpp planning/Nav2dSetupTest.cpp
   LIBRARIES Threads::Threads)
 
+# The planner contract over every planner in planners() (as the portfolio's child), Portfolio and Race.
+ompl_portfolio_add_test(test_planner_contract
+  SOURCES planning/PlannerContractTest.cpp)
+
 # Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
 ompl_portfolio_add_test(test_benchmark_runner
   SOURCES benchmark/BenchmarkRunnerTest.cpp)

@@ -184,7 +184,11 @@ namespace ompl_portfolio
     {
         if (!childNames_.empty())
             return joinPlannerNames(childNames_);
-        return joinPlannerNames(childRegistryNames_);
+        // The model's planners, the same before and after setup() (a fallback outside them is
+        // added as a child, but it is the `fallback` parameter's, not this one's).
+        if (const auto &model = predictor_ ? predictor_ : explicitPredictor_)
+            return joinPlannerNames(model->planners());
+        return joinPlannerNames(modelPath_.empty() ? defaultPredictor()->planners() : defaultPortfolio());
     }
 
     void PortfolioPlanner::setFallback(const std::string &name)
