@@ -4,3 +4,8 @@ find_package(benchmark REQUIRED)
 add_executable(bench_inference inference_benchmark.cpp)
 target_compile_options(bench_inference PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(bench_inference PRIVATE ompl_portfolio benchmark::benchmark)
+
+# PortfolioPlanner selection cost, cold and cached, in the calling thread and in a new thread per solve.
+add_executable(bench_selection selection_benchmark.cpp)
+target_compile_options(bench_selection PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+target_link_libraries(bench_selection PRIVATE ompl_portfolio benchmark::benchmark Threads::Threads)

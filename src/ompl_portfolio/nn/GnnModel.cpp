@@ -5,6 +5,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ModelDocument.h"
+#include "ScratchPool.h"
 #include "Softmax.h"
 
 #include <nlohmann/json.hpp>
@@ -73,7 +74,13 @@ namespace ompl_portfolio
                         " features per node, the model expects " + std::to_string(a.nodeFeatures));
         if (a.globalInputs > 0 && globalInputs == nullptr)
             throw Error("the model needs " + toString(global_) + " global inputs beside the graph");
-        thread_local std::vector<float> normalised, outputs, global;
+        struct Scratch
+        {
+            std::vector<float> normalised, outputs, global;
+        };
+        static ScratchPool<Scratch> pool; // shared by all threads, see ScratchPool.h
+        const auto scratch = pool.take();
+        std::vector<float> &normalised = scratch->normalised, &outputs = scratch->outputs, &global = scratch->global;
         if (global.size() < static_cast<std::size_t>(a.globalInputs))
             global.resize(static_cast<std::size_t>(a.globalInputs));
         for (int i = 0; i < a.globalInputs; ++i)

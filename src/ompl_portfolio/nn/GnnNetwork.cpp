@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "Dense.h"
+#include "ScratchPool.h"
 
 #include <cmath>
 
@@ -372,18 +373,25 @@ namespace ompl_portfolio
     void GnnNetwork::forward(const float *features, int n, const int *source, const int *target, int e,
                              const float *globalInputs, float *out) const
     {
-        // Per-thread scratch that only grows: after the largest graph has been seen once,
-        // inference allocates nothing.
-        thread_local std::vector<float> arena;
-        thread_local std::vector<int> nodeGraph;
-        thread_local Trace trace;
+        // Scratch that only grows, shared by all threads (ScratchPool.h): after the largest
+        // graph has been seen once, inference allocates nothing, in a new thread neither.
+        struct Scratch
+        {
+            std::vector<float> arena;
+            std::vector<int> nodeGraph;
+            Trace trace;
+        };
+        static ScratchPool<Scratch> pool;
+        const auto scratch = pool.take();
+        std::vector<float> &arena = scratch->arena;
+        std::vector<int> &nodeGraph = scratch->nodeGraph;
         const std::size_t size = traceSize(n, e, 1);
         if (arena.size() < size)
             arena.resize(size);
         if (nodeGraph.size() < static_cast<std::size_t>(n))
             nodeGraph.resize(static_cast<std::size_t>(n), 0);
-        forwardTrace(features, n, source, target, e, nodeGraph.data(), 1, globalInputs, arena.data(), trace);
-        std::copy_n(trace.output.data, architecture_.outputs, out);
+        forwardTrace(features, n, source, target, e, nodeGraph.data(), 1, globalInputs, arena.data(), scratch->trace);
+        std::copy_n(scratch->trace.output.data, architecture_.outputs, out);
     }
 
     Eigen::MatrixXf
