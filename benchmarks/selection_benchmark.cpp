@@ -46,10 +46,22 @@ namespace
         }
     }
 
-    void BM_SelectionCold(benchmark::State &state) { selection(state, false, false); }
-    void BM_SelectionCached(benchmark::State &state) { selection(state, true, false); }
-    void BM_SelectionColdNewThread(benchmark::State &state) { selection(state, false, true); }
-    void BM_SelectionCachedNewThread(benchmark::State &state) { selection(state, true, true); }
+    void BM_SelectionCold(benchmark::State &state)
+    {
+        selection(state, false, false);
+    }
+    void BM_SelectionCached(benchmark::State &state)
+    {
+        selection(state, true, false);
+    }
+    void BM_SelectionColdNewThread(benchmark::State &state)
+    {
+        selection(state, false, true);
+    }
+    void BM_SelectionCachedNewThread(benchmark::State &state)
+    {
+        selection(state, true, true);
+    }
 } // namespace
 
 BENCHMARK(BM_SelectionCold)->UseManualTime()->Unit(benchmark::kMicrosecond);

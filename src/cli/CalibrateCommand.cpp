@@ -29,15 +29,17 @@ namespace ompl_portfolio::cli
             [o]
             {
                 const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
-                const Calibration c = calibrateModel(readFile(o->model, "model"), o->model, db, o->stateSpace);
+                const Calibration c =
+                    calibrateModel(readFile(o->model, "model"), o->model, db, o->stateSpace);
                 const std::string out = o->out.empty() ? o->model : o->out;
                 writeFileAtomically(out, c.modelText, "model");
-                std::printf("wrote %s: %s %s scenes, %zu hand-made features (train %zu, validation %zu problems), "
-                            "Mahalanobis threshold %.4g, labels %.4g .. %.4g s; %zu of %zu test problems outside\n",
-                            out.c_str(), c.record.sceneDimension == 2 ? "planar" : "spatial",
-                            c.record.stateSpace.c_str(), c.record.featureNames.size(), c.record.trainProblems,
-                            c.record.validationProblems, c.record.distanceThreshold, c.record.labelMinSeconds,
-                            c.record.labelMaxSeconds, c.testOutside, c.testProblems);
+                std::printf(
+                    "wrote %s: %s %s scenes, %zu hand-made features (train %zu, validation %zu problems), "
+                    "Mahalanobis threshold %.4g, labels %.4g .. %.4g s; %zu of %zu test problems outside\n",
+                    out.c_str(), c.record.sceneDimension == 2 ? "planar" : "spatial",
+                    c.record.stateSpace.c_str(), c.record.featureNames.size(), c.record.trainProblems,
+                    c.record.validationProblems, c.record.distanceThreshold, c.record.labelMinSeconds,
+                    c.record.labelMaxSeconds, c.testOutside, c.testProblems);
             });
     }
 } // namespace ompl_portfolio::cli

@@ -99,21 +99,25 @@ TEST(Applicability, SaysWhyAProblemIsOutside)
 
     Scene spatial = inside.scene();
     spatial.dimension = 3;
-    EXPECT_NE(a.outsideReason(spatial, "SE2").find("trained on planar scenes, this one is spatial"), std::string::npos);
-    EXPECT_NE(a.outsideReason(inside.scene(), "SE3").find("trained in SE2 state spaces, this problem's is SE3"),
+    EXPECT_NE(a.outsideReason(spatial, "SE2").find("trained on planar scenes, this one is spatial"),
               std::string::npos);
+    EXPECT_NE(
+        a.outsideReason(inside.scene(), "SE3").find("trained in SE2 state spaces, this problem's is SE3"),
+        std::string::npos);
 
     Nav2dProblem crowded = inside;
     crowded.obstacles.clear();
     for (int i = 0; i < 12; ++i)
         crowded.obstacles.push_back(PlanarBox{PlanarPose{0.05 + 0.07 * i, 0.2, 0.0}, 0.02, 0.3});
-    EXPECT_NE(a.outsideReason(crowded.scene(), "SE2").find("feature 'obstacles' = 12 is outside the training range"),
+    EXPECT_NE(a.outsideReason(crowded.scene(), "SE2")
+                  .find("feature 'obstacles' = 12 is outside the training range"),
               std::string::npos)
         << a.outsideReason(crowded.scene(), "SE2");
 
     Scene noGoal = inside.scene();
     noGoal.objects.pop_back();
-    EXPECT_NE(a.outsideReason(noGoal, "SE2").find("cannot compute the hand-made features"), std::string::npos);
+    EXPECT_NE(a.outsideReason(noGoal, "SE2").find("cannot compute the hand-made features"),
+              std::string::npos);
 }
 
 TEST(Applicability, TheDistanceGrowsAwayFromTheTrainingMeanAndTheThresholdBitesWithinTheRanges)
@@ -169,9 +173,10 @@ TEST(Applicability, TheSectionRoundTripsAndEveryBadFieldIsNamed)
         edit(copy);
         return test::errorOf([&] { Applicability::fromJsonText(copy.dump(), "m.json"); });
     };
-    EXPECT_EQ(broken([](auto &d) { d["format"] = "ompl_portfolio.applicability/9"; }),
-              "model 'm.json': field 'applicability.format' is 'ompl_portfolio.applicability/9', this program "
-              "reads 'ompl_portfolio.applicability/1'");
+    EXPECT_EQ(
+        broken([](auto &d) { d["format"] = "ompl_portfolio.applicability/9"; }),
+        "model 'm.json': field 'applicability.format' is 'ompl_portfolio.applicability/9', this program "
+        "reads 'ompl_portfolio.applicability/1'");
     EXPECT_EQ(broken([](auto &d) { d["labels"].erase("max_s"); }),
               "model 'm.json': field 'applicability.labels.max_s' is missing");
     EXPECT_NE(broken([](auto &d) { d["features"]["scale"][3] = 0.0; })
@@ -182,7 +187,8 @@ TEST(Applicability, TheSectionRoundTripsAndEveryBadFieldIsNamed)
               std::string::npos);
     EXPECT_NE(broken([](auto &d) { d["features"]["names"][0] = "boxes"; }).find("expected 'obstacles'"),
               std::string::npos);
-    EXPECT_NE(broken([](auto &d) { d["scene"] = "flat"; }).find("field 'applicability.scene'"), std::string::npos);
+    EXPECT_NE(broken([](auto &d) { d["scene"] = "flat"; }).find("field 'applicability.scene'"),
+              std::string::npos);
 }
 
 TEST(Applicability, AddedToAModelFileWithoutChangingItsPredictions)
@@ -204,7 +210,8 @@ TEST(Applicability, AddedToAModelFileWithoutChangingItsPredictions)
 
     std::string edited = text;
     edited.replace(edited.find("\"regress\""), 9, "\"classify\"");
-    EXPECT_NE(test::errorOf([&] { withApplicability(edited, shared().record, "m.json"); }).find("checksum mismatch"),
+    EXPECT_NE(test::errorOf([&] { withApplicability(edited, shared().record, "m.json"); })
+                  .find("checksum mismatch"),
               std::string::npos);
 }
 
@@ -217,7 +224,8 @@ TEST(Applicability, TheShippedModelsCarryARecordOfTheirTrainingData)
         Applicability record;
         ASSERT_TRUE(applicabilityOfModel(text, path, record)) << name;
         const auto document = nlohmann::json::parse(text);
-        EXPECT_EQ(record.dataFingerprint, document["training"]["data_fingerprint"].get<std::string>()) << name;
+        EXPECT_EQ(record.dataFingerprint, document["training"]["data_fingerprint"].get<std::string>())
+            << name;
         EXPECT_EQ(record.labelMaxSeconds, 1.0) << name; // data/nav2d's labelling limit
         EXPECT_EQ(record.sceneDimension, 2) << name;
         EXPECT_EQ(record.stateSpace, "SE2") << name;

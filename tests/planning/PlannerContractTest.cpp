@@ -26,7 +26,8 @@ namespace
 {
     /// "Portfolio" and "Race" themselves; any other name is that planner as the portfolio's only
     /// child, run as its fallback (the model does not know most of them).
-    ompl::base::PlannerPtr plannerUnderTest(const std::string &name, const ompl::base::SpaceInformationPtr &si)
+    ompl::base::PlannerPtr plannerUnderTest(const std::string &name,
+                                            const ompl::base::SpaceInformationPtr &si)
     {
         if (name == kPortfolioPlannerName || name == kRacePlannerName)
             return planners().get(name)(si);
@@ -103,7 +104,8 @@ TEST_P(PlannerContract, AnInvalidStartOrGoalEndsWithoutASolutionAndWithoutHangin
     for (const bool invalidStart : {true, false})
     {
         const Nav2dPlanningContext context = makePlanningContext(easy);
-        const auto inObstacle = blockAt(context.si, easy.obstacles.front().pose.x, easy.obstacles.front().pose.y);
+        const auto inObstacle =
+            blockAt(context.si, easy.obstacles.front().pose.x, easy.obstacles.front().pose.y);
         if (invalidStart)
         {
             context.pdef->clearStartStates();
@@ -159,7 +161,8 @@ TEST_P(PlannerContract, RepeatedSolvesWithAndWithoutClear)
         EXPECT_EQ(cleared.numVertices(), 0u) << "clear() kept a tree";
         const ompl::base::PlannerStatus status = planner->solve(0.5);
         EXPECT_NE(status, ompl::base::PlannerStatus::CRASH) << run;
-        EXPECT_EQ(context.pdef->hasExactSolution(), status == ompl::base::PlannerStatus::EXACT_SOLUTION) << run;
+        EXPECT_EQ(context.pdef->hasExactSolution(), status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+            << run;
     }
 }
 

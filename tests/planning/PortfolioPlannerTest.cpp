@@ -209,7 +209,8 @@ TEST_F(PortfolioPlannerTest, WithoutSceneProviderFallsBackToTheSingleBestPlanner
     ompl::base::PlannerData data(context.si);
     planner.getPlannerData(data);
     EXPECT_EQ(data.properties.at("fallback BOOLEAN"), "1");
-    EXPECT_NE(data.properties.at("fallback reason VARCHAR(512)").find("no scene provider"), std::string::npos);
+    EXPECT_NE(data.properties.at("fallback reason VARCHAR(512)").find("no scene provider"),
+              std::string::npos);
 }
 
 TEST_F(PortfolioPlannerTest, OmplDefaultFallbackRunsWhatSimpleSetupWouldRun)
@@ -219,7 +220,8 @@ TEST_F(PortfolioPlannerTest, OmplDefaultFallbackRunsWhatSimpleSetupWouldRun)
     planner.setProblemDefinition(context.pdef);
     ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
     // What SimpleSetup would run without a planner: LBKPIECE1 for SE(2) with a goal state.
-    const std::string omplDefault = ompl::tools::SelfConfig::getDefaultPlanner(context.pdef->getGoal())->getName();
+    const std::string omplDefault =
+        ompl::tools::SelfConfig::getDefaultPlanner(context.pdef->getGoal())->getName();
     EXPECT_EQ(omplDefault, "LBKPIECE1");
     EXPECT_EQ(planner.lastSelection().ran, std::vector<std::string>{omplDefault});
     EXPECT_EQ(context.pdef->getSolutions().front().plannerName_, omplDefault);
@@ -416,7 +418,8 @@ TEST_F(PortfolioPlannerTest, ClearBetweenRunsStartsAFreshChild)
 namespace
 {
     /// A state of the block inside the problem's first obstacle.
-    ompl::base::ScopedState<> stateInFirstObstacle(const Nav2dPlanningContext &context, const Nav2dProblem &problem)
+    ompl::base::ScopedState<> stateInFirstObstacle(const Nav2dPlanningContext &context,
+                                                   const Nav2dProblem &problem)
     {
         ompl::base::ScopedState<ompl::base::SE2StateSpace> state(context.si);
         state->setX(problem.obstacles.front().pose.x);
@@ -488,7 +491,8 @@ TEST_F(PortfolioPlannerTest, APreTerminatedSolveReportsNoOldTree)
     planner.setProblemDefinition(context.pdef);
     ASSERT_EQ(planner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
     context.pdef->clearSolutionPaths();
-    EXPECT_EQ(planner.solve(ompl::base::plannerAlwaysTerminatingCondition()), ompl::base::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(planner.solve(ompl::base::plannerAlwaysTerminatingCondition()),
+              ompl::base::PlannerStatus::TIMEOUT);
     ompl::base::PlannerData data(context.si);
     planner.getPlannerData(data);
     EXPECT_EQ(data.numVertices(), 0u);
@@ -559,16 +563,19 @@ TEST_F(PortfolioPlannerTest, PredictionsAreClampedToTheLabelRangeAndAbsurdOnesFa
     *record = *probe.applicability(); // the shipped model's record: labels up to 1 s
     ASSERT_EQ(record->labelMaxSeconds, 1.0);
 
-    auto slow = std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.02, 0.01, 0.03, 40.0});
+    auto slow =
+        std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.02, 0.01, 0.03, 40.0});
     PortfolioPlanner clamped(context.si, slow);
     clamped.setApplicability(record);
     clamped.setProblemDefinition(context.pdef);
     ASSERT_EQ(clamped.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
     ASSERT_TRUE(clamped.lastSelection().fallbackReason.empty()) << clamped.lastSelection().fallbackReason;
     EXPECT_EQ(clamped.lastSelection().ranking.back(), "LazyRRT");
-    EXPECT_NEAR(clamped.lastSelection().predictedSeconds.back(), record->labelMaxSeconds * record->clampMargin, 1e-9);
+    EXPECT_NEAR(clamped.lastSelection().predictedSeconds.back(),
+                record->labelMaxSeconds * record->clampMargin, 1e-9);
 
-    auto absurd = std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.02, 0.01, 0.03, 1e5});
+    auto absurd =
+        std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.02, 0.01, 0.03, 1e5});
     PortfolioPlanner refused(context.si, absurd);
     refused.setApplicability(record);
     context.pdef->clearSolutionPaths();

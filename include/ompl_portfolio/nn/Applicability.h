@@ -66,7 +66,8 @@ namespace ompl_portfolio
         double distance(const std::vector<float> &features) const;
         /// Checks predicted log seconds and clamps them into the label range. Returns why the
         /// prediction cannot be used (a non-finite or absurd value), empty if it can.
-        std::string clampLogSeconds(std::vector<double> &logSeconds, const std::vector<std::string> &planners) const;
+        std::string clampLogSeconds(std::vector<double> &logSeconds,
+                                    const std::vector<std::string> &planners) const;
 
         /// The section as compact JSON text (an object).
         std::string toJsonText() const;
@@ -104,8 +105,8 @@ namespace ompl_portfolio
     /// reloads the model's training data from `db` (its planners; the data fingerprint must match
     /// the model's training record), re-makes the model's split (its seed and fractions) and
     /// calibrates on it. Throws Error naming the model or the database.
-    Calibration calibrateModel(const std::string &modelText, const std::string &origin, const LabelDatabase &db,
-                               const std::string &stateSpace = "SE2");
+    Calibration calibrateModel(const std::string &modelText, const std::string &origin,
+                               const LabelDatabase &db, const std::string &stateSpace = "SE2");
 
     /// The `applicability` section of a model document, if it has one (checked as fromJsonText).
     /// Throws Error naming `origin` for a malformed section.

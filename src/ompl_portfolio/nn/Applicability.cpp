@@ -59,8 +59,8 @@ namespace ompl_portfolio
 
             [[noreturn]] void fail(const std::string &field, const std::string &what) const
             {
-                throw Error("model '" + origin_ + "': field 'applicability" + (field.empty() ? "" : "." + field) +
-                            "' " + what);
+                throw Error("model '" + origin_ + "': field 'applicability" +
+                            (field.empty() ? "" : "." + field) + "' " + what);
             }
             const ordered_json &at(const ordered_json &j, const std::string &path, const char *key) const
             {
@@ -100,8 +100,10 @@ namespace ompl_portfolio
                 std::vector<double> values;
                 for (const ordered_json &x : v)
                 {
-                    if (!x.is_number() || !std::isfinite(x.get<double>()) || (positive && !(x.get<double>() > 0.0)))
-                        fail(path + key, positive ? "must hold positive finite numbers" : "must hold finite numbers");
+                    if (!x.is_number() || !std::isfinite(x.get<double>()) ||
+                        (positive && !(x.get<double>() > 0.0)))
+                        fail(path + key,
+                             positive ? "must hold positive finite numbers" : "must hold finite numbers");
                     values.push_back(x.get<double>());
                 }
                 return values;
@@ -150,8 +152,8 @@ namespace ompl_portfolio
     std::string Applicability::outsideReason(const Scene &scene, const std::string &space) const
     {
         if (scene.dimension != sceneDimension)
-            return std::string("the model was trained on ") + sceneKindName(sceneDimension) + " scenes, this one is " +
-                   sceneKindName(scene.dimension);
+            return std::string("the model was trained on ") + sceneKindName(sceneDimension) +
+                   " scenes, this one is " + sceneKindName(scene.dimension);
         if (space != stateSpace)
             return "the model was trained in " + stateSpace + " state spaces, this problem's is " + space;
         std::vector<float> features;
@@ -168,13 +170,14 @@ namespace ompl_portfolio
             const double v = features[i], lo = featureMin[i], hi = featureMax[i];
             const double tolerance = toleranceOf(lo, hi, rangeTolerance);
             if (!std::isfinite(v) || v < lo - tolerance || v > hi + tolerance)
-                return "feature '" + featureNames[i] + "' = " + number(v) + " is outside the training range [" +
-                       number(lo) + ", " + number(hi) + "]";
+                return "feature '" + featureNames[i] + "' = " + number(v) +
+                       " is outside the training range [" + number(lo) + ", " + number(hi) + "]";
         }
         const double d = distance(features);
         if (!(d <= distanceThreshold))
-            return "Mahalanobis distance " + number(d) + " of the hand-made features to the training set is above " +
-                   number(distanceThreshold) + " (" + number(thresholdMargin) + " x the validation maximum)";
+            return "Mahalanobis distance " + number(d) +
+                   " of the hand-made features to the training set is above " + number(distanceThreshold) +
+                   " (" + number(thresholdMargin) + " x the validation maximum)";
         return {};
     }
 
@@ -191,8 +194,8 @@ namespace ompl_portfolio
                 return "the model predicted a non-finite time for " + name;
             if (s > hi + absurd || s < lo - absurd)
                 return "the model predicted " + number(std::exp(s)) + " s for " + name + ", more than " +
-                       number(absurdFactor) + " x outside the label range [" + number(labelMinSeconds) + ", " +
-                       number(labelMaxSeconds) + "] s";
+                       number(absurdFactor) + " x outside the label range [" + number(labelMinSeconds) +
+                       ", " + number(labelMaxSeconds) + "] s";
             s = std::clamp(s, lo - clamp, hi + clamp);
         }
         return {};
@@ -251,13 +254,14 @@ namespace ompl_portfolio
             r.fail("features.source", "must be \"hand-made\"");
         const ordered_json &names = r.at(f, "features.", "names");
         if (!names.is_array() || names.size() != handMadeFeatureNames().size())
-            r.fail("features.names", "must list the " + std::to_string(handMadeFeatureNames().size()) +
-                                         " hand-made features");
+            r.fail("features.names",
+                   "must list the " + std::to_string(handMadeFeatureNames().size()) + " hand-made features");
         for (std::size_t i = 0; i < names.size(); ++i)
         {
             if (!names[i].is_string() || names[i].get<std::string>() != handMadeFeatureNames()[i])
                 r.fail("features.names", "must be the hand-made features of this program, in order (" +
-                                             std::to_string(i) + ": expected '" + handMadeFeatureNames()[i] + "')");
+                                             std::to_string(i) + ": expected '" + handMadeFeatureNames()[i] +
+                                             "')");
             a.featureNames.push_back(names[i].get<std::string>());
         }
         const std::size_t n = a.featureNames.size();
@@ -395,8 +399,8 @@ namespace ompl_portfolio
         return j.dump() + "\n";
     }
 
-    Calibration calibrateModel(const std::string &modelText, const std::string &origin, const LabelDatabase &db,
-                               const std::string &stateSpace)
+    Calibration calibrateModel(const std::string &modelText, const std::string &origin,
+                               const LabelDatabase &db, const std::string &stateSpace)
     {
         const std::unique_ptr<RuntimePredictor> predictor = predictorFromText(modelText, origin); // validates
         const ordered_json j = ordered_json::parse(modelText);
@@ -413,12 +417,13 @@ namespace ompl_portfolio
                 r.fail(std::string("field 'training.") + key + "' must be a number in (0, 1)");
             return v.get<double>();
         };
-        const double testFraction = fraction("test_fraction"), validationFraction = fraction("validation_fraction");
+        const double testFraction = fraction("test_fraction"),
+                     validationFraction = fraction("validation_fraction");
 
         const RuntimeDataset dataset = loadDataset(db, predictor->planners());
         if (dataset.fingerprint != fingerprint)
-            throw Error("model '" + origin + "' was trained on data " + fingerprint + ", label database '" + db.path() +
-                        "' holds data " + dataset.fingerprint + " for its planners");
+            throw Error("model '" + origin + "' was trained on data " + fingerprint + ", label database '" +
+                        db.path() + "' holds data " + dataset.fingerprint + " for its planners");
         const DatasetSplit split =
             splitByProblem(dataset, seed.get<std::uint64_t>(), testFraction, validationFraction);
 

@@ -80,7 +80,8 @@ namespace ompl_portfolio
         };
         static ScratchPool<Scratch> pool; // shared by all threads, see ScratchPool.h
         const auto scratch = pool.take();
-        std::vector<float> &normalised = scratch->normalised, &outputs = scratch->outputs, &global = scratch->global;
+        std::vector<float> &normalised = scratch->normalised, &outputs = scratch->outputs,
+                           &global = scratch->global;
         if (global.size() < static_cast<std::size_t>(a.globalInputs))
             global.resize(static_cast<std::size_t>(a.globalInputs));
         for (int i = 0; i < a.globalInputs; ++i)

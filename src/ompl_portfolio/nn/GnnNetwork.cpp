@@ -390,7 +390,8 @@ namespace ompl_portfolio
             arena.resize(size);
         if (nodeGraph.size() < static_cast<std::size_t>(n))
             nodeGraph.resize(static_cast<std::size_t>(n), 0);
-        forwardTrace(features, n, source, target, e, nodeGraph.data(), 1, globalInputs, arena.data(), scratch->trace);
+        forwardTrace(features, n, source, target, e, nodeGraph.data(), 1, globalInputs, arena.data(),
+                     scratch->trace);
         std::copy_n(scratch->trace.output.data, architecture_.outputs, out);
     }
 

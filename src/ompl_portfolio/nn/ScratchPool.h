@@ -20,7 +20,10 @@ namespace ompl_portfolio
         class Lease
         {
         public:
-            Lease(ScratchPool &pool, std::unique_ptr<Scratch> scratch) : pool_(pool), scratch_(std::move(scratch)) {}
+            Lease(ScratchPool &pool, std::unique_ptr<Scratch> scratch)
+                : pool_(pool), scratch_(std::move(scratch))
+            {
+            }
             Lease(const Lease &) = delete;
             Lease &operator=(const Lease &) = delete;
             ~Lease() { pool_.giveBack(std::move(scratch_)); }

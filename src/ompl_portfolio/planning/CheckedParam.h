@@ -19,8 +19,8 @@ namespace ompl_portfolio
     class CheckedParam : public ompl::base::GenericParam
     {
     public:
-        CheckedParam(const std::string &name, std::string planner, std::function<void(const std::string &)> set,
-                     std::function<std::string()> get)
+        CheckedParam(const std::string &name, std::string planner,
+                     std::function<void(const std::string &)> set, std::function<std::string()> get)
             : GenericParam(name), planner_(std::move(planner)), set_(std::move(set)), get_(std::move(get))
         {
         }
@@ -49,9 +49,9 @@ namespace ompl_portfolio
     };
 
     /// Adds a CheckedParam to `params` (with an optional range suggestion, as declareParam).
-    inline void declareCheckedParam(ompl::base::ParamSet &params, const std::string &planner, const std::string &name,
-                                    std::function<void(const std::string &)> set, std::function<std::string()> get,
-                                    const std::string &range = "")
+    inline void declareCheckedParam(ompl::base::ParamSet &params, const std::string &planner,
+                                    const std::string &name, std::function<void(const std::string &)> set,
+                                    std::function<std::string()> get, const std::string &range = "")
     {
         auto param = std::make_shared<CheckedParam>(name, planner, std::move(set), std::move(get));
         if (!range.empty())

@@ -87,9 +87,12 @@ namespace ompl_portfolio
     {
         specs_.approximateSolutions = true; // children may report approximate solutions
         specs_.multithreaded = false;
-        auto declareCheckedParam = [this](const std::string &name, std::function<void(const std::string &)> set,
-                                          std::function<std::string()> get, const std::string &range = "")
-        { ompl_portfolio::declareCheckedParam(params(), getName(), name, std::move(set), std::move(get), range); };
+        auto declareCheckedParam = [this](const std::string &name,
+                                          std::function<void(const std::string &)> set,
+                                          std::function<std::string()> get, const std::string &range = "") {
+            ompl_portfolio::declareCheckedParam(params(), getName(), name, std::move(set), std::move(get),
+                                                range);
+        };
         declareCheckedParam(
             "model", [this](const std::string &v) { setModel(v); }, [this] { return getModel(); });
         declareCheckedParam(
@@ -236,7 +239,8 @@ namespace ompl_portfolio
         std::vector<std::string> names = childNames_;
         if (names.empty())
             names = predictor_ ? predictor_->planners() : defaultPortfolio();
-        if (!fallbackName_.empty() && fallbackName_ != kOmplDefaultFallback && indexOf(names, fallbackName_) == names.size())
+        if (!fallbackName_.empty() && fallbackName_ != kOmplDefaultFallback &&
+            indexOf(names, fallbackName_) == names.size())
             names.push_back(fallbackName_); // a fallback outside the portfolio still has to run
         children_ = makePlanners(names, si_, pdef_);
         childRegistryNames_ = names;
@@ -260,7 +264,8 @@ namespace ompl_portfolio
         {
             if (pdef_ && pdef_->getGoal())
             {
-                const std::string name = ompl::tools::SelfConfig::getDefaultPlanner(pdef_->getGoal())->getName();
+                const std::string name =
+                    ompl::tools::SelfConfig::getDefaultPlanner(pdef_->getGoal())->getName();
                 if (planners().contains(name))
                     return name;
             }
@@ -390,18 +395,20 @@ namespace ompl_portfolio
                     // Without a record of the label range, times beyond a nanosecond .. a
                     // thousand hours are absurd, not a choice.
                     if (predictor_->predictsTime() && !applicability_ && std::abs(scores[m]) > std::log(1e9))
-                        throw Error("the model predicted an absurd time " + ompl::toString(std::exp(scores[m])) +
-                                    " s for " + childNames[i]);
+                        throw Error("the model predicted an absurd time " +
+                                    ompl::toString(std::exp(scores[m])) + " s for " + childNames[i]);
                     childScores[i] = scores[m];
                 }
             }
-            if (std::none_of(childScores.begin(), childScores.end(), [](double v) { return std::isfinite(v); }))
+            if (std::none_of(childScores.begin(), childScores.end(),
+                             [](double v) { return std::isfinite(v); }))
                 throw Error("the model predicts none of the children (" + joinPlannerNames(childNames) + ")");
             for (std::size_t i : rankingOf(childScores))
             {
                 selection.ranking.push_back(childNames[i]);
                 selection.predictedSeconds.push_back(
-                    predictor_->predictsTime() && std::isfinite(childScores[i]) ? std::exp(childScores[i]) : unknown);
+                    predictor_->predictsTime() && std::isfinite(childScores[i]) ? std::exp(childScores[i])
+                                                                                : unknown);
             }
         }
         catch (const std::exception &e)
@@ -437,8 +444,8 @@ namespace ompl_portfolio
 
         selection_ = select();
         if (!selection_.fallbackReason.empty())
-            OMPL_WARN("%s: cannot predict (%s); running %s", getName().c_str(), selection_.fallbackReason.c_str(),
-                      selection_.ranking.front().c_str());
+            OMPL_WARN("%s: cannot predict (%s); running %s", getName().c_str(),
+                      selection_.fallbackReason.c_str(), selection_.ranking.front().c_str());
         else
             OMPL_DEBUG("%s: chose %s in %.1f us%s", getName().c_str(), selection_.ranking.front().c_str(),
                        1e6 * selection_.selectionSeconds, selection_.cached ? " (cached)" : "");
@@ -460,7 +467,8 @@ namespace ompl_portfolio
             return status;
         // Checked here, not left to the child: some of OMPL 1.5.2's planners crash on an invalid
         // goal state (FMT dereferences the goal it could not add), and no child could solve it.
-        if (const ompl::base::PlannerStatus invalid = invalidStartOrGoal(); invalid != ompl::base::PlannerStatus::UNKNOWN)
+        if (const ompl::base::PlannerStatus invalid = invalidStartOrGoal();
+            invalid != ompl::base::PlannerStatus::UNKNOWN)
             return invalid;
         const bool schedule = scheduleFactor_ > 0.0 && std::isfinite(selection_.predictedSeconds.front());
         if (!schedule)
@@ -511,14 +519,15 @@ namespace ompl_portfolio
             anyValidStart = valid(pdef_->getStartState(i));
         if (!anyValidStart)
         {
-            OMPL_ERROR("%s: no valid start state (%u given; in collision or out of bounds)", getName().c_str(),
-                       pdef_->getStartStateCount());
+            OMPL_ERROR("%s: no valid start state (%u given; in collision or out of bounds)",
+                       getName().c_str(), pdef_->getStartStateCount());
             return ompl::base::PlannerStatus::INVALID_START;
         }
         if (const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
             if (!valid(goal->getState()))
             {
-                OMPL_ERROR("%s: the goal state is invalid (in collision or out of bounds)", getName().c_str());
+                OMPL_ERROR("%s: the goal state is invalid (in collision or out of bounds)",
+                           getName().c_str());
                 return ompl::base::PlannerStatus::INVALID_GOAL;
             }
         return ompl::base::PlannerStatus::UNKNOWN;
