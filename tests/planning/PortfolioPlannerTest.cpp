@@ -4,6 +4,7 @@
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/planning/Nav2dSetup.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
+#include "ompl_portfolio/planning/RefusedParameter.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 #include "support/Problems.h"
@@ -165,7 +166,10 @@ TEST_F(PortfolioPlannerTest, ParametersAreDeclaredTheOmplWay)
     EXPECT_EQ(planner.getScheduleFactor(), 0.0);
     EXPECT_TRUE(planner.params().setParam("schedule_factor", "2"));
     EXPECT_EQ(planner.getScheduleFactor(), 2.0);
+    takeRefusedParameterReason();
     EXPECT_FALSE(planner.params().setParam("children", "Nope"));
+    EXPECT_EQ(takeRefusedParameterReason().rfind("unknown planner 'Nope' (known: ", 0), 0u); // for the .cfg runner
+    EXPECT_EQ(takeRefusedParameterReason(), "");
     EXPECT_EQ(planner.getChildren(), "RRTConnect,RRT");
     EXPECT_FALSE(planner.params().setParam("fallback", "Nope"));
     EXPECT_FALSE(planner.params().setParam("fallback", "Portfolio"));

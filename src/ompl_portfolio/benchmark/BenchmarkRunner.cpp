@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
+#include "ompl_portfolio/planning/RefusedParameter.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 
 #include "../core/SqliteStatement.h"
@@ -132,6 +133,7 @@ namespace ompl_portfolio
                             "' (known: " + joined(known) + ")");
             }
             bool accepted = false;
+            takeRefusedParameterReason(); // forget an older refusal
             try
             {
                 accepted = planner->params().setParam(parameter.name, parameter.value);
@@ -142,8 +144,11 @@ namespace ompl_portfolio
                             " of " + instance.type + ": " + e.what());
             }
             if (!accepted)
+            {
+                const std::string why = takeRefusedParameterReason(); // the portfolio's and race's setters say why
                 throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
-                            " of " + instance.type);
+                            " of " + instance.type + (why.empty() ? "" : ": " + why));
+            }
         }
         return planner;
     }

@@ -3,6 +3,8 @@
 
 // Private to the library: a planner parameter whose setter may throw.
 
+#include "ompl_portfolio/planning/RefusedParameter.h"
+
 #include <ompl/base/GenericParam.h>
 #include <ompl/util/Console.h>
 
@@ -14,8 +16,9 @@
 namespace ompl_portfolio
 {
     /// OMPL's SpecificParam only catches boost::bad_lexical_cast, so an Error thrown by a setter
-    /// would leave ParamSet::setParam(). This one logs it, prefixed with the planner's name, and
-    /// setValue() returns false, as OMPL's contract for setParam() says.
+    /// would leave ParamSet::setParam(). This one keeps its message for takeRefusedParameterReason()
+    /// (and logs it at debug level, prefixed with the planner's name), and setValue() returns
+    /// false, as OMPL's contract for setParam() says.
     class CheckedParam : public ompl::base::GenericParam
     {
     public:
@@ -34,7 +37,10 @@ namespace ompl_portfolio
             }
             catch (const std::exception &e)
             {
-                OMPL_ERROR("%s: parameter '%s' = '%s' refused: %s", planner_.c_str(), getName().c_str(),
+                detail::refusedParameterReason() = e.what();
+                // Debug only: a caller that reports the refusal (the .cfg runner, with the line)
+                // takes the reason instead, so a refusal is one message, not two.
+                OMPL_DEBUG("%s: parameter '%s' = '%s' refused: %s", planner_.c_str(), getName().c_str(),
                            value.c_str(), e.what());
                 return false;
             }
