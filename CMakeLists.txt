@@ -94,6 +94,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/nn/EnsembleModel.cpp
   src/ompl_portfolio/nn/ModelDocument.cpp
   src/ompl_portfolio/nn/RuntimePredictor.cpp
+  src/ompl_portfolio/nn/Applicability.cpp
   src/ompl_portfolio/nn/DefaultModel.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
   src/ompl_portfolio/planning/PlannerRegistry.cpp
@@ -133,6 +134,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/nn/train/FcTrainer.cpp
   src/ompl_portfolio/nn/train/TreeTrainer.cpp
   src/ompl_portfolio/nn/train/HeldOutMetrics.cpp
+  src/ompl_portfolio/nn/train/Calibration.cpp
   src/ompl_portfolio/baselines/SimpleBaselines.cpp
   src/ompl_portfolio/benchmark/BenchmarkConfig.cpp
   src/ompl_portfolio/benchmark/BenchmarkExperiments.cpp
@@ -167,6 +169,7 @@ add_executable(ompl_portfolio_cli
   src/cli/ExplainCommand.cpp
   src/cli/EnsembleCommand.cpp
   src/cli/CheckCommand.cpp
+  src/cli/CalibrateCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

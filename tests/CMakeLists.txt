@@ -48,7 +48,7 @@ ompl_portfolio_add_test(test_graph
 
 ompl_portfolio_add_test(test_nn
   SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/FcNetworkTest.cpp
-          nn/FcModelTest.cpp dataset/RuntimeDatasetTest.cpp
+          nn/FcModelTest.cpp dataset/RuntimeDatasetTest.cpp nn/ApplicabilityTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 # Loads the shipped models/ files (old-format compatibility).
 target_compile_definitions(test_nn PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -78,6 +78,10 @@ endif()
 ompl_portfolio_add_test(test_planning
   SOURCES planning/PortfolioPlannerTest.cpp planning/RacePlannerTest.cpp problems/Nav2dSetupTest.cpp
   LIBRARIES Threads::Threads)
+
+# The planner contract over every planner in plannerFactories() (as the portfolio's child), Portfolio and Race.
+ompl_portfolio_add_test(test_planner_contract
+  SOURCES planning/PlannerContractTest.cpp)
 
 # Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
 ompl_portfolio_add_test(test_benchmark_runner

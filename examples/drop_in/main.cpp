@@ -23,12 +23,15 @@ namespace
         double x, y, theta, width, height;
     };
 
-    /// The block (0.1 x 0.03) must get from the left to the right of a wall with one gap.
+    /// The block (0.1 x 0.03) must get from the lower left to the upper right through two walls
+    /// with one gap each (reaching past the workspace, so the block cannot slip around an end).
+    /// A problem like those the compiled-in model was trained on (the nav2d family): one unlike
+    /// them is outside the model's applicability record and gets the fallback planner instead.
     const std::vector<Box> kObstacles = {
-        {0.45, 0.18, 0.0, 0.04, 0.36}, // wall below the gap
-        {0.45, 0.69, 0.0, 0.04, 0.42}, // wall above the gap
-        {0.22, 0.70, 0.6, 0.12, 0.05},
-        {0.70, 0.22, -0.4, 0.10, 0.06},
+        {0.30, 0.065, 0.0, 0.04, 0.27}, // first wall, below its gap (y 0.2 .. 0.3)
+        {0.30, 0.635, 0.0, 0.04, 0.67}, // first wall, above its gap
+        {0.60, 0.24, 0.0, 0.03, 0.62},  // second wall, below its gap (y 0.55 .. 0.65)
+        {0.60, 0.81, 0.0, 0.03, 0.32},  // second wall, above its gap
     };
     constexpr double kBlockWidth = 0.1, kBlockHeight = 0.03;
 
@@ -66,9 +69,9 @@ int main()
     setup.getSpaceInformation()->setStateValidityCheckingResolution(0.01 / space->getMaximumExtent());
 
     ompl::base::ScopedState<ompl::base::SE2StateSpace> start(space), goal(space);
-    start->setXY(0.1, 0.45);
-    start->setYaw(0.0);
-    goal->setXY(0.8, 0.45);
+    start->setXY(0.1, 0.05);
+    start->setYaw(0.3);
+    goal->setXY(0.8, 0.85);
     goal->setYaw(1.2);
     setup.setStartAndGoalStates(start, goal);
 
