@@ -10,3 +10,8 @@ add_executable(bench_arm_collision arm_collision_benchmark.cpp)
 target_compile_options(bench_arm_collision PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_compile_definitions(bench_arm_collision PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(bench_arm_collision PRIVATE ompl_portfolio benchmark::benchmark)
+
+# PortfolioPlanner selection cost, cold and cached, in the calling thread and in a new thread per solve.
+add_executable(bench_selection selection_benchmark.cpp)
+target_compile_options(bench_selection PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+target_link_libraries(bench_selection PRIVATE ompl_portfolio_tools benchmark::benchmark Threads::Threads) # tools: generated problems
