@@ -2,11 +2,21 @@
 #include "ompl_portfolio/label/LabelDatabase.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/Hash.h"
+#include "support/ErrorOf.h"
 #include "support/Problems.h"
 #include "support/Sqlite.h"
 #include "support/TempDirectory.h"
 
 #include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstring>
+#include <functional>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -43,7 +53,7 @@ namespace
         db.addProblems({recordOf(openProblem("p1")), recordOf(openProblem("p2"))});
         db.begin();
         for (int i = 0; i < runs; ++i)
-            db.insertRun(runOf("p1", "A", i, RunStatus::Exact, 0.25 * (i + 1), timeout));
+            db.insertRun(runOf("p1", "A", i, RunStatus::Exact, 0.25 * (i + 1) * timeout, timeout)); // within it
         db.commit();
     }
 
@@ -356,5 +366,265 @@ namespace
             EXPECT_TRUE(contains(e.what(), dir.file("absent.db"))) << e.what();
         }
         EXPECT_FALSE(test::fileExists(dir.file("absent.db")));
+    }
+    /// The open error of a valid database (createDatabase with 3 runs) after `sql` ran on it.
+    std::string errorAfter(const std::string &sql)
+    {
+        const TempDirectory dir;
+        const std::string path = dir.file("labels.db");
+        createDatabase(path, 3);
+        {
+            test::SqliteConnection raw(path, false);
+            raw.exec(sql);
+        }
+        return openError(path, LabelDatabase::Mode::ReadOnly);
+    }
+
+    TEST(LabelDatabaseValidation, AValidDatabaseOpensInEveryMode)
+    {
+        const TempDirectory dir;
+        const std::string path = dir.file("labels.db");
+        createDatabase(path, 3);
+        EXPECT_EQ(openError(path, LabelDatabase::Mode::ReadOnly), "");
+        EXPECT_EQ(openError(path, LabelDatabase::Mode::ReadWrite), "");
+        EXPECT_EQ(openError(path, LabelDatabase::Mode::Create), "");
+    }
+
+    TEST(LabelDatabaseValidation, OutOfRangeValuesNameTableRowAndColumn)
+    {
+        const std::string where = "table 'runs', row 2 (problem 'p1', planner 'A', run 1), column ";
+        std::string e = errorAfter("UPDATE runs SET wall_s = -1 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, where + "'wall_s': must be a finite number >= 0, found -1")) << e;
+        e = errorAfter("UPDATE runs SET run_index = -1 WHERE run_index = 0");
+        EXPECT_TRUE(contains(e, "row 1 (problem 'p1', planner 'A', run -1), column 'run_index'")) << e;
+        e = errorAfter("UPDATE runs SET cpu_s = 'fast' WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, where + "'cpu_s': must be a finite number >= 0, found 'fast'")) << e;
+        e = errorAfter("UPDATE runs SET validity_checks = -5 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, where + "'validity_checks'")) << e;
+        e = errorAfter("UPDATE runs SET seed = 4294967296 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, where + "'seed'")) << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos);
+    }
+
+    TEST(LabelDatabaseValidation, StatusVocabularyAndSolvedFlagAreChecked)
+    {
+        std::string e = errorAfter("UPDATE runs SET status = 'great' WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "column 'status': unknown status 'great' (known: exact, approximate,")) << e;
+        e = errorAfter("UPDATE runs SET solved = 0 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "column 'solved': is 0 but status is 'exact'")) << e;
+        e = errorAfter("UPDATE runs SET status = 'timeout' WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "column 'solved': is 1 but status is 'timeout'")) << e;
+        e = errorAfter("UPDATE runs SET wall_s = 5 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "column 'wall_s': is 5.0 s, over the 1.0 s limit, for an exact run")) << e;
+    }
+
+    TEST(LabelDatabaseValidation, OneTimeoutPerDatabase)
+    {
+        std::string e = errorAfter("UPDATE runs SET timeout_s = 2 WHERE run_index = 2");
+        EXPECT_TRUE(contains(e, "row 3 (problem 'p1', planner 'A', run 2), column 'timeout_s': is 2.0 but earlier "
+                                "runs have 1"))
+            << e;
+        e = errorAfter("UPDATE runs SET timeout_s = 2");
+        EXPECT_TRUE(contains(e, "column 'timeout_s': is 2.0 but meta timeout_s is 1")) << e;
+        e = errorAfter("UPDATE meta SET value = 'soon' WHERE key = 'timeout_s'");
+        EXPECT_TRUE(contains(e, "table 'meta', row ")) << e;
+        EXPECT_TRUE(contains(e, "timeout_s must be a positive number of seconds, found 'soon'")) << e;
+    }
+
+    TEST(LabelDatabaseValidation, ProblemsMustAgreeWithTheirLine)
+    {
+        std::string e = errorAfter("UPDATE problems SET fingerprint = '0000000000000000' WHERE problem_id = 'p2'");
+        EXPECT_TRUE(contains(e, "table 'problems', row 2 (problem 'p2'), column 'fingerprint'")) << e;
+        e = errorAfter("UPDATE problems SET line = replace(line, '\"p2\"', '\"p3\"'), fingerprint = 'x' "
+                       "WHERE problem_id = 'p2'");
+        EXPECT_TRUE(contains(e, "column 'fingerprint'")) << e;
+        e = errorAfter("UPDATE problems SET family = 'other' WHERE problem_id = 'p2'");
+        EXPECT_TRUE(contains(e, "column 'family': is 'other' but the line says 'nav2d'")) << e;
+        e = errorAfter("UPDATE problems SET line = '[[[[', fingerprint = 'x' WHERE problem_id = 'p1'");
+        EXPECT_TRUE(contains(e, "table 'problems', row 1 (problem 'p1')")) << e;
+    }
+
+    TEST(LabelDatabaseValidation, ProblemIdInTheLineMustBeTheKey)
+    {
+        const TempDirectory dir;
+        const std::string path = dir.file("labels.db");
+        createDatabase(path, 1);
+        {
+            // A consistent fingerprint, so only the id disagrees.
+            test::SqliteConnection raw(path, false);
+            const std::string line = toJsonLine(openProblem("elsewhere"));
+            raw.exec("UPDATE problems SET line = '" + line + "', fingerprint = '" + toHex(fnv1a64(line)) +
+                     "' WHERE problem_id = 'p2'");
+        }
+        const std::string e = openError(path, LabelDatabase::Mode::ReadOnly);
+        EXPECT_TRUE(contains(e, "(problem 'p2'), column 'line': holds problem id 'elsewhere'")) << e;
+    }
+
+    TEST(LabelDatabaseValidation, OrphanRunsAndBrokenFilesAreErrors)
+    {
+        std::string e = errorAfter("DELETE FROM problems WHERE problem_id = 'p1'");
+        EXPECT_TRUE(contains(e, "column 'problem_id': names no row of table 'problems' (an orphan run)")) << e;
+        e = errorAfter("ALTER TABLE runs ADD COLUMN extra INTEGER");
+        EXPECT_TRUE(contains(e, "table 'runs' has other columns")) << e;
+
+        // A page overwritten in the middle of the file.
+        const TempDirectory dir;
+        const std::string path = dir.file("labels.db");
+        createDatabase(path, 3);
+        {
+            test::SqliteConnection raw(path, false);
+            raw.exec("PRAGMA journal_mode=DELETE");
+        }
+        std::string bytes = test::readBytes(path);
+        ASSERT_GT(bytes.size(), 3u * 4096u);
+        for (std::size_t i = 2 * 4096 + 8; i < 3 * 4096; ++i)
+            bytes[i] = static_cast<char>(0x5a);
+        test::writeBytes(path, bytes);
+        e = openError(path, LabelDatabase::Mode::ReadOnly);
+        EXPECT_TRUE(contains(e, path)) << e;
+        EXPECT_NE(e, "");
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+
+    TEST(LabelDatabaseValidation, MergeCopiesNoGarbage)
+    {
+        const TempDirectory dir;
+        const std::string target = dir.file("target.db"), source = dir.file("source.db");
+        createDatabase(source, 3);
+        {
+            test::SqliteConnection raw(source, false);
+            raw.exec("UPDATE runs SET wall_s = -1, status = 'timeout', solved = 0 WHERE run_index = 2");
+        }
+        LabelDatabase db(target, LabelDatabase::Mode::Create);
+        const std::string e = test::errorOf([&] { db.mergeFrom(source); });
+        EXPECT_TRUE(contains(e, "label database '" + source + "': table 'runs', row 3")) << e;
+        EXPECT_EQ(db.runCount(), 0U);
+        EXPECT_EQ(db.problemCount(), 0U);
+    }
+
+    /// Runs `f` in a forked child and returns what it wrote to the pipe.
+    std::string inChild(const std::function<std::string()> &f)
+    {
+        int fds[2];
+        if (::pipe(fds) != 0)
+            return "pipe failed";
+        const pid_t pid = ::fork();
+        if (pid == 0)
+        {
+            ::close(fds[0]);
+            std::string message;
+            try
+            {
+                message = f();
+            }
+            catch (const std::exception &e)
+            {
+                message = std::string("exception: ") + e.what();
+            }
+            const ssize_t written = ::write(fds[1], message.data(), message.size());
+            ::_exit(written == static_cast<ssize_t>(message.size()) ? 0 : 1);
+        }
+        ::close(fds[1]);
+        std::string result;
+        char buffer[512];
+        ssize_t n;
+        while ((n = ::read(fds[0], buffer, sizeof buffer)) > 0)
+            result.append(buffer, static_cast<std::size_t>(n));
+        ::close(fds[0]);
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        return result;
+    }
+
+    TEST(LabelDatabaseLock, ASecondWriterProcessIsToldAnotherHoldsIt)
+    {
+        const TempDirectory dir;
+        const std::string path = dir.file("labels.db");
+        createDatabase(path, 1);
+        {
+            LabelDatabase writer(path, LabelDatabase::Mode::ReadWrite);
+            for (LabelDatabase::Mode mode : {LabelDatabase::Mode::ReadWrite, LabelDatabase::Mode::Create})
+            {
+                const std::string e = inChild([&] { return openError(path, mode); });
+                EXPECT_EQ(e, "label database '" + path + "' is held by another labeller or merge (lock '" + path +
+                                 ".lock'); label shards into separate databases and merge them");
+            }
+            // Readers are not writers.
+            EXPECT_EQ(inChild([&] { return openError(path, LabelDatabase::Mode::ReadOnly); }), "");
+        }
+        // Released with the writer, and the lock file is gone with it.
+        EXPECT_FALSE(test::fileExists(path + ".lock"));
+        EXPECT_EQ(inChild([&] { return openError(path, LabelDatabase::Mode::ReadWrite); }), "");
+    }
+
+    TEST(LabelDatabaseLock, AKilledWriterLeavesNoStaleLock)
+    {
+        const TempDirectory dir;
+        const std::string path = dir.file("labels.db");
+        createDatabase(path, 1);
+        int ready[2];
+        ASSERT_EQ(::pipe(ready), 0);
+        const pid_t pid = ::fork();
+        if (pid == 0)
+        {
+            LabelDatabase writer(path, LabelDatabase::Mode::ReadWrite);
+            const char byte = 1;
+            if (::write(ready[1], &byte, 1) != 1)
+                ::_exit(1);
+            ::pause();
+            ::_exit(0);
+        }
+        char byte = 0;
+        ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+        EXPECT_TRUE(contains(openError(path, LabelDatabase::Mode::ReadWrite), "is held by another labeller"));
+        ::kill(pid, SIGKILL);
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        ::close(ready[0]);
+        ::close(ready[1]);
+        EXPECT_TRUE(test::fileExists(path + ".lock")); // left behind by the kill, but not held
+        EXPECT_EQ(openError(path, LabelDatabase::Mode::ReadWrite), "");
+    }
+
+    TEST(LabelDatabase, FullDiskIsAClearErrorNamingTheFile)
+    {
+        const TempDirectory dir;
+        const std::string path = dir.file("labels.db");
+        createDatabase(path, 1);
+        // A file size limit makes the writes beyond it fail as on a full disk (SQLite then ends
+        // the transaction itself; the labeller's ROLLBACK used to replace the error with "cannot
+        // rollback - no transaction is active").
+        const std::string e = inChild(
+            [&]
+            {
+                std::signal(SIGXFSZ, SIG_IGN);
+                LabelDatabase db(path, LabelDatabase::Mode::ReadWrite);
+                const rlimit limit{256 * 1024, 256 * 1024};
+                ::setrlimit(RLIMIT_FSIZE, &limit);
+                return test::errorOf(
+                    [&]
+                    {
+                        db.begin();
+                        try
+                        {
+                            for (int i = 0; i < 100000; ++i)
+                                db.insertRun(runOf("p2", std::string(200, 'B') + std::to_string(i), 0,
+                                                   RunStatus::Timeout, 1.0));
+                            db.commit();
+                        }
+                        catch (...)
+                        {
+                            db.rollback();
+                            throw;
+                        }
+                    });
+            });
+        EXPECT_TRUE(contains(e, "label database '" + path + "': ")) << e;
+        EXPECT_TRUE(contains(e, "File too large") || contains(e, "no space left on the disk")) << e;
+        EXPECT_FALSE(contains(e, "no transaction is active")) << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+        // Nothing of the failed transaction, everything from before.
+        LabelDatabase db(path, LabelDatabase::Mode::ReadOnly);
+        EXPECT_EQ(db.runCount(), 1U);
     }
 } // namespace

@@ -74,7 +74,10 @@ namespace ompl_portfolio
         };
 
         /// Throws Error naming the file if it is missing (ReadOnly/ReadWrite), not a SQLite
-        /// database, not a label database, or of another schema version.
+        /// database, not a label database, of another schema version, or fails validate().
+        /// ReadWrite and Create hold the database's writer lock (an exclusive lock on
+        /// `path + ".lock"`) while open: a second labelling or merging process is an Error naming
+        /// the file, not a UNIQUE constraint or "database is locked" failure half way.
         LabelDatabase(const std::string &path, Mode mode);
         ~LabelDatabase();
         LabelDatabase(const LabelDatabase &) = delete;
@@ -105,6 +108,13 @@ namespace ompl_portfolio
         /// Aggregates per (problem id, planner).
         std::map<std::pair<std::string, std::string>, PlannerStatistics> statistics() const;
 
+        /// The one validating reader of label databases, run on every open: PRAGMA integrity_check,
+        /// the tables' columns, `meta` values, and every row of `problems` (types, fingerprint, the
+        /// line parses and agrees with its id and family) and `runs` (types, ranges, status
+        /// vocabulary, solved iff exact, one timeout matching `meta`, a problem row for each run).
+        /// Throws Error("label database 'PATH': table 'T', row N (...), column 'C': what").
+        void validate() const;
+
         /// Copy problems and runs of another label database into this one, in one transaction.
         /// Identical rows already present are skipped; a row that differs (same key, other
         /// values) or a different timeout is an Error and nothing is copied. Returns the number
@@ -115,9 +125,15 @@ namespace ompl_portfolio
         void exec(const std::string &sql);
         void createSchema();
         void checkSchema();
+        /// ROLLBACK if a transaction is open (SQLite ends it by itself after e.g. a full disk);
+        /// never throws, so the error that caused it is the one reported.
+        void rollbackQuietly() noexcept;
+        void acquireWriterLock();
+        void releaseWriterLock() noexcept;
 
         std::string path_;
         sqlite3 *db_{nullptr};
         sqlite3_stmt *insertRun_{nullptr};
+        int lockFd_{-1};
     };
 } // namespace ompl_portfolio

@@ -8,10 +8,18 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
+#include <memory>
+#include <set>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace ompl_portfolio
 {
@@ -26,6 +34,111 @@ namespace ompl_portfolio
             struct stat st;
             return ::stat(path.c_str(), &st) == 0;
         }
+
+        /// A meta or column value as a number: the whole text, finite (std::stod would accept
+        /// "1.5junk" and throw a bare "stod" on "junk").
+        std::optional<double> parseNumber(const std::string &text)
+        {
+            if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+                return std::nullopt;
+            char *end = nullptr;
+            errno = 0;
+            const double value = std::strtod(text.c_str(), &end);
+            if (end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
+                return std::nullopt;
+            return value;
+        }
+
+        /// SQLite's message, saying plainly when the disk is full and which system error an I/O
+        /// error was (e.g. "File too large" beyond a file size limit).
+        std::string sqliteReason(sqlite3 *db)
+        {
+            const int code = sqlite3_errcode(db);
+            std::string reason = sqlite3_errmsg(db);
+            if (code == SQLITE_FULL)
+                reason = "no space left on the disk (" + reason + ")";
+            else if (code == SQLITE_IOERR && sqlite3_system_errno(db) != 0)
+                reason += std::string(" (") + std::strerror(sqlite3_system_errno(db)) + ")";
+            return reason;
+        }
+
+        /// Reads one row of a validated table and names the row and column in its errors.
+        class RowChecker
+        {
+        public:
+            RowChecker(sqlite3_stmt *statement, std::string path, std::string table)
+                : statement_(statement), path_(std::move(path)), table_(std::move(table))
+            {
+            }
+
+            void next(std::size_t row, std::string key)
+            {
+                row_ = row;
+                key_ = std::move(key);
+            }
+
+            [[noreturn]] void fail(const std::string &column, const std::string &what) const
+            {
+                throw Error("label database '" + path_ + "': table '" + table_ + "', row " + std::to_string(row_) +
+                            (key_.empty() ? "" : " (" + key_ + ")") + (column.empty() ? "" : ", column '" + column + "'") +
+                            ": " + what);
+            }
+
+            std::string found(int i) const
+            {
+                if (sqlite3_column_type(statement_, i) == SQLITE_NULL)
+                    return "NULL";
+                const unsigned char *t = sqlite3_column_text(statement_, i);
+                std::string text = t ? reinterpret_cast<const char *>(t) : "";
+                if (text.size() > 40)
+                    text = text.substr(0, 40) + "...";
+                return sqlite3_column_type(statement_, i) == SQLITE_TEXT ? "'" + text + "'" : text;
+            }
+
+            std::string text(int i, const char *column) const
+            {
+                if (sqlite3_column_type(statement_, i) != SQLITE_TEXT)
+                    fail(column, "must be text, found " + found(i));
+                const unsigned char *t = sqlite3_column_text(statement_, i);
+                return std::string(reinterpret_cast<const char *>(t),
+                                   static_cast<std::size_t>(sqlite3_column_bytes(statement_, i)));
+            }
+
+            std::int64_t integer(int i, const char *column, std::int64_t lo, std::int64_t hi) const
+            {
+                const std::int64_t v = sqlite3_column_int64(statement_, i);
+                if (sqlite3_column_type(statement_, i) != SQLITE_INTEGER || v < lo || v > hi)
+                    fail(column, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                     "], found " + found(i));
+                return v;
+            }
+
+            /// A REAL column: stored as a number (REAL affinity keeps non-numeric text as text).
+            double real(int i, const char *column, double lo) const
+            {
+                const int type = sqlite3_column_type(statement_, i);
+                const double v = sqlite3_column_double(statement_, i);
+                if ((type != SQLITE_FLOAT && type != SQLITE_INTEGER) || !std::isfinite(v) || v < lo)
+                    fail(column, "must be a finite number >= " + formatNumber(lo) + ", found " + found(i));
+                return v;
+            }
+
+            static std::string formatNumber(double v)
+            {
+                std::string text = std::to_string(v);
+                text.erase(text.find_last_not_of('0') + 1);
+                if (!text.empty() && text.back() == '.')
+                    text.pop_back();
+                return text;
+            }
+
+        private:
+            sqlite3_stmt *statement_;
+            std::string path_;
+            std::string table_;
+            std::size_t row_{0};
+            std::string key_;
+        };
 
         const char *kInsertRunSql = "INSERT INTO runs(problem_id, planner, run_index, seed, solved, wall_s, "
                                     "cpu_s, validity_checks, status, "
@@ -77,11 +190,15 @@ namespace ompl_portfolio
         int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
         if (mode == Mode::Create)
             flags |= SQLITE_OPEN_CREATE;
+        // Before SQLite opens (and maybe creates) the file, so two writers never race on it.
+        if (mode != Mode::ReadOnly)
+            acquireWriterLock();
         if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK)
         {
             const std::string reason = db_ ? sqlite3_errmsg(db_) : "out of memory";
             sqlite3_close(db_);
             db_ = nullptr;
+            releaseWriterLock();
             throw Error("cannot open label database '" + path + "': " + reason);
         }
         sqlite3_busy_timeout(db_, 10000);
@@ -98,7 +215,10 @@ namespace ompl_portfolio
             if (empty && mode == Mode::Create)
                 createSchema();
             else
+            {
                 checkSchema();
+                validate();
+            }
             if (mode != Mode::ReadOnly)
             {
                 exec("PRAGMA journal_mode=WAL");
@@ -112,6 +232,7 @@ namespace ompl_portfolio
             sqlite3_finalize(insertRun_);
             sqlite3_close(db_);
             db_ = nullptr;
+            releaseWriterLock();
             const std::string what = e.what();
             // SQLite reports a foreign file as "file is not a database".
             if (what.find("not a database") != std::string::npos)
@@ -124,6 +245,58 @@ namespace ompl_portfolio
     {
         sqlite3_finalize(insertRun_);
         sqlite3_close(db_);
+        releaseWriterLock();
+    }
+
+    void LabelDatabase::acquireWriterLock()
+    {
+        // A POSIX record lock on a file beside the database: released by the kernel when the
+        // process dies (a killed labeller never leaves a stale lock), not inherited by the forked
+        // labelling workers, and apart from the database file, whose locks SQLite manages.
+        const std::string lockPath = path_ + ".lock";
+        for (int attempt = 0; attempt < 10; ++attempt)
+        {
+            const int fd = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+            if (fd < 0)
+                throw Error("cannot lock label database '" + path_ + "': cannot open '" + lockPath +
+                            "': " + std::strerror(errno));
+            struct flock lock
+            {
+            };
+            lock.l_type = F_WRLCK;
+            lock.l_whence = SEEK_SET;
+            if (::fcntl(fd, F_SETLK, &lock) != 0)
+            {
+                const int error = errno;
+                ::close(fd);
+                if (error == EACCES || error == EAGAIN)
+                    throw Error("label database '" + path_ +
+                                "' is held by another labeller or merge (lock '" + lockPath +
+                                "'); label shards into separate databases and merge them");
+                throw Error("cannot lock label database '" + path_ + "': " + std::strerror(error));
+            }
+            // The holder before us may have removed the file after we opened it: then our lock
+            // is on a deleted file and a third process could lock a new one. Retry on the new one.
+            struct stat opened, current;
+            if (::fstat(fd, &opened) == 0 && ::stat(lockPath.c_str(), &current) == 0 &&
+                opened.st_ino == current.st_ino && opened.st_dev == current.st_dev)
+            {
+                lockFd_ = fd;
+                return;
+            }
+            ::close(fd);
+        }
+        throw Error("cannot lock label database '" + path_ + "': its lock file '" + lockPath +
+                    "' keeps being replaced");
+    }
+
+    void LabelDatabase::releaseWriterLock() noexcept
+    {
+        if (lockFd_ < 0)
+            return;
+        ::unlink((path_ + ".lock").c_str()); // while still holding it, see acquireWriterLock
+        ::close(lockFd_);
+        lockFd_ = -1;
     }
 
     void LabelDatabase::exec(const std::string &sql)
@@ -131,10 +304,16 @@ namespace ompl_portfolio
         char *message = nullptr;
         if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK)
         {
-            const std::string reason = message ? message : sqlite3_errmsg(db_);
             sqlite3_free(message);
-            throw Error(path_ + ": SQL error: " + reason);
+            const std::string reason = sqliteReason(db_);
+            throw Error("label database '" + path_ + "': " + sql.substr(0, sql.find(' ')) + " failed: " + reason);
         }
+    }
+
+    void LabelDatabase::rollbackQuietly() noexcept
+    {
+        if (db_ && !sqlite3_get_autocommit(db_))
+            sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     }
 
     void LabelDatabase::createSchema()
@@ -221,7 +400,7 @@ namespace ompl_portfolio
         }
         catch (...)
         {
-            exec("ROLLBACK");
+            rollbackQuietly();
             throw;
         }
     }
@@ -266,7 +445,10 @@ namespace ompl_portfolio
 
     void LabelDatabase::rollback()
     {
-        exec("ROLLBACK");
+        // After a full disk (and some other errors) SQLite has already rolled the transaction
+        // back; a second ROLLBACK would replace the real error with "no transaction is active".
+        if (!sqlite3_get_autocommit(db_))
+            exec("ROLLBACK");
     }
 
     void LabelDatabase::insertRun(const RunRecord &run)
@@ -285,8 +467,8 @@ namespace ompl_portfolio
         sqlite3_bind_text(insertRun_, 9, toString(run.status), -1, SQLITE_STATIC);
         sqlite3_bind_double(insertRun_, 10, run.timeoutSeconds);
         if (sqlite3_step(insertRun_) != SQLITE_DONE)
-            throw Error(path_ + ": cannot store run " + std::to_string(run.runIndex) + " of " + run.planner +
-                        " on " + run.problemId + ": " + sqlite3_errmsg(db_));
+            throw Error("label database '" + path_ + "': cannot store run " + std::to_string(run.runIndex) +
+                        " of " + run.planner + " on " + run.problemId + ": " + sqliteReason(db_));
     }
 
     std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, RunStatus>>>
@@ -349,6 +531,163 @@ namespace ompl_portfolio
         return result;
     }
 
+    void LabelDatabase::validate() const
+    {
+        const std::string where = "label database '" + path_ + "'";
+        {
+            SqliteStatement integrity(db_, "PRAGMA integrity_check", path_);
+            if (integrity.step() && integrity.text(0) != "ok")
+                throw Error(where + " fails PRAGMA integrity_check: " + integrity.text(0));
+        }
+        const std::pair<const char *, std::vector<std::string>> tables[] = {
+            {"meta", {"key", "value"}},
+            {"problems", {"problem_id", "family", "line", "fingerprint"}},
+            {"runs",
+             {"problem_id", "planner", "run_index", "seed", "solved", "wall_s", "cpu_s", "validity_checks", "status",
+              "timeout_s"}}};
+        for (const auto &[table, expected] : tables)
+        {
+            std::vector<std::string> columns;
+            SqliteStatement info(db_, std::string("PRAGMA table_info(") + table + ")", path_);
+            while (info.step())
+                columns.push_back(info.text(1));
+            if (columns != expected)
+            {
+                std::string list;
+                for (const std::string &c : expected)
+                    list += (list.empty() ? "" : ", ") + c;
+                throw Error(where + ": table '" + table + "' " + (columns.empty() ? "is missing" : "has other columns") +
+                            " (expected " + list + ")");
+            }
+        }
+
+        std::optional<double> timeout;
+        {
+            SqliteStatement s(db_, "SELECT key, value FROM meta ORDER BY key", path_);
+            RowChecker row(nullptr, path_, "meta");
+            std::size_t number = 0;
+            while (s.step())
+            {
+                row.next(++number, "key '" + s.text(0) + "'");
+                const std::string value = s.text(1);
+                if (s.text(0) == "timeout_s")
+                {
+                    timeout = parseNumber(value);
+                    if (!timeout || !(*timeout > 0))
+                        row.fail("value", "timeout_s must be a positive number of seconds, found '" + value + "'");
+                }
+                else if (s.text(0) == "censor_after" &&
+                         (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos))
+                    row.fail("value", "censor_after must be a non-negative integer, found '" + value + "'");
+            }
+        }
+
+        std::set<std::string> problemIds;
+        {
+            sqlite3_stmt *raw = nullptr;
+            if (sqlite3_prepare_v2(db_, "SELECT problem_id, family, line, fingerprint FROM problems ORDER BY problem_id",
+                                   -1, &raw, nullptr) != SQLITE_OK)
+                throw Error(where + ": cannot read table 'problems': " + sqlite3_errmsg(db_));
+            const std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt *)> statement(raw, sqlite3_finalize);
+            RowChecker row(raw, path_, "problems");
+            std::size_t number = 0;
+            int rc = SQLITE_ROW;
+            while ((rc = sqlite3_step(raw)) == SQLITE_ROW)
+            {
+                row.next(++number, "");
+                const std::string id = row.text(0, "problem_id");
+                row.next(number, "problem '" + id + "'");
+                const std::string family = row.text(1, "family");
+                const std::string line = row.text(2, "line");
+                const std::string fingerprint = row.text(3, "fingerprint");
+                if (fingerprint != toHex(fnv1a64(line)))
+                    row.fail("fingerprint", "is " + fingerprint + " but the line's FNV-1a 64 is " +
+                                                toHex(fnv1a64(line)) + " (the line was changed)");
+                Nav2dProblem problem;
+                try
+                {
+                    problem = problemFromJsonLine(line);
+                }
+                catch (const Error &e)
+                {
+                    row.fail("line", e.what());
+                }
+                if (problem.id != id)
+                    row.fail("line", "holds problem id '" + problem.id + "'");
+                if (problem.family != family)
+                    row.fail("family", "is '" + family + "' but the line says '" + problem.family + "'");
+                problemIds.insert(id);
+            }
+            if (rc != SQLITE_DONE)
+                throw Error(where + ": cannot read table 'problems': " + sqlite3_errmsg(db_));
+        }
+
+        sqlite3_stmt *raw = nullptr;
+        if (sqlite3_prepare_v2(db_,
+                               "SELECT problem_id, planner, run_index, seed, solved, wall_s, cpu_s, validity_checks, "
+                               "status, timeout_s FROM runs ORDER BY problem_id, planner, run_index",
+                               -1, &raw, nullptr) != SQLITE_OK)
+            throw Error(where + ": cannot read table 'runs': " + sqlite3_errmsg(db_));
+        const std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt *)> statement(raw, sqlite3_finalize);
+        RowChecker row(raw, path_, "runs");
+        std::optional<double> runTimeout;
+        std::size_t number = 0;
+        int rc = SQLITE_ROW;
+        while ((rc = sqlite3_step(raw)) == SQLITE_ROW)
+        {
+            row.next(++number, "");
+            const std::string id = row.text(0, "problem_id");
+            const std::string planner = row.text(1, "planner");
+            row.next(number, "problem '" + id + "', planner '" + planner + "', run " + row.found(2));
+            if (planner.empty())
+                row.fail("planner", "must be a planner name, found ''");
+            if (!problemIds.count(id))
+                row.fail("problem_id", "names no row of table 'problems' (an orphan run)");
+            row.integer(2, "run_index", 0, std::numeric_limits<int>::max() - 1);
+            row.integer(3, "seed", 0, std::numeric_limits<std::uint32_t>::max());
+            const std::int64_t solved = row.integer(4, "solved", 0, 1);
+            const double wall = row.real(5, "wall_s", 0.0);
+            row.real(6, "cpu_s", 0.0);
+            row.integer(7, "validity_checks", 0, std::numeric_limits<std::int64_t>::max());
+            const std::string statusText = row.text(8, "status");
+            RunStatus status;
+            try
+            {
+                status = runStatusFromString(statusText);
+            }
+            catch (const Error &)
+            {
+                std::string known;
+                for (RunStatus s : kAllStatuses)
+                    known += std::string(known.empty() ? "" : ", ") + toString(s);
+                row.fail("status", "unknown status '" + statusText + "' (known: " + known + ")");
+            }
+            const double runLimit = row.real(9, "timeout_s", 0.0);
+            if (!(runLimit > 0))
+                row.fail("timeout_s", "must be positive, found " + row.found(9));
+            if ((solved == 1) != (status == RunStatus::Exact))
+                row.fail("solved", "is " + std::to_string(solved) + " but status is '" + statusText +
+                                       "' (solved is 1 exactly for 'exact')");
+            if (status == RunStatus::Exact && wall > runLimit)
+                row.fail("wall_s", "is " + row.found(5) + " s, over the " + row.found(9) +
+                                       " s limit, for an exact run (a late solution is a timeout)");
+            if (status == RunStatus::Censored && wall != runLimit)
+                row.fail("wall_s", "is " + row.found(5) + " s for a censored run (must equal timeout_s " +
+                                       row.found(9) + ")");
+            if (!runTimeout)
+                runTimeout = runLimit;
+            else if (runLimit != *runTimeout)
+                row.fail("timeout_s", "is " + row.found(9) + " but earlier runs have " +
+                                          RowChecker::formatNumber(*runTimeout) + " (a database holds one timeout)");
+            // meta keeps std::to_string's 6 decimals.
+            if (timeout && std::abs(runLimit - *timeout) > 1e-6)
+                row.fail("timeout_s", "is " + row.found(9) + " but meta timeout_s is " +
+                                          RowChecker::formatNumber(*timeout));
+        }
+        if (rc != SQLITE_DONE)
+            throw Error(where + ": cannot read table 'runs': " + sqlite3_errmsg(db_));
+    }
+
     std::size_t LabelDatabase::mergeFrom(const std::string &otherPath)
     {
         if (!insertRun_)
@@ -356,8 +695,9 @@ namespace ompl_portfolio
         {
             // Validates the other file (exists, label database, schema version) before attaching.
             LabelDatabase other(otherPath, Mode::ReadOnly);
+            // validate() has checked both values parse.
             const auto ours = meta("timeout_s"), theirs = other.meta("timeout_s");
-            if (ours && theirs && std::abs(std::stod(*ours) - std::stod(*theirs)) > 1e-9)
+            if (ours && theirs && std::abs(*parseNumber(*ours) - *parseNumber(*theirs)) > 1e-9)
                 throw Error("cannot merge '" + otherPath + "' (timeout " + *theirs + " s) into '" + path_ +
                             "' (timeout " + *ours + " s)");
             const auto ourRule = meta("censor_after"), theirRule = other.meta("censor_after");
@@ -402,13 +742,13 @@ namespace ompl_portfolio
             }
             catch (...)
             {
-                exec("ROLLBACK");
+                rollbackQuietly();
                 throw;
             }
         }
         catch (...)
         {
-            exec("DETACH DATABASE other");
+            sqlite3_exec(db_, "DETACH DATABASE other", nullptr, nullptr, nullptr); // keep the first error
             throw;
         }
         exec("DETACH DATABASE other");

@@ -308,7 +308,7 @@ namespace ompl_portfolio
                 auto it = existing.find({shard[p].problem.id, options.planners[k]});
                 if (it != existing.end())
                     for (const auto &[index, status] : it->second)
-                        if (index < options.runs)
+                        if (index >= 0 && index < options.runs) // validate() rejects < 0; never index with it
                         {
                             done[static_cast<std::size_t>(index)] = true;
                             ++report.alreadyDone;
