@@ -173,6 +173,28 @@ namespace
         EXPECT_NE(message.find("'id'"), std::string::npos) << message;
     }
 
+    TEST(Nav2dProblem, IdWithAControlCharacterIsRejected)
+    {
+        // An escaped newline passed, and broke ompl_benchmark_statistics on the benchmark log.
+        EXPECT_EQ(parseError(editedLine([](ordered_json &j) { j["id"] = "a\nb"; })),
+                  "field 'id' holds a control character at position 1");
+        EXPECT_EQ(parseError(editedLine([](ordered_json &j) { j["id"] = "tab\there"; })),
+                  "field 'id' holds a control character at position 3");
+    }
+
+    TEST(Nav2dProblem, TooManyObstaclesAreAnErrorBeforeAnythingIsBuilt)
+    {
+        const std::string message = parseError(editedLine(
+            [](ordered_json &j)
+            {
+                ordered_json box = j["obstacles"][0];
+                j["obstacles"] = ordered_json::array();
+                for (int i = 0; i < 100001; ++i)
+                    j["obstacles"].push_back(box);
+            }));
+        EXPECT_EQ(message, "field 'obstacles' holds 100001 obstacles; a problem holds at most 100000");
+    }
+
     TEST(Nav2dProblem, CollisionFreeChecksTheBlockAgainstEveryObstacle)
     {
         // Sizes exact in binary, so touching is exact too.

@@ -127,6 +127,49 @@ namespace
         EXPECT_TRUE(startsWith(message, path + ":2: ")) << message;
     }
 
+    /// `line` with its generator object replaced by {"deep": [[...[]...]]} nested `levels` arrays deep.
+    std::string withDeepGenerator(const std::string &line, std::size_t levels)
+    {
+        const auto begin = line.find("\"generator\":");
+        return line.substr(0, begin) + "\"generator\":{\"deep\":" + std::string(levels, '[') +
+               std::string(levels, ']') + "}}";
+    }
+
+    TEST(ProblemFile, DeeplyNestedFieldIsAnErrorNamingTheLineNotAStackOverflow)
+    {
+        const TempDirectory dir;
+        const auto problems = someProblems(2);
+        const std::string path = dir.file("p.jsonl");
+        // 100 000 levels overflowed the stack in the recursive dump() of the generator field.
+        test::writeBytes(path, toJsonLine(problems[0]) + "\n" + withDeepGenerator(toJsonLine(problems[1]), 100000) +
+                                   "\n");
+        const std::string message = readError(path);
+        EXPECT_TRUE(startsWith(message, path + ":2: JSON nested deeper than 64 levels (at byte ")) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+
+    TEST(ProblemFile, NestingUpToTheLimitIsRead)
+    {
+        const TempDirectory dir;
+        const std::string path = dir.file("p.jsonl");
+        // The line's object and the generator object are two levels, so 62 arrays reach 64.
+        test::writeBytes(path, withDeepGenerator(toJsonLine(someProblems(1)[0]), 62) + "\n");
+        EXPECT_EQ(readError(path), "");
+        test::writeBytes(path, withDeepGenerator(toJsonLine(someProblems(1)[0]), 63) + "\n");
+        EXPECT_TRUE(startsWith(readError(path), path + ":1: JSON nested deeper than 64 levels"));
+    }
+
+    TEST(ProblemFile, BracketsInsideStringsDoNotCountAsNesting)
+    {
+        const TempDirectory dir;
+        std::string line = toJsonLine(someProblems(1)[0]);
+        const auto begin = line.find("\"generator\":");
+        line = line.substr(0, begin) + "\"generator\":{\"note\":\"" + std::string(200, '[') + "\\\"{{\"}}";
+        const std::string path = dir.file("p.jsonl");
+        test::writeBytes(path, line + "\n");
+        EXPECT_EQ(readError(path), "");
+    }
+
     TEST(ProblemFile, TruncatedLastLineIsAnError)
     {
         const TempDirectory dir;

@@ -9,6 +9,7 @@
 #include "ompl_portfolio/eval/EvaluationPlots.h"
 #include "ompl_portfolio/eval/SelectionMetrics.h"
 
+#include "../core/JsonNesting.h"
 #include "ExecutionJson.h"
 
 #include <nlohmann/json.hpp>
@@ -68,9 +69,18 @@ namespace ompl_portfolio
 
     ModelRecord readModelRecord(const std::string &path)
     {
-        const auto j = nlohmann::json::parse(readFile(path, "model"), nullptr, false);
+        const std::string text = readFile(path, "model");
         const auto fail = [&](const std::string &what) -> void
         { throw Error("model '" + path + "': " + what); };
+        try
+        {
+            requireJsonNesting(text);
+        }
+        catch (const Error &e)
+        {
+            fail(e.what());
+        }
+        const auto j = nlohmann::json::parse(text, nullptr, false);
         if (!j.is_object())
             fail("not a JSON object");
         ModelRecord r;

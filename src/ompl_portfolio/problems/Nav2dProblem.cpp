@@ -3,6 +3,8 @@
 
 #include "ompl_portfolio/core/Error.h"
 
+#include "../core/JsonNesting.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -10,6 +12,13 @@
 namespace ompl_portfolio
 {
     using nlohmann::ordered_json;
+
+    namespace
+    {
+        /// Beyond this a problem is not a planning benchmark but a memory exhaustion attempt: the
+        /// workspace graph, the occupancy grid and collision checking all grow with it.
+        constexpr std::size_t kMaxObstacles = 100000;
+    } // namespace
 
     OrientedBox2D PlanarBox::toOrientedBox() const
     {
@@ -124,6 +133,7 @@ namespace ompl_portfolio
 
     Nav2dProblem problemFromJsonLine(const std::string &line)
     {
+        requireJsonNesting(line);
         ordered_json j;
         try
         {
@@ -145,6 +155,10 @@ namespace ompl_portfolio
         if (!id.is_string() || id.get<std::string>().empty())
             throw Error("field 'id' must be a non-empty string");
         p.id = id.get<std::string>();
+        // Ids go into line-oriented logs (OMPL's benchmark log, progress lines): no control characters.
+        for (std::size_t i = 0; i < p.id.size(); ++i)
+            if (static_cast<unsigned char>(p.id[i]) < 0x20 || p.id[i] == '\x7f')
+                throw Error("field 'id' holds a control character at position " + std::to_string(i));
         const ordered_json &family = field(j, "family", "");
         if (!family.is_string())
             throw Error("field 'family' must be a string");
@@ -174,6 +188,9 @@ namespace ompl_portfolio
         const ordered_json &obstacles = field(j, "obstacles", "");
         if (!obstacles.is_array())
             throw Error("field 'obstacles' must be an array");
+        if (obstacles.size() > kMaxObstacles)
+            throw Error("field 'obstacles' holds " + std::to_string(obstacles.size()) +
+                        " obstacles; a problem holds at most " + std::to_string(kMaxObstacles));
         for (std::size_t i = 0; i < obstacles.size(); ++i)
         {
             const std::string path = "obstacles[" + std::to_string(i) + "]";
