@@ -63,7 +63,8 @@ if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
 endif()
 
 ompl_portfolio_add_test(test_baselines
-  SOURCES baselines/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp)
+  SOURCES baselines/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)
 
 ompl_portfolio_add_test(test_benchmark
   SOURCES benchmark/BenchmarkConfigTest.cpp)

@@ -3,6 +3,7 @@
 #include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/nn/GnnModel.h"
+#include "ompl_portfolio/nn/RuntimePredictor.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 
 #include "support/TempDirectory.h"
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <functional>
 
 using namespace ompl_portfolio;
 
@@ -309,4 +311,68 @@ TEST(GnnModel, GlobalFeaturesMustMatchTheArchitecture)
         }
     }
     EXPECT_THROW(globalFeaturesFromString("all"), Error);
+}
+
+namespace
+{
+    /// `text` after `edit` on its JSON, with the checksum recomputed (a deliberate, not a damaged, edit).
+    std::string edited(const std::string &text, const std::function<void(nlohmann::ordered_json &)> &edit)
+    {
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+        edit(j);
+        j.erase("fnv1a64");
+        j["fnv1a64"] = toHex(fnv1a64(j.dump()));
+        return j.dump();
+    }
+
+    std::string loadError(const std::string &text)
+    {
+        try
+        {
+            GnnModel::fromText(text, "m.json");
+        }
+        catch (const Error &e)
+        {
+            return e.what();
+        }
+        return "no error";
+    }
+} // namespace
+
+TEST(GnnModel, AWeightBeyondFloatRangeIsRejectedAtLoad)
+{
+    const std::string text = smallModel(PredictionTask::Regress).toText();
+    // 1e300 is a finite double but infinity as a float32: every prediction was NaN.
+    EXPECT_EQ(loadError(edited(text, [](auto &j) { j["parameters"]["values"][5] = 1e300; })),
+              "model 'm.json': field 'parameters.values[5]' must be a finite float32 number, found 1e+300");
+    EXPECT_EQ(loadError(edited(text, [](auto &j) { j["normalisation"]["output_scale"][1] = -1e39; })),
+              "model 'm.json': field 'normalisation.output_scale[1]' must be a finite float32 number, found -1e+39");
+    EXPECT_EQ(loadError(edited(text, [](auto &j) { j["normalisation"]["feature_scale"][0] = 0.0; })),
+              "model 'm.json': field 'normalisation.feature_scale[0]' must be a positive number");
+    EXPECT_EQ(loadError(edited(text, [](auto &) {})), "no error");
+}
+
+TEST(GnnModel, DuplicatePlannerNamesAreRejected)
+{
+    const std::string text = smallModel(PredictionTask::Regress).toText();
+    EXPECT_EQ(loadError(edited(text, [](auto &j) { j["planners"][2] = "RRT"; })),
+              "model 'm.json': field 'planners' names 'RRT' twice");
+}
+
+TEST(GnnModel, DeeplyNestedFileIsAnErrorNotAStackOverflow)
+{
+    std::string text = smallModel(PredictionTask::Regress).toText();
+    text.insert(1, "\"deep\":" + std::string(100000, '[') + std::string(100000, ']') + ",");
+    EXPECT_EQ(loadError(text).rfind("model 'm.json': JSON nested deeper than 64 levels (at byte ", 0), 0U)
+        << loadError(text);
+    // Through the kind dispatch too (predict, explain, evaluate load that way).
+    try
+    {
+        predictorFromText(text, "m.json");
+        FAIL() << "loaded";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_EQ(std::string(e.what()).rfind("model 'm.json': JSON nested deeper than 64 levels", 0), 0U) << e.what();
+    }
 }

@@ -123,6 +123,12 @@ namespace ompl_portfolio
         a.trunk = r.widths(r.at(aj, "trunk", "architecture."), "architecture.trunk");
         a.outputs = r.integer(aj, "outputs", 1, 1024, "architecture.");
 
+        std::vector<int> gridChain{a.gridInputs}, poseChain{a.poseInputs}, trunkChain = a.trunk;
+        gridChain.insert(gridChain.end(), a.gridBranch.begin(), a.gridBranch.end());
+        poseChain.insert(poseChain.end(), a.poseBranch.begin(), a.poseBranch.end());
+        trunkChain.push_back(a.outputs);
+        r.requireAffordable({gridChain, poseChain, trunkChain});
+
         std::optional<FcModel> model;
         try
         {

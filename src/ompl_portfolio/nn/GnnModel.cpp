@@ -232,6 +232,15 @@ namespace ompl_portfolio
             }
         }
 
+        std::vector<int> edgeChain{a.nodeFeatures};
+        for (const auto &layer : a.edgeConv)
+            edgeChain.insert(edgeChain.end(), layer.begin(), layer.end());
+        std::vector<int> globalChain{a.globalInputs};
+        globalChain.insert(globalChain.end(), a.globalBranch.begin(), a.globalBranch.end());
+        std::vector<int> headChain = a.head;
+        headChain.push_back(a.outputs);
+        r.requireAffordable({edgeChain, globalChain, headChain});
+
         std::optional<GnnModel> model;
         try
         {
@@ -263,10 +272,7 @@ namespace ompl_portfolio
             r.fail("field 'parameters.values' must hold " + std::to_string(values.size()) + " numbers");
         for (std::size_t i = 0; i < values.size(); ++i)
         {
-            const ordered_json &v = list[i];
-            if (!v.is_number() || !std::isfinite(v.get<double>()))
-                r.fail("parameter " + std::to_string(i) + " is not a finite number");
-            values[i] = v.get<float>();
+            values[i] = r.float32(list[i], "parameters.values[" + std::to_string(i) + "]");
         }
         return std::move(*model);
     }

@@ -119,7 +119,11 @@ namespace ompl_portfolio
         const GnnArchitecture &a = architecture_;
         if (a.nodeFeatures < 1 || a.edgeConv.empty() || a.outputs < 1 || a.globalInputs < 0 ||
             (a.globalInputs == 0) != a.globalBranch.empty())
-            throw Error("inconsistent network architecture");
+            throw Error("inconsistent network architecture: node_features (" + std::to_string(a.nodeFeatures) +
+                        "), edge_conv layers (" + std::to_string(a.edgeConv.size()) + ") and outputs (" +
+                        std::to_string(a.outputs) + ") must be positive, and global_inputs (" +
+                        std::to_string(a.globalInputs) + ") must be 0 exactly when global_branch (" +
+                        std::to_string(a.globalBranch.size()) + " layers) is empty");
         int width = a.nodeFeatures;
         for (const auto &mlp : a.edgeConv)
         {

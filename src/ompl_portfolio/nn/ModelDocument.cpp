@@ -3,9 +3,13 @@
 
 #include "ompl_portfolio/core/Error.h"
 
+#include "../core/JsonNesting.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace ompl_portfolio
 {
@@ -77,6 +81,14 @@ namespace ompl_portfolio
     ordered_json ModelReader::document(const std::string &text, const std::string &format,
                                        const std::string &kind) const
     {
+        try
+        {
+            requireJsonNesting(text);
+        }
+        catch (const Error &e)
+        {
+            fail(e.what());
+        }
         ordered_json j;
         try
         {
@@ -91,8 +103,10 @@ namespace ompl_portfolio
         const std::string found = string(j, "format");
         if (found != format)
             fail("format '" + found + "', this program reads '" + format + "'");
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION // fuzz builds only: reach the checks behind it
         if (string(j, "fnv1a64") != modelDocumentChecksum(j))
             fail("checksum mismatch: the file is corrupted or was edited");
+#endif
         if (string(j, "kind") != kind)
             fail("field 'kind' must be \"" + kind + "\"");
         return j;
@@ -147,12 +161,22 @@ namespace ompl_portfolio
         for (int i = 0; i < size; ++i)
         {
             const ordered_json &x = v[static_cast<std::size_t>(i)];
-            if (!x.is_number() || !std::isfinite(x.get<double>()) || (positive && !(x.get<double>() > 0)))
-                fail("field '" + path + key + "' must hold finite" + (positive ? " positive" : "") +
-                     " numbers");
-            result[i] = x.get<float>();
+            const std::string element = path + key + "[" + std::to_string(i) + "]";
+            result[i] = float32(x, element);
+            if (positive && !(result[i] > 0.0f))
+                fail("field '" + element + "' must be a positive number");
         }
         return result;
+    }
+
+    float ModelReader::float32(const ordered_json &value, const std::string &path) const
+    {
+        if (!value.is_number())
+            fail("field '" + path + "' must be a number, found " + value.type_name());
+        const double d = value.get<double>();
+        if (!std::isfinite(d) || std::abs(d) > static_cast<double>(std::numeric_limits<float>::max()))
+            fail("field '" + path + "' must be a finite float32 number, found " + value.dump());
+        return static_cast<float>(d);
     }
 
     std::vector<std::string> ModelReader::planners(const ordered_json &j) const
@@ -165,6 +189,8 @@ namespace ompl_portfolio
         {
             if (!p.is_string() || p.get<std::string>().empty())
                 fail("field 'planners' must hold non-empty names");
+            if (std::find(names.begin(), names.end(), p.get<std::string>()) != names.end())
+                fail("field 'planners' names '" + p.get<std::string>() + "' twice");
             names.push_back(p.get<std::string>());
         }
         return names;
@@ -176,6 +202,17 @@ namespace ompl_portfolio
         if (!v.is_object())
             fail(std::string("field '") + key + "' must be an object");
         return v.dump();
+    }
+
+    void ModelReader::requireAffordable(const std::vector<std::vector<int>> &chains) const
+    {
+        constexpr double kMaxWeights = 1e8;
+        double weights = 0.0;
+        for (const std::vector<int> &chain : chains)
+            for (std::size_t i = 1; i < chain.size(); ++i)
+                weights += static_cast<double>(chain[i - 1]) * static_cast<double>(chain[i]);
+        if (weights > kMaxWeights)
+            fail("field 'architecture' describes a network of more than 100000000 weights");
     }
 
     void ModelReader::requireParameterCount(const ordered_json &p, std::size_t expected) const

@@ -67,10 +67,17 @@ namespace ompl_portfolio
         std::vector<int> widths(const nlohmann::ordered_json &v, const std::string &path) const;
         Eigen::VectorXf vector(const nlohmann::ordered_json &j, const char *key, int size, bool positive,
                                const std::string &path) const;
-        /// Field `planners`: a non-empty array of non-empty names.
+        /// `value` as a float32: a number that is finite and within float32's range (a double such as
+        /// 1e300 would become infinity and every prediction NaN); `path` names the field.
+        float float32(const nlohmann::ordered_json &value, const std::string &path) const;
+        /// Field `planners`: a non-empty array of distinct non-empty names.
         std::vector<std::string> planners(const nlohmann::ordered_json &j) const;
         /// Field `key` as a JSON object, dumped compactly.
         std::string object(const nlohmann::ordered_json &j, const char *key) const;
+        /// Fails unless the dense layers along each chain of widths (inputs, hidden..., outputs) hold
+        /// at most 100 million weights: checked before the network is allocated, so a file claiming
+        /// 16 layers of 65536 units is an error, not a std::bad_alloc or the OOM killer.
+        void requireAffordable(const std::vector<std::vector<int>> &chains) const;
         /// `count` finite floats from base64 text (floatsToBase64's inverse) in field `path`.
         /// Field `parameters.count` of the `parameters` object `p` must equal `expected`.
         void requireParameterCount(const nlohmann::ordered_json &p, std::size_t expected) const;

@@ -9,6 +9,8 @@
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/nn/PredictionTask.h"
 
+#include "../core/JsonNesting.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -35,8 +37,10 @@ namespace ompl_portfolio
     {
         std::vector<std::size_t> order(scores.size());
         std::iota(order.begin(), order.end(), 0);
+        // NaN (a broken model) ranks last; plain < would not be a strict weak ordering.
         std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
+                         [&](std::size_t a, std::size_t b)
+                         { return std::isnan(scores[b]) ? !std::isnan(scores[a]) : scores[a] < scores[b]; });
         return order;
     }
 
@@ -57,6 +61,14 @@ namespace ompl_portfolio
 
     std::unique_ptr<RuntimePredictor> predictorFromText(const std::string &text, const std::string &origin)
     {
+        try
+        {
+            requireJsonNesting(text);
+        }
+        catch (const Error &e)
+        {
+            throw Error("model '" + origin + "': " + e.what());
+        }
         std::string kind;
         try
         {
