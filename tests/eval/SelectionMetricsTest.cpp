@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <set>
 
 using namespace ompl_portfolio;
@@ -65,4 +66,26 @@ TEST(SelectionTotals, HandComputedCase)
     EXPECT_THROW(selectionTotals({0, 2, 0}, times, par10), Error);
     EXPECT_THROW(selectionTotals({0, 0}, times, par10), Error);
     EXPECT_EQ(selectionTotals({}, {}, {}).totalSeconds, 0.0);
+}
+
+TEST(ArgminRandomTies, NanScoresAreNeverChosenOverNumbersAndNeverCrash)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    SplitMix64 rng(1);
+    // Before: a NaN first left no tie and the draw divided by zero (SIGFPE).
+    EXPECT_EQ(argminRandomTies({nan, 2.0, 1.0}, rng), 2U);
+    EXPECT_EQ(argminRandomTies({3.0, nan, 1.0, nan}, rng), 2U);
+    std::set<std::size_t> picks;
+    for (int i = 0; i < 50; ++i)
+        picks.insert(argminRandomTies({nan, nan, nan}, rng));
+    EXPECT_EQ(picks, (std::set<std::size_t>{0, 1, 2})); // all NaN: a uniform tie, not a crash
+}
+
+TEST(SelectionQuality, NanScoresRankLast)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const SelectionQuality q = selectionQuality({{nan, 2.0, 1.0}, {nan, nan, 0.5}}, {{1.0, 2.0, 3.0}, {1.0, 2.0, 3.0}});
+    EXPECT_DOUBLE_EQ(q.selectedSeconds, 6.0);
+    EXPECT_DOUBLE_EQ(q.bestSeconds, 2.0);
+    EXPECT_EQ(spearman({nan, 1.0, 2.0}, {3.0, 1.0, 2.0}), 1.0); // NaN ranks as the largest
 }

@@ -12,16 +12,28 @@ namespace ompl_portfolio
 {
     namespace
     {
+        /// Strict order with NaN after every number: a NaN score (a broken model) is never chosen
+        /// over a number, and the order stays a strict weak ordering.
+        bool lessNanLast(double a, double b)
+        {
+            return std::isnan(b) ? !std::isnan(a) : a < b;
+        }
+
+        bool sameScore(double a, double b)
+        {
+            return a == b || (std::isnan(a) && std::isnan(b));
+        }
+
         std::vector<double> ranks(const std::vector<double> &v)
         {
             std::vector<std::size_t> order(v.size());
             std::iota(order.begin(), order.end(), 0);
-            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lessNanLast(v[a], v[b]); });
             std::vector<double> r(v.size());
             for (std::size_t i = 0; i < order.size();)
             {
                 std::size_t j = i;
-                while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]])
+                while (j + 1 < order.size() && sameScore(v[order[j + 1]], v[order[i]]))
                     ++j;
                 const double average = 0.5 * static_cast<double>(i + j);
                 for (std::size_t k = i; k <= j; ++k)
@@ -33,7 +45,7 @@ namespace ompl_portfolio
 
         std::size_t argmin(const std::vector<double> &v)
         {
-            return static_cast<std::size_t>(std::min_element(v.begin(), v.end()) - v.begin());
+            return static_cast<std::size_t>(std::min_element(v.begin(), v.end(), lessNanLast) - v.begin());
         }
     } // namespace
 
@@ -99,7 +111,7 @@ namespace ompl_portfolio
         const std::size_t first = argmin(v);
         std::vector<std::size_t> tied;
         for (std::size_t i = first; i < v.size(); ++i)
-            if (v[i] == v[first])
+            if (sameScore(v[i], v[first]))
                 tied.push_back(i);
         if (tied.size() == 1)
             return first;
