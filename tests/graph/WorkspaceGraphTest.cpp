@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+#include <utility>
 
 using namespace ompl_portfolio;
 
@@ -129,4 +131,146 @@ TEST(WorkspaceGraph, SpatialSchemaHasThirteenFeatures)
     EXPECT_FLOAT_EQ(graph.features(2, 12), 1.0f);
     EXPECT_FLOAT_EQ(graph.features(5, 10), 1.0f);
     EXPECT_NEAR(graph.features.row(4).segment(3, 4).norm(), 1.0f, 1e-6);
+}
+
+namespace
+{
+    /// The k-NN edges as buildGraph computed them before the k-d tree: every other node sorted
+    /// by (squared distance, index), the first k kept. The reference the tree must match exactly.
+    std::vector<std::pair<int, int>> bruteForceEdges(const Scene &scene, int k)
+    {
+        const Eigen::Vector3d lo = scene.bounds.min(), span = scene.bounds.sizes();
+        std::vector<Eigen::Vector3d> positions;
+        for (const WorkspaceObject &o : scene.objects)
+        {
+            Eigen::Vector3d p = o.pose.position - lo;
+            for (int a = 0; a < 3; ++a)
+                p[a] = span[a] > 0.0 ? p[a] / span[a] : 0.0;
+            positions.push_back(p);
+        }
+        std::vector<std::pair<int, int>> edges;
+        const int n = static_cast<int>(positions.size());
+        for (int v = 0; v < n; ++v)
+        {
+            std::vector<int> order;
+            for (int u = 0; u < n; ++u)
+                if (u != v)
+                    order.push_back(u);
+            const auto pv = positions[static_cast<std::size_t>(v)];
+            std::sort(order.begin(), order.end(),
+                      [&](int a, int b)
+                      {
+                          const double da = (positions[static_cast<std::size_t>(a)] - pv).squaredNorm();
+                          const double db = (positions[static_cast<std::size_t>(b)] - pv).squaredNorm();
+                          return da < db || (da == db && a < b);
+                      });
+            for (int j = 0; j < std::min(k, n - 1); ++j)
+                edges.emplace_back(order[static_cast<std::size_t>(j)], v);
+        }
+        return edges;
+    }
+
+    std::vector<std::pair<int, int>> edgesOf(const WorkspaceGraph &graph)
+    {
+        std::vector<std::pair<int, int>> edges;
+        for (int e = 0; e < graph.edges(); ++e)
+            edges.emplace_back(graph.source[static_cast<std::size_t>(e)], graph.target[static_cast<std::size_t>(e)]);
+        return edges;
+    }
+
+    /// A planar scene with obstacles at the given positions (unit boxes).
+    Scene sceneAt(const std::vector<Eigen::Vector2d> &points)
+    {
+        Scene scene;
+        scene.dimension = 2;
+        scene.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 0));
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+            WorkspaceObject o;
+            o.name = "obstacle" + std::to_string(i);
+            o.kind = ObjectKind::Obstacle;
+            o.pose = Pose::planar(points[i].x(), points[i].y(), 0.0);
+            o.extents = Eigen::Vector3d(0.01, 0.01, 0.0);
+            scene.objects.push_back(o);
+        }
+        return scene;
+    }
+} // namespace
+
+TEST(WorkspaceGraph, NeighboursAreExactlyThoseOfTheFullSortOnGeneratedProblems)
+{
+    for (std::uint64_t index = 0; index < 40; ++index)
+    {
+        const Scene scene = Nav2dGenerator().generate(11, index).scene();
+        for (int k : {1, 3, 5, 64})
+            EXPECT_EQ(edgesOf(buildGraph(scene, GraphOptions{FeatureSchema::Planar8, k})), bruteForceEdges(scene, k))
+                << "problem " << index << ", k " << k;
+    }
+}
+
+TEST(WorkspaceGraph, TiesAndDuplicatesKeepTheIndexOrder)
+{
+    std::vector<Eigen::Vector2d> lattice, duplicates, clustered;
+    for (int i = 0; i < 12; ++i)
+        for (int j = 0; j < 12; ++j)
+            lattice.emplace_back(0.1 * i, 0.1 * j); // many equal distances
+    for (int i = 0; i < 150; ++i)
+        duplicates.emplace_back(i % 3 == 0 ? 0.5 : 0.25, 0.5); // many identical points
+    std::uint64_t state = 7;
+    for (int i = 0; i < 300; ++i)
+    {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        const double r = static_cast<double>(state >> 11) / 9007199254740992.0;
+        clustered.emplace_back(i < 290 ? 0.5 + 1e-9 * r : r, i < 290 ? 0.5 : 1.0 - r); // a tight cluster
+    }
+    for (const auto *points : {&lattice, &duplicates, &clustered})
+        for (int k : {1, 4, 9})
+        {
+            const Scene scene = sceneAt(*points);
+            EXPECT_EQ(edgesOf(buildGraph(scene, GraphOptions{FeatureSchema::Planar8, k})), bruteForceEdges(scene, k))
+                << points->size() << " points, k " << k;
+        }
+}
+
+TEST(WorkspaceGraph, TenThousandObstaclesBuildAndTooManyAreAClearError)
+{
+    std::vector<Eigen::Vector2d> points;
+    std::uint64_t state = 3;
+    for (int i = 0; i < 10000; ++i)
+    {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        points.emplace_back(static_cast<double>(state >> 40) / 16777216.0, static_cast<double>((state >> 16) & 0xffffff) / 16777216.0);
+    }
+    const WorkspaceGraph graph = buildGraph(sceneAt(points), GraphOptions{});
+    EXPECT_EQ(graph.nodes(), 10000);
+    EXPECT_EQ(graph.edges(), 30000);
+    // Spot check against the full sort for a few nodes (the full reference would be quadratic).
+    const auto edges = edgesOf(graph);
+    for (int v : {0, 4999, 9999})
+    {
+        const Eigen::Vector3d pv(points[static_cast<std::size_t>(v)].x(), points[static_cast<std::size_t>(v)].y(), 0.0);
+        std::vector<std::pair<double, int>> all;
+        for (int u = 0; u < 10000; ++u)
+            if (u != v)
+                all.emplace_back((Eigen::Vector3d(points[static_cast<std::size_t>(u)].x(), points[static_cast<std::size_t>(u)].y(), 0.0) - pv).squaredNorm(), u);
+        std::sort(all.begin(), all.end());
+        for (int j = 0; j < 3; ++j)
+            EXPECT_EQ(edges[static_cast<std::size_t>(3 * v + j)], std::make_pair(all[static_cast<std::size_t>(j)].second, v));
+    }
+
+    Scene huge = sceneAt({});
+    huge.objects.resize(200001, sceneAt(std::vector<Eigen::Vector2d>{Eigen::Vector2d(0.5, 0.5)}).objects.front());
+    const std::string message = [&]
+    {
+        try
+        {
+            buildGraph(huge, GraphOptions{});
+        }
+        catch (const Error &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    }();
+    EXPECT_EQ(message, "the scene has 200001 workspace objects; a workspace graph holds at most 200000");
 }

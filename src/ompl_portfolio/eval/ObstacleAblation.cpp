@@ -102,6 +102,12 @@ namespace ompl_portfolio
         const std::size_t obstacles = scene.count(ObjectKind::Obstacle);
         if (obstacles == 0)
             throw Error("obstacle ablation: the scene has no obstacles to remove");
+        // One prediction per obstacle on a scene of that size: quadratic, so bounded.
+        constexpr std::size_t kMaxAblatedObstacles = 2000;
+        if (obstacles > kMaxAblatedObstacles)
+            throw Error("obstacle ablation: the scene has " + std::to_string(obstacles) +
+                        " obstacles; explaining removes each in turn and is limited to " +
+                        std::to_string(kMaxAblatedObstacles));
         ObstacleAblation a;
         a.planners = predictor.planners();
         a.predictsTime = predictor.predictsTime();
