@@ -13,12 +13,24 @@ option(OMPL_PORTFOLIO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_PORTFOLIO_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(OMPL_PORTFOLIO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMPL_PORTFOLIO_SANITIZE_THREAD "Build with ThreadSanitizer (exclusive with OMPL_PORTFOLIO_SANITIZE)" OFF)
+option(OMPL_PORTFOLIO_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan; scripts/fuzz)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 if(OMPL_PORTFOLIO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OMPL_PORTFOLIO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OMPL_PORTFOLIO_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every object is coverage-instrumented for libFuzzer; only fuzz/ targets link its main.
+  # FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION (libFuzzer's convention) lets model files with a
+  # wrong checksum through, so mutations reach the field checks behind it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(OMPL_PORTFOLIO_SANITIZE_THREAD)
@@ -179,6 +191,7 @@ if(OMPL_PORTFOLIO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 if(OMPL_PORTFOLIO_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

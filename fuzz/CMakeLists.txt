@@ -1,0 +1,27 @@
+# Fuzz targets for every reader (docs in CONTRIBUTING.md, "Fuzzing"). Each target is one source
+# defining LLVMFuzzerTestOneInput:
+#  - with OMPL_PORTFOLIO_FUZZ=ON (clang, scripts/fuzz): linked with libFuzzer, ASan and UBSan as
+#    fuzz_<name>, run on fuzz/corpus/<name>;
+#  - in every build with tests: linked with ReplayMain.cpp as fuzz_<name>_replay, and ctest
+#    replays fuzz/corpus/<name> and the minimised crashers in fuzz/regressions/<name>.
+set(OMPL_PORTFOLIO_FUZZ_TARGETS problem_line model_file benchmark_config label_rows)
+set(fuzz_source_problem_line FuzzProblemLine.cpp)
+set(fuzz_source_model_file FuzzModelFile.cpp)
+set(fuzz_source_benchmark_config FuzzBenchmarkConfig.cpp)
+set(fuzz_source_label_rows FuzzLabelRows.cpp)
+
+foreach(name IN LISTS OMPL_PORTFOLIO_FUZZ_TARGETS)
+  if(OMPL_PORTFOLIO_FUZZ)
+    add_executable(fuzz_${name} ${fuzz_source_${name}})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${name} PRIVATE ompl_portfolio SQLite::SQLite3)
+  endif()
+  if(OMPL_PORTFOLIO_BUILD_TESTS)
+    add_executable(fuzz_${name}_replay ${fuzz_source_${name}} ReplayMain.cpp)
+    target_compile_options(fuzz_${name}_replay PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+    target_link_libraries(fuzz_${name}_replay PRIVATE ompl_portfolio SQLite::SQLite3)
+    add_test(NAME FuzzRegression.${name}
+      COMMAND fuzz_${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
+              ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+UPDATE meta SET value = 'soon' WHERE key = 'timeout_s';

@@ -1,0 +1,1 @@
+UPDATE runs SET wall_s = -1 WHERE run_index = 1;

@@ -1,0 +1,1 @@
+DELETE FROM problems WHERE rowid IN (SELECT rowid FROM problems LIMIT 1);
