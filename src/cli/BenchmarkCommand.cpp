@@ -34,7 +34,8 @@ namespace ompl_portfolio::cli
             "--out", o->out,
             "Output directory (default: the config's `output`, else <config dir>/<config name>.results); "
             "experiments whose log is already there are kept, so a stopped run resumes");
-        cmd->add_option("--seed", o->seed, "Seed of OMPL's random number generators (default: OMPL's own)");
+        cmd->add_option("--seed", o->seed, "Seed of OMPL's random number generators (default: OMPL's own)")
+            ->check(CLI::Range(0LL, 4294967295LL)); // -1 is "not given" inside, never from the user
         cmd->add_option("--run-count", o->runCount, "Override the config's run_count")
             ->check(CLI::PositiveNumber);
         cmd->add_option("--time-limit", o->timeLimit, "Override the config's time_limit (seconds)")

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
+#include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace ompl_portfolio::cli
@@ -34,10 +36,27 @@ namespace ompl_portfolio::cli
                 {
                     const Scene scene = record.problem.scene();
                     const auto start = std::chrono::steady_clock::now();
-                    const std::vector<double> scores = model.predict(scene);
+                    std::vector<double> scores;
+                    try
+                    {
+                        scores = model.predict(scene);
+                    }
+                    catch (const Error &e)
+                    {
+                        throw Error("problem '" + record.problem.id + "' of '" + o->problems + "': " + e.what());
+                    }
                     const double micros =
                         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
                             .count();
+                    // A NaN or a time beyond a double (exp of a score > 709, far outside anything the
+                    // model was trained on) would print as "nan"/"inf" with exit 0.
+                    for (std::size_t i = 0; i < scores.size(); ++i)
+                        if (!std::isfinite(predictedValue(scores[i], model.predictsTime())))
+                            throw Error("model '" + o->model + "' predicts no finite " +
+                                        (model.predictsTime() ? "time" : "probability") + " for planner '" +
+                                        names[i] + "' on problem '" + record.problem.id + "' of '" + o->problems +
+                                        "' (score " + std::to_string(scores[i]) +
+                                        "; the problem is far outside the model's training data)");
                     const std::vector<std::size_t> order = rankingOf(scores);
                     if (o->json)
                     {

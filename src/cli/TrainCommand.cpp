@@ -6,6 +6,7 @@
 #include "ompl_portfolio/nn/train/FcTrainer.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -13,9 +14,11 @@ namespace ompl_portfolio::cli
 {
     namespace
     {
-        /// "64,64/32,32" -> {{64, 64}, {32, 32}}
+        /// "64,64/32,32" -> {{64, 64}, {32, 32}}; anything else ("64/", "64,,32", "+64", " 64") is an
+        /// Error naming the option, never a silently dropped layer.
         std::vector<std::vector<int>> parseLayers(const std::string &text, const char *option)
         {
+            const auto bad = [&] { return Error(std::string(option) + " must be widths like 64,64/32,32 (each in [1, 65536]), got '" + text + "'"); };
             std::vector<std::vector<int>> layers;
             std::stringstream layerStream(text);
             std::string layer;
@@ -36,13 +39,20 @@ namespace ompl_portfolio::cli
                     {
                         used = 0;
                     }
-                    if (used != width.size() || w < 1)
-                        throw Error(std::string(option) + " must be widths like 64,64/32,32, got '" + text +
-                                    "'");
+                    if (used != width.size() || w < 1 || w > 65536)
+                        throw bad();
                     widths.push_back(w);
                 }
                 layers.push_back(widths);
             }
+            // Written back, the widths must give the text again: no empty layer or width, no sign.
+            std::string canonical;
+            for (std::size_t l = 0; l < layers.size(); ++l)
+                for (std::size_t i = 0; i < layers[l].size(); ++i)
+                    canonical += (i == 0 ? (l == 0 ? "" : "/") : ",") + std::to_string(layers[l][i]);
+            if (layers.empty() || canonical != text ||
+                std::any_of(layers.begin(), layers.end(), [](const std::vector<int> &l) { return l.empty(); }))
+                throw bad();
             return layers;
         }
     } // namespace

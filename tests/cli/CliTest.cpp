@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <set>
 
 namespace
@@ -359,6 +360,66 @@ namespace
         expectFailureOnOneLine(runCli(labelArguments(w.problems, w.db, {{"--runs", "abc"}})),
                                {"--runs", "abc"});
         EXPECT_EQ(test::readBytes(w.db), before);
+    }
+
+    TEST(Cli, NumericOptionsNeverWrapSaturateOrPassNan)
+    {
+        const TempDirectory dir;
+        const std::string out = dir.file("p.jsonl");
+        // Each was accepted: -1 and 2^64 both became 2^64 - 1, nan trained on NaN.
+        const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+            {{"generate", "--count", "1", "--seed", "-1", "--out", out}, "--seed"},
+            {{"generate", "--count", "1", "--seed", "18446744073709551616", "--out", out}, "--seed"},
+            {{"generate", "--count", "1", "--first", "-1", "--out", out}, "--first"},
+            {{"generate", "--count", "1", "--seed", "010", "--out", out}, "--seed"},
+            {{"train", "--db", dir.file("none.db"), "--out", dir.file("m.json"), "--relative-weight", "nan"},
+             "--relative-weight"},
+            {{"train", "--db", dir.file("none.db"), "--out", dir.file("m.json"), "--lr", "inf"}, "--lr"},
+            {{"benchmark", dir.file("none.cfg"), "--seed", "-5"}, "--seed"},
+            {{"train", "--db", dir.file("none.db"), "--out", dir.file("m.json"), "--edge-conv", "64/"}, "--edge-conv"},
+            {{"train", "--db", dir.file("none.db"), "--out", dir.file("m.json"), "--edge-conv", "64,,32"},
+             "--edge-conv"},
+        };
+        for (const auto &[arguments, option] : cases)
+        {
+            const ProcessResult r = runCli(arguments);
+            expectFailureOnOneLine(r, {option});
+            EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+        }
+        EXPECT_FALSE(test::fileExists(out));
+        // The largest seed is still a seed.
+        expectSuccess(runCli({"generate", "--count", "1", "--seed", "18446744073709551615", "--out", out}));
+    }
+
+    TEST(Cli, BrokenModelsFromTheIssueAreOneLineErrors)
+    {
+        // The reproducers of issue 12 (weights of 1e300, split index 1e9, nesting 100000 deep,
+        // duplicate planners, a huge architecture): each crashed or printed -nan before.
+        const std::string regressions = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/fuzz/regressions/model_file/";
+        const std::string problems = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/fuzz/corpus/problem_line/nav2d_0.jsonl";
+        for (const std::string name : {"gnn_weight_1e300.json", "trees_split_index_1e9.json", "gnn_nested_100000.json",
+                                       "gnn_duplicate_planner.json", "gnn_huge_architecture.json"})
+        {
+            const ProcessResult r = runCli({"predict", "--model", regressions + name, "--problems", problems});
+            expectFailureOnOneLine(r, {"model '" + regressions + name + "': "});
+            EXPECT_TRUE(r.out.empty()) << r.out;
+        }
+    }
+
+    TEST(Cli, SecondLabellerOnOneDatabaseIsToldAnotherHoldsIt)
+    {
+        const Workspace w;
+        // A labeller holding the database: the lock a running `label` takes.
+        std::optional<LabelDatabase> holder;
+        holder.emplace(w.db, LabelDatabase::Mode::ReadWrite);
+        // In-process holders do not exclude each other (POSIX locks), so the test holds it from
+        // here and runs the CLI as the second process.
+        const std::string before = test::readBytes(w.db);
+        const ProcessResult r = runCli(labelArguments(w.problems, w.db));
+        expectFailureOnOneLine(r, {w.db, "held by another labeller"});
+        holder.reset();
+        EXPECT_EQ(test::readBytes(w.db), before);
+        expectSuccess(runCli(labelArguments(w.problems, w.db)));
     }
 
     TEST(Cli, TimeoutDifferentFromTheDatabases)
