@@ -274,3 +274,18 @@ TEST(WorkspaceGraph, TenThousandObstaclesBuildAndTooManyAreAClearError)
     }();
     EXPECT_EQ(message, "the scene has 200001 workspace objects; a workspace graph holds at most 200000");
 }
+
+TEST(WorkspaceGraph, NonFiniteFeatureNamesTheObjectAndTheFeature)
+{
+    Scene scene = sceneAt(std::vector<Eigen::Vector2d>{Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, 1e300)});
+    try
+    {
+        buildGraph(scene, GraphOptions{});
+        FAIL() << "built";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "workspace object 'obstacle1' has a non-finite feature 'y' (its pose or size is "
+                                         "too large for the scene's bounds)");
+    }
+}

@@ -261,7 +261,16 @@ namespace ompl_portfolio
                 row(spatialSlot(o.kind)) = 1.0f;
             }
             if (!row.allFinite())
-                throw Error("workspace object '" + o.name + "' has a non-finite feature");
+            {
+                static const char *const planarNames[] = {"x", "y", "theta", "width", "height"};
+                static const char *const spatialNames[] = {"x", "y", "z", "qw", "qx", "qy", "qz", "size_x", "size_y", "size_z"};
+                int column = 0;
+                while (std::isfinite(row(column)))
+                    ++column;
+                throw Error("workspace object '" + o.name + "' has a non-finite feature '" +
+                            (planar ? planarNames[column] : spatialNames[column]) +
+                            "' (its pose or size is too large for the scene's bounds)");
+            }
         }
 
         // k nearest neighbours by normalised position; ties broken by index (deterministic).

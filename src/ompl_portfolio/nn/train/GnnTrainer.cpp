@@ -49,7 +49,16 @@ namespace ompl_portfolio
         // Graphs, then node-feature standardisation fitted on the training split only.
         std::vector<WorkspaceGraph> graphs;
         for (const LabelledProblem &lp : dataset.problems)
-            graphs.push_back(buildGraph(lp.problem.scene(), options.graph));
+        {
+            try
+            {
+                graphs.push_back(buildGraph(lp.problem.scene(), options.graph));
+            }
+            catch (const Error &e)
+            {
+                throw Error("problem '" + lp.problem.id + "': " + e.what());
+            }
+        }
         const training::Targets targets = training::fitTargets(dataset, split.train);
         model.outputOffset = targets.offset;
         model.outputScale = targets.scale;
