@@ -155,9 +155,9 @@ TEST(BenchmarkCommand, AnIdWithAnEscapedNewlineIsRefusedBeforeAnythingRuns)
     const std::string cfg = dir.file("bench.cfg");
     test::writeBytes(
         cfg, "[problem]\nname = n\nproblems = p.jsonl\n[benchmark]\nrun_count = 1\n[planner]\nrrt =\n");
-    expectOneLineError(
-        test::runCli({"benchmark", cfg, "--out", dir.file("out")}),
-        "experiment 'two\\nlines': name 'two\\nlines' contains a control character, which OMPL's "
-        "line-based benchmark log cannot hold");
+    // The problem reader refuses the id already (issue 12); the benchmark's own check of experiment
+    // names stays behind it for names from other sources.
+    expectOneLineError(test::runCli({"benchmark", cfg, "--out", dir.file("out")}),
+                       cfg + ":3: " + dir.file("p.jsonl") + ":1: field 'id' holds a control character at position 3");
     EXPECT_FALSE(test::fileExists(dir.file("out")));
 }

@@ -34,8 +34,10 @@ namespace ompl_portfolio
     {
         std::vector<std::size_t> order(scores.size());
         std::iota(order.begin(), order.end(), 0);
+        // NaN (a broken model) ranks last; plain < would not be a strict weak ordering.
         std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return scores[a] < scores[b]; });
+                         [&](std::size_t a, std::size_t b)
+                         { return std::isnan(scores[b]) ? !std::isnan(scores[a]) : scores[a] < scores[b]; });
         return order;
     }
 

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/problems/ProblemFamily.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "../core/JsonNesting.h"
 #include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/RigidBodyFamily.h"
@@ -46,6 +47,7 @@ namespace ompl_portfolio
 
     ProblemPtr problemFromLine(const std::string &line)
     {
+        requireJsonNesting(line);
         nlohmann::json j;
         try
         {
