@@ -14,11 +14,21 @@
 
 namespace ompl_portfolio::xgboost
 {
+    /// XGBoost's last error without the stack trace it appends on further lines.
+    inline std::string lastError()
+    {
+        std::string message = XGBGetLastError();
+        const auto end = message.find('\n');
+        if (end != std::string::npos)
+            message.erase(end);
+        return message;
+    }
+
     /// Throws Error with XGBoost's last message unless `rc` is 0.
     inline void check(int rc, const char *what)
     {
         if (rc != 0)
-            throw Error(std::string("XGBoost ") + what + ": " + XGBGetLastError());
+            throw Error(std::string("XGBoost ") + what + ": " + lastError());
     }
 
     /// A DMatrix that frees itself.

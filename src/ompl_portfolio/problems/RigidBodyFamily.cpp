@@ -2,6 +2,7 @@
 #include "ompl_portfolio/problems/RigidBodyFamily.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "../core/JsonNesting.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/problems/Nav2dProblem.h"
 #include "ompl_portfolio/problems/RigidBodySetup.h"
@@ -212,6 +213,7 @@ namespace ompl_portfolio
     std::shared_ptr<const RigidBodyFamilyProblem>
     RigidBodyFamilyProblem::fromJsonLine(const std::string &line)
     {
+        requireJsonNesting(line);
         ordered_json j;
         try
         {
