@@ -73,7 +73,7 @@ ompl_portfolio_add_test(test_benchmark
 # replace the allocator themselves.
 if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
   ompl_portfolio_add_test(test_inference_allocation
-    SOURCES nn/InferenceAllocationTest.cpp)
+    SOURCES nn/InferenceAllocationTest.cpp support/AllocationCounter.cpp)
 endif()
 
 ompl_portfolio_add_test(test_planning
@@ -146,6 +146,6 @@ target_compile_definitions(test_robot PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE
 # not under sanitizers (they replace the allocator themselves).
 if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
   ompl_portfolio_add_test(test_robot_allocation
-    SOURCES robot/CheckAllocationTest.cpp)
+    SOURCES robot/CheckAllocationTest.cpp support/AllocationCounter.cpp)
   target_compile_definitions(test_robot_allocation PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

@@ -8,31 +8,6 @@
 
 namespace ompl_portfolio::cli
 {
-    namespace
-    {
-        void parseShardOf(const std::string &text, LabelOptions &options)
-        {
-            const auto slash = text.find('/');
-            try
-            {
-                if (slash == std::string::npos)
-                    throw std::invalid_argument(text);
-                std::size_t used = 0;
-                options.shardIndex = std::stoi(text.substr(0, slash), &used);
-                if (used != slash)
-                    throw std::invalid_argument(text);
-                const std::string count = text.substr(slash + 1);
-                options.shardCount = std::stoi(count, &used);
-                if (used != count.size())
-                    throw std::invalid_argument(text);
-            }
-            catch (const std::logic_error &)
-            {
-                throw Error("--shard must be I/N (e.g. 2/8), got '" + text + "'");
-            }
-        }
-    } // namespace
-
     void addCheckCommand(CLI::App &app)
     {
         struct Options
@@ -69,7 +44,7 @@ namespace ompl_portfolio::cli
             {
                 LabelOptions options = o->label;
                 options.planners = o->planners;
-                parseShardOf(o->shard, options);
+                parseShardOption(o->shard, options);
                 options.jobs = 0;
                 validate(options); // a bad option is named before a missing file
                 const auto problems = readProblemFile(o->problems);

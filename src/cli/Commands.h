@@ -3,6 +3,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
+namespace ompl_portfolio
+{
+    struct LabelOptions;
+}
+
 namespace ompl_portfolio::cli
 {
     // One function per subcommand: declares its options and the action that runs it.
@@ -19,4 +26,7 @@ namespace ompl_portfolio::cli
     void addExplainCommand(CLI::App &app);
     void addEnsembleCommand(CLI::App &app);
     void addCalibrateCommand(CLI::App &app);
+
+    /// `--shard I/N` of label and check into options.shardIndex / shardCount; throws Error.
+    void parseShardOption(const std::string &text, LabelOptions &options);
 } // namespace ompl_portfolio::cli

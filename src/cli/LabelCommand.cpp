@@ -11,28 +11,6 @@ namespace ompl_portfolio::cli
 {
     namespace
     {
-        void parseShard(const std::string &text, LabelOptions &options)
-        {
-            const auto slash = text.find('/');
-            try
-            {
-                if (slash == std::string::npos)
-                    throw std::invalid_argument(text);
-                std::size_t used = 0;
-                options.shardIndex = std::stoi(text.substr(0, slash), &used);
-                if (used != slash)
-                    throw std::invalid_argument(text);
-                const std::string count = text.substr(slash + 1);
-                options.shardCount = std::stoi(count, &used);
-                if (used != count.size())
-                    throw std::invalid_argument(text);
-            }
-            catch (const std::logic_error &)
-            {
-                throw Error("--shard must be I/N (e.g. 2/8), got '" + text + "'");
-            }
-        }
-
         ProgressStyle parseProgress(const std::string &text)
         {
             if (text == "auto")
@@ -46,6 +24,28 @@ namespace ompl_portfolio::cli
             throw Error("--progress must be auto, bar, lines or none, got '" + text + "'");
         }
     } // namespace
+
+    void parseShardOption(const std::string &text, LabelOptions &options)
+    {
+        const auto slash = text.find('/');
+        try
+        {
+            if (slash == std::string::npos)
+                throw std::invalid_argument(text);
+            std::size_t used = 0;
+            options.shardIndex = std::stoi(text.substr(0, slash), &used);
+            if (used != slash)
+                throw std::invalid_argument(text);
+            const std::string count = text.substr(slash + 1);
+            options.shardCount = std::stoi(count, &used);
+            if (used != count.size())
+                throw std::invalid_argument(text);
+        }
+        catch (const std::logic_error &)
+        {
+            throw Error("--shard must be I/N (e.g. 2/8), got '" + text + "'");
+        }
+    }
 
     void addLabelCommand(CLI::App &app)
     {
@@ -83,7 +83,7 @@ namespace ompl_portfolio::cli
             {
                 LabelOptions options = o->label;
                 options.planners = o->planners;
-                parseShard(o->shard, options);
+                parseShardOption(o->shard, options);
                 options.progress = parseProgress(o->progress);
                 validate(options);
                 const auto problems = readProblemFile(o->problems);

@@ -22,10 +22,7 @@ namespace
 
     std::vector<ProblemRecord> generatedProblems(std::size_t count)
     {
-        std::vector<Nav2dProblem> problems;
-        for (std::size_t i = 0; i < count; ++i)
-            problems.push_back(Nav2dGenerator().generate(21, i));
-        return recordsOf(problems);
+        return test::generatedRecords(21, count);
     }
 
     LabelOptions smallOptions()

@@ -23,10 +23,7 @@ namespace
 
     std::vector<ProblemRecord> generatedProblems(std::size_t count)
     {
-        std::vector<Nav2dProblem> problems;
-        for (std::size_t i = 0; i < count; ++i)
-            problems.push_back(Nav2dGenerator().generate(33, i));
-        return recordsOf(problems);
+        return test::generatedRecords(33, count);
     }
 
     LabelOptions shardOptions(int index, int count)

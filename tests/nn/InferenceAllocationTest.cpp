@@ -1,37 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Inference must not touch the heap once warmed up (it runs inside every solve() call). This
-// executable replaces the global allocation functions to count calls, so it stands alone.
+// Inference must not touch the heap once warmed up (it runs inside every solve() call). Counted by
+// support/AllocationCounter.
 #include "ompl_portfolio/nn/GnnModel.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 
+#include "support/AllocationCounter.h"
+
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace
-{
-    std::atomic<long> allocations{0};
-}
-
-void *operator new(std::size_t size)
-{
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void *p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-
-void operator delete(void *p) noexcept
-{
-    std::free(p);
-}
-
-void operator delete(void *p, std::size_t) noexcept
-{
-    std::free(p);
-}
+using ompl_portfolio::test::allocationCount;
 
 class Inference : public ::testing::TestWithParam<bool>
 {
@@ -59,16 +36,16 @@ TEST_P(Inference, AllocatesNothingAfterWarmUp)
     double scores[4];
     for (const WorkspaceGraph &g : graphs) // warm-up: scratch grows to the largest graph
         model.predictGraph(g, scores);
-    const long before = allocations.load();
+    const long before = allocationCount();
     for (int repeat = 0; repeat < 3; ++repeat)
         for (const WorkspaceGraph &g : graphs)
             model.predictGraph(g, scores);
-    const long during = allocations.load() - before;
+    const long during = allocationCount() - before;
     EXPECT_EQ(during, 0) << "heap allocations during warmed-up inference";
     // The counter does see allocations: building a graph makes its matrices and edge lists.
-    const long beforeGraph = allocations.load();
+    const long beforeGraph = allocationCount();
     const WorkspaceGraph extra = buildGraph(Nav2dGenerator().generate(4, 99).scene(), GraphOptions{});
-    EXPECT_GT(allocations.load() - beforeGraph, 0);
+    EXPECT_GT(allocationCount() - beforeGraph, 0);
     EXPECT_GT(extra.nodes(), 0);
     EXPECT_TRUE(std::isfinite(scores[0]));
 }

@@ -7,6 +7,7 @@
 #include "ompl_portfolio/problems/MeshExport.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/scene/MeshWriter.h"
+#include "support/ConcurrentChecks.h"
 #include "support/Problems.h"
 #include "support/TempDirectory.h"
 
@@ -289,28 +290,8 @@ namespace
         TempDirectory dir;
         const RigidBodyPlanningContext context = makeRigidBodyContext(exportWindowRoomMeshes(dir.path()));
         const int perThread = 1500;
-        std::vector<ob::ScopedState<>> states;
-        for (int i = 0; i < 2 * perThread; ++i)
-        {
-            states.emplace_back(context.si);
-            states.back().random();
-        }
-        std::vector<char> serial, parallel(states.size());
-        for (const auto &state : states)
-            serial.push_back(context.checker->isValid(state.get()));
-        auto checkRange = [&](int first)
-        {
-            for (int i = first; i < first + perThread; ++i)
-                parallel[static_cast<std::size_t>(i)] =
-                    context.checker->isValid(states[static_cast<std::size_t>(i)].get());
-        };
-        std::thread other(checkRange, perThread);
-        checkRange(0);
-        other.join();
-        EXPECT_EQ(parallel, serial);
+        test::expectConcurrentChecksGiveTheSerialAnswers(context.si, *context.checker, perThread, [] {});
         EXPECT_EQ(context.checker->checks(), 4U * perThread);
-        EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 100); // both outcomes occur
-        EXPECT_GT(std::count(serial.begin(), serial.end(), 0), 100);
     }
 
     bool satCollisionFree(const Nav2dProblem &problem, const PlanarPose &pose, double grow)

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A state check must not touch the heap once a thread has warmed up (planners call it millions
-// of times). This executable replaces the global allocation functions to count calls, so it
-// stands alone.
+// of times). Counted by support/AllocationCounter.
 #include "RobotFiles.h"
+#include "support/AllocationCounter.h"
 
 #include "ompl_portfolio/robot/GroupStateSpace.h"
 #include "ompl_portfolio/robot/RobotCollisionChecker.h"
@@ -10,32 +10,7 @@
 #include <gtest/gtest.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace
-{
-    std::atomic<long> allocations{0};
-}
-
-void *operator new(std::size_t size)
-{
-    allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void *p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-
-void operator delete(void *p) noexcept
-{
-    std::free(p);
-}
-
-void operator delete(void *p, std::size_t) noexcept
-{
-    std::free(p);
-}
+using ompl_portfolio::test::allocationCount;
 
 class StateCheck : public ::testing::TestWithParam<std::string>
 {
@@ -79,10 +54,10 @@ TEST_P(StateCheck, AllocatesNothingAfterWarmUp)
     EXPECT_GT(invalid, 100);
     EXPECT_LT(invalid, 1900);
 
-    const long before = allocations.load();
+    const long before = allocationCount();
     for (auto *s : states)
         si->isValid(s);
-    EXPECT_EQ(allocations.load() - before, 0) << name;
+    EXPECT_EQ(allocationCount() - before, 0) << name;
     for (auto *s : states)
         space->freeState(s);
 }

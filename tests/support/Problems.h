@@ -3,9 +3,11 @@
 
 #include "ompl_portfolio/dataset/LabelDatabase.h"
 #include "ompl_portfolio/problems/Nav2dFamily.h"
+#include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/Nav2dProblem.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,15 @@ namespace ompl_portfolio::test
         for (const Nav2dProblem &problem : problems)
             records.push_back(recordOf(problem));
         return records;
+    }
+
+    /// Problems 0 .. count-1 of the nav2d generator (default parameters) for `seed`.
+    inline std::vector<ProblemRecord> generatedRecords(std::uint64_t seed, std::size_t count)
+    {
+        std::vector<Nav2dProblem> problems;
+        for (std::size_t i = 0; i < count; ++i)
+            problems.push_back(Nav2dGenerator().generate(seed, i));
+        return recordsOf(problems);
     }
 
     /// The default workspace with the block going from the bottom row to the top row and no

@@ -6,6 +6,7 @@
 #include "ompl_portfolio/scene/TriangleMesh.h"
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 
@@ -63,6 +64,9 @@ namespace ompl_portfolio
     RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem,
                                                   std::shared_ptr<const MeshBvh> robot,
                                                   std::shared_ptr<const MeshBvh> world);
+
+    /// Writes `pose` into a state of an SE3StateSpace (`se3`) or an SE2StateSpace (x, y, theta).
+    void setRigidBodyState(ompl::base::ScopedState<> &state, const RigidBodyPose &pose, bool se3);
 
     /// The scene of a mesh problem: the world mesh's connected parts (loadMeshObjects) and the
     /// robot mesh's bounding box at the start and goal. Throws Error like loadMeshObjects.

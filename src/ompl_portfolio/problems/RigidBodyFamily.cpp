@@ -339,13 +339,7 @@ namespace ompl_portfolio
                     poseOf(Eigen::Vector3d(x, rng.uniform(0.0, p.workspace), rng.uniform(0.0, p.workspace)),
                            randomRotation(rng));
                 ompl::base::ScopedState<> state(context.si);
-                auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
-                s->setXYZ(pose.position.x(), pose.position.y(), pose.position.z());
-                const Eigen::Quaterniond q = pose.orientation();
-                s->rotation().w = q.w();
-                s->rotation().x = q.x();
-                s->rotation().y = q.y();
-                s->rotation().z = q.z();
+                setRigidBodyState(state, pose, true);
                 if (context.checker->isValid(state.get()))
                     break;
             }

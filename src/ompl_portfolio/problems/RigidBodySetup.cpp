@@ -28,26 +28,6 @@ namespace ompl_portfolio
                         "'");
         }
 
-        void setState(ompl::base::ScopedState<> &state, const RigidBodyPose &pose, bool se3)
-        {
-            if (se3)
-            {
-                auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
-                s->setXYZ(pose.position.x(), pose.position.y(), pose.position.z());
-                const Eigen::Quaterniond q = pose.orientation();
-                s->rotation().w = q.w();
-                s->rotation().x = q.x();
-                s->rotation().y = q.y();
-                s->rotation().z = q.z();
-            }
-            else
-            {
-                auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
-                s->setXY(pose.position.x(), pose.position.y());
-                s->setYaw(pose.theta);
-            }
-        }
-
         void checkProblem(const RigidBodyProblem &problem)
         {
             const int axes = problem.se3 ? 3 : 2;
@@ -62,6 +42,26 @@ namespace ompl_portfolio
                 throw Error("rigid body problem: longest_valid_segment_fraction must be in (0, 1]");
         }
     } // namespace
+
+    void setRigidBodyState(ompl::base::ScopedState<> &state, const RigidBodyPose &pose, bool se3)
+    {
+        if (se3)
+        {
+            auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
+            s->setXYZ(pose.position.x(), pose.position.y(), pose.position.z());
+            const Eigen::Quaterniond q = pose.orientation();
+            s->rotation().w = q.w();
+            s->rotation().x = q.x();
+            s->rotation().y = q.y();
+            s->rotation().z = q.z();
+        }
+        else
+        {
+            auto *s = state->as<ompl::base::SE2StateSpace::StateType>();
+            s->setXY(pose.position.x(), pose.position.y());
+            s->setYaw(pose.theta);
+        }
+    }
 
     MeshValidityChecker::MeshValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                              std::shared_ptr<const MeshBvh> robot,
@@ -129,8 +129,8 @@ namespace ompl_portfolio
         context.si->setup();
 
         ompl::base::ScopedState<> start(space), goal(space);
-        setState(start, problem.start, problem.se3);
-        setState(goal, problem.goal, problem.se3);
+        setRigidBodyState(start, problem.start, problem.se3);
+        setRigidBodyState(goal, problem.goal, problem.se3);
         context.pdef = std::make_shared<ompl::base::ProblemDefinition>(context.si);
         context.pdef->setStartAndGoalStates(start, goal);
         return context;

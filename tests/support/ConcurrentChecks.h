@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+namespace ompl_portfolio::test
+{
+    /// The RacePlanner's children share one checker: checks `2 * perThread` random states once
+    /// serially, then again split over two threads, and expects the same answers with both
+    /// outcomes occurring. Calls `betweenRounds` after the serial round (e.g. to reset a counter).
+    /// Under ThreadSanitizer (scripts/test --tsan) this is also the data-race check.
+    template <typename Checker, typename BetweenRounds>
+    void expectConcurrentChecksGiveTheSerialAnswers(const ompl::base::SpaceInformationPtr &si,
+                                                    const Checker &checker, int perThread,
+                                                    BetweenRounds betweenRounds)
+    {
+        std::vector<ompl::base::ScopedState<>> states;
+        for (int i = 0; i < 2 * perThread; ++i)
+        {
+            states.emplace_back(si);
+            states.back().random();
+        }
+        std::vector<char> serial, parallel(states.size());
+        for (const auto &state : states)
+            serial.push_back(checker.isValid(state.get()));
+        betweenRounds();
+        auto checkRange = [&](int first)
+        {
+            for (int i = first; i < first + perThread; ++i)
+                parallel[static_cast<std::size_t>(i)] = checker.isValid(states[static_cast<std::size_t>(i)].get());
+        };
+        std::thread other(checkRange, perThread);
+        checkRange(0);
+        other.join();
+        EXPECT_EQ(parallel, serial);
+        EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 100);
+        EXPECT_GT(std::count(serial.begin(), serial.end(), 0), 100);
+    }
+} // namespace ompl_portfolio::test
