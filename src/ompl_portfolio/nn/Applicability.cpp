@@ -293,8 +293,7 @@ namespace ompl_portfolio
         j.erase("fnv1a64");
         j.erase("applicability");
         j["applicability"] = ordered_json::parse(record.toJsonText());
-        j["fnv1a64"] = modelDocumentChecksum(j);
-        return j.dump() + "\n";
+        return sealedModelText(j);
     }
 
     bool applicabilityOfModel(const std::string &modelText, const std::string &origin, Applicability &record)

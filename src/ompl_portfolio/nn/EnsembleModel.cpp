@@ -91,8 +91,7 @@ namespace ompl_portfolio
         for (const std::string &text : memberTexts_)
             members.push_back(ordered_json::parse(text));
         j["members"] = std::move(members);
-        j["fnv1a64"] = modelDocumentChecksum(j);
-        return j.dump() + "\n";
+        return sealedModelText(j);
     }
 
     EnsembleModel EnsembleModel::fromText(const std::string &text, const std::string &origin)

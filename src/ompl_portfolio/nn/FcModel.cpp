@@ -89,8 +89,7 @@ namespace ompl_portfolio
         j["metrics"] = ordered_json::parse(metricsJson);
         const std::vector<float> &values = network_.parameters();
         j["parameters"] = {{"count", values.size()}, {"float32_le_base64", floatsToBase64(values)}};
-        j["fnv1a64"] = modelDocumentChecksum(j);
-        return j.dump() + "\n";
+        return sealedModelText(j);
     }
 
     FcModel FcModel::fromText(const std::string &text, const std::string &origin)
@@ -103,15 +102,7 @@ namespace ompl_portfolio
         const ModelReader r(document.origin);
         const ordered_json &j = document.json;
         r.requireKind(j, "fc");
-        PredictionTask task;
-        try
-        {
-            task = predictionTaskFromString(r.string(j, "task"));
-        }
-        catch (const Error &e)
-        {
-            r.fail(e.what());
-        }
+        const PredictionTask task = r.task(j);
         const std::vector<std::string> planners = r.planners(j);
         const ordered_json &inputs = r.at(j, "inputs");
         GridOptions grid;

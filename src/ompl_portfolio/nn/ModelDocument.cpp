@@ -189,6 +189,18 @@ namespace ompl_portfolio
         return static_cast<float>(d);
     }
 
+    PredictionTask ModelReader::task(const ordered_json &j) const
+    {
+        try
+        {
+            return predictionTaskFromString(string(j, "task"));
+        }
+        catch (const Error &e)
+        {
+            fail(e.what());
+        }
+    }
+
     std::vector<std::string> ModelReader::planners(const ordered_json &j) const
     {
         const ordered_json &list = at(j, "planners");

@@ -6,6 +6,7 @@
 // model kind writes alike.
 
 #include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/nn/PredictionTask.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <nlohmann/json.hpp>
@@ -47,6 +48,13 @@ namespace ompl_portfolio
 
     nlohmann::ordered_json vectorToJson(const Eigen::VectorXf &v);
 
+    /// The file text of a finished document: its checksum field set last, one line.
+    inline std::string sealedModelText(nlohmann::ordered_json &document)
+    {
+        document["fnv1a64"] = modelDocumentChecksum(document);
+        return document.dump() + "\n";
+    }
+
     /// Floats as base64 (RFC 4648, with padding) of their little-endian IEEE-754 binary32 bytes:
     /// exact and about a third of the size of decimal JSON numbers.
     std::string floatsToBase64(const std::vector<float> &values);
@@ -76,6 +84,8 @@ namespace ompl_portfolio
         float float32(const nlohmann::ordered_json &value, const std::string &path) const;
         /// Field `planners`: a non-empty array of distinct non-empty names.
         std::vector<std::string> planners(const nlohmann::ordered_json &j) const;
+        /// Field `task` (regress / classify).
+        PredictionTask task(const nlohmann::ordered_json &j) const;
         /// Field `key` as a JSON object, dumped compactly.
         std::string object(const nlohmann::ordered_json &j, const char *key) const;
         /// Fails unless the dense layers along each chain of widths (inputs, hidden..., outputs) hold

@@ -292,8 +292,7 @@ namespace ompl_portfolio
         j["training"] = ordered_json::parse(trainingJson);
         j["metrics"] = ordered_json::parse(metricsJson);
         j["boosters"] = boosterJson_;
-        j["fnv1a64"] = modelDocumentChecksum(j);
-        return j.dump() + "\n";
+        return sealedModelText(j);
     }
 
     TreeModel TreeModel::fromText(const std::string &text, const std::string &origin)
