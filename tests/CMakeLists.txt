@@ -10,15 +10,29 @@ target_include_directories(ompl_portfolio_test_support PUBLIC ${CMAKE_CURRENT_SO
 target_compile_options(ompl_portfolio_test_support PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(ompl_portfolio_test_support PUBLIC ompl_portfolio_tools SQLite::SQLite3)
 
-# ompl_portfolio_add_test(NAME SOURCES ... [LIBRARIES ...]): one executable, one ctest entry per test.
+# ompl_portfolio_add_test(NAME SOURCES ... [LIBRARIES ...] [ENVIRONMENT ...]): one executable, one
+# ctest entry per test; ENVIRONMENT entries (VAR=value) are set for its tests.
 function(ompl_portfolio_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(${name} PRIVATE ompl_portfolio_tools ompl_portfolio_test_support GTest::gtest_main ${ARG_LIBRARIES})
   # Generous limits: they only matter if something hangs, never for a pass.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  if(ARG_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 ENVIRONMENT "${ARG_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  endif()
 endfunction()
+
+# The tests that run every OMPL planner meet leaks inside OMPL (tests/sanitizers/lsan.supp): its
+# suppressions match only with full stacks, which Debian's libompl (no frame pointers) gives only
+# to the slow unwinder. Elsewhere the fast one keeps the sanitizer run short.
+set(OMPL_PORTFOLIO_EVERY_PLANNER_ENVIRONMENT "")
+if(OMPL_PORTFOLIO_SANITIZE)
+  set(OMPL_PORTFOLIO_EVERY_PLANNER_ENVIRONMENT
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
+endif()
 
 ompl_portfolio_add_test(test_geometry
   SOURCES geometry/OrientedBox2DTest.cpp
@@ -82,11 +96,13 @@ ompl_portfolio_add_test(test_planning
 
 # The planner contract over every planner in plannerFactories() (as the portfolio's child), Portfolio and Race.
 ompl_portfolio_add_test(test_planner_contract
-  SOURCES planning/PlannerContractTest.cpp)
+  SOURCES planning/PlannerContractTest.cpp
+  ${OMPL_PORTFOLIO_EVERY_PLANNER_ENVIRONMENT})
 
 # Runs OMPL's Benchmark and Debian's ompl_benchmark_statistics (package ompl-demos).
 ompl_portfolio_add_test(test_benchmark_runner
-  SOURCES benchmark/BenchmarkRunnerTest.cpp)
+  SOURCES benchmark/BenchmarkRunnerTest.cpp
+  ${OMPL_PORTFOLIO_EVERY_PLANNER_ENVIRONMENT})
 
 ompl_portfolio_add_test(test_core
   SOURCES core/PluginTest.cpp)

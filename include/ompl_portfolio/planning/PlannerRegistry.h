@@ -35,4 +35,9 @@ namespace ompl_portfolio
     std::vector<ompl::base::PlannerPtr> makePlanners(const std::vector<std::string> &names,
                                                      const ompl::base::SpaceInformationPtr &si,
                                                      const ompl::base::ProblemDefinitionPtr &pdef = nullptr);
+
+    /// Clears every planner no one else holds, then empties the list. OMPL 1.5.2's LazyPRM and
+    /// LazyPRMstar free their roadmap's states in clear() but not in their destructors, so a
+    /// meta-planner or benchmark that just dropped them would leak every state they made.
+    void releasePlanners(std::vector<ompl::base::PlannerPtr> &planners);
 } // namespace ompl_portfolio

@@ -570,6 +570,7 @@ namespace ompl_portfolio
                     warm->setProblemDefinition(experiment.setup->getProblemDefinition());
                     warm->setup();
                     warm->solve(limits.timeLimitSeconds);
+                    warm->clear(); // frees what LazyPRM's destructor would not (releasePlanners)
                 }
                 catch (const std::exception &e)
                 {
@@ -621,6 +622,8 @@ namespace ompl_portfolio
                                                           limits.runCount, 0.05, false, false,
                                                           limits.simplify);
             benchmark.benchmark(request);
+            benchmark.clearPlanners();
+            releasePlanners(instances);
 
             // Written whole or not at all, so a killed benchmark never leaves a partial log.
             const std::string partial = log + ".partial";

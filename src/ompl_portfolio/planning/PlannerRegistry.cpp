@@ -138,4 +138,12 @@ namespace ompl_portfolio
         }
         return result;
     }
+
+    void releasePlanners(std::vector<ompl::base::PlannerPtr> &planners)
+    {
+        for (const ompl::base::PlannerPtr &planner : planners)
+            if (planner && planner.use_count() == 1)
+                planner->clear();
+        planners.clear();
+    }
 } // namespace ompl_portfolio

@@ -108,13 +108,17 @@ namespace ompl_portfolio
             [this] { return ompl::toString(getScheduleFactor()); }, "0.:0.5:100.");
     }
 
-    PortfolioPlanner::~PortfolioPlanner() = default;
+    PortfolioPlanner::~PortfolioPlanner()
+    {
+        lastChild_.reset();
+        releasePlanners(children_);
+    }
 
     void PortfolioPlanner::forgetChildren()
     {
-        children_.clear();
-        childRegistryNames_.clear();
         lastChild_.reset();
+        releasePlanners(children_);
+        childRegistryNames_.clear();
         cache_.clear();
         setup_ = false;
     }

@@ -43,7 +43,10 @@ namespace ompl_portfolio
             [this] { return getChildren(); });
     }
 
-    RacePlanner::~RacePlanner() = default;
+    RacePlanner::~RacePlanner()
+    {
+        releasePlanners(children_);
+    }
 
     void RacePlanner::setChildren(const std::string &names)
     {
@@ -51,7 +54,7 @@ namespace ompl_portfolio
         if (parsed == childNames_)
             return;
         childNames_ = std::move(parsed);
-        children_.clear();
+        releasePlanners(children_);
         setup_ = false;
     }
 
