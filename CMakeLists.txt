@@ -56,6 +56,8 @@ find_package(Threads REQUIRED)
 # checker calls libccd (FCL's GJK backend, target `ccd` from FCL's dependency libccd-dev) directly.
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
+# MoveIt planning scenes and motion plan requests as YAML (robot/MoveItYaml): yaml-cpp, target `yaml-cpp`.
+find_package(yaml-cpp REQUIRED)
 # Gradient-boosted trees for the classical baseline. Debian 12's XGBoost CMake config points at
 # /usr/bin/xgboost from another package, so use the C API's header and library directly.
 find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
@@ -106,6 +108,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/robot/SemanticDescription.cpp
   src/ompl_portfolio/robot/RobotCollisionChecker.cpp
   src/ompl_portfolio/robot/GroupStateSpace.cpp
+  src/ompl_portfolio/robot/MoveItYaml.cpp
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/graph/ProblemFeatures.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
@@ -131,7 +134,7 @@ target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
   PUBLIC ompl::ompl Eigen3::Eigen fcl
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp ${CMAKE_DL_LIBS}
-          urdfdom::urdfdom_model tinyxml2::tinyxml2 ccd)
+          urdfdom::urdfdom_model tinyxml2::tinyxml2 ccd yaml-cpp)
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 add_library(ompl_portfolio_tools SHARED

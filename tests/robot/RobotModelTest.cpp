@@ -115,7 +115,7 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
     EXPECT_NE(mesh.find("mesh.urdf"), std::string::npos) << mesh;
     EXPECT_NE(mesh.find("'hand'"), std::string::npos) << mesh;
     EXPECT_NE(mesh.find("hand.stl"), std::string::npos) << mesh;
-    EXPECT_NE(mesh.find("not yet supported"), std::string::npos) << mesh;
+    EXPECT_NE(mesh.find("package 'x' not found"), std::string::npos) << mesh;
 
     const std::string badLimits = messageOf(
         []

@@ -13,21 +13,26 @@
 
 namespace ompl_portfolio::robot
 {
-    /// Collision test of a robot configuration against itself and a static scene of primitives:
-    /// a per-shape axis-aligned bounding box pre-test, then GJK from libccd (FCL's default narrow
-    /// phase, called directly with our support functions because fcl::collide allocates per pair).
-    /// The tests cross-check it against plain fcl::collide on random configurations.
+    /// Collision test of a robot configuration against itself and a static scene of shapes:
+    /// a per-shape axis-aligned bounding box pre-test, then for two primitives GJK from libccd
+    /// (FCL's default narrow phase, called directly with our support functions because
+    /// fcl::collide allocates per pair), and for a pair with a mesh fcl::collide on the mesh's
+    /// BVH (exact, as FCL; it allocates, so only robots or scenes with meshes pay for it).
+    /// The tests cross-check it against plain fcl::collide on random configurations, and mesh
+    /// robots against their primitive twins.
     ///
     /// Self-collision skips: adjacent links (a link and its nearest ancestor that has geometry),
     /// the pairs given as disabled (an SRDF's `<disable_collisions>`), and links that no moving
     /// joint separates (they form one rigid body, so their relation never changes).
     ///
-    /// `inCollision` is const and thread-safe: the scratch space (link poses, shape boxes, the FCL
-    /// result) is per thread and reused, so a check allocates nothing once a thread has warmed up.
+    /// `inCollision` is const and thread-safe: the scratch space (link poses, shape boxes) is per
+    /// thread and reused, so a check of primitives allocates nothing once a thread has warmed up.
+    /// A mesh surface is hollow, as in FCL: a shape wholly inside a mesh without touching a
+    /// triangle is not a collision (unless the other shape is a solid primitive containing it).
     class RobotCollisionChecker
     {
     public:
-        /// `obstacles`: scene primitives, `origin` = pose in the robot's root frame.
+        /// `obstacles`: scene shapes, `origin` = pose in the robot's root frame.
         /// `movingJoints`: joint indices that may change between checks (a planning group); empty
         /// means every movable joint. Unknown link names in `disabledPairs` throw.
         RobotCollisionChecker(RobotModel model,
@@ -42,29 +47,42 @@ namespace ompl_portfolio::robot
         /// The link pairs tested for self-collision (link indices, first < second).
         std::vector<std::pair<int, int>> selfCheckedLinkPairs() const;
 
+        /// Those of selfCheckedLinkPairs() in collision at the configuration, all of them (no early
+        /// exit; the scene is not tested). For tools such as the disabled-pair sampling: allocates.
+        std::vector<std::pair<int, int>> collidingLinkPairs(const std::vector<double> &jointValues) const;
+
         const RobotModel &model() const { return model_; }
         std::size_t obstacleCount() const { return obstacles_.size(); }
 
-        /// FCL geometry of a primitive (for FCL users, e.g. the brute-force cross-check in the tests).
+        /// FCL geometry of a shape, a fresh BVH (scale applied) for a mesh (for FCL users, e.g. the
+        /// brute-force cross-check in the tests).
         static std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const CollisionShape &shape);
-        /// Half extents, in the shape frame, of the primitive's bounding box.
-        static Eigen::Vector3d halfExtents(const CollisionShape &shape);
+        /// The shape's axis-aligned bounding box in its own frame (scale applied for a mesh).
+        static Eigen::AlignedBox3d localBounds(const CollisionShape &shape);
 
     private:
-        struct RobotShape
+        /// What a check needs of a shape, in the frame of its link or of the scene.
+        struct CheckedShape
+        {
+            CollisionShape::Kind kind;
+            Eigen::Isometry3d origin;
+            Eigen::Vector3d boxCentre; ///< localBounds(): centre and half extents
+            Eigen::Vector3d half;
+            /// makeGeometry(); used only for pairs with a mesh, which go through fcl::collide.
+            std::shared_ptr<fcl::CollisionGeometryd> geometry;
+        };
+        struct RobotShape : CheckedShape
         {
             int link;
-            CollisionShape::Kind kind;
-            Eigen::Isometry3d origin; ///< in the link frame
-            Eigen::Vector3d half;     ///< halfExtents() of the shape
         };
-        struct SceneShape
+        struct SceneShape : CheckedShape
         {
-            CollisionShape::Kind kind;
-            Eigen::Isometry3d pose;
-            Eigen::Vector3d half;
             Eigen::AlignedBox3d box; ///< world bounding box
         };
+
+        struct Scratch;
+        /// Forward kinematics, then every shape's pose and world box, into this thread's scratch.
+        Scratch &placeShapes(const double *jointValues) const;
 
         RobotModel model_;
         std::vector<RobotShape> shapes_;

@@ -1,25 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "ompl_portfolio/scene/TriangleMesh.h"
+
 #include <Eigen/Geometry>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace ompl_portfolio::robot
 {
-    /// A collision primitive of a link, in the link frame.
+    /// A collision shape of a link (in the link frame) or of a scene (in the scene frame).
     struct CollisionShape
     {
         enum class Kind
         {
             Box,      ///< `size` = full extents x, y, z
             Cylinder, ///< `size` = (radius, length, 0), axis along local z, centred
-            Sphere    ///< `size` = (radius, 0, 0)
+            Sphere,   ///< `size` = (radius, 0, 0)
+            Mesh      ///< the triangles of `mesh`, each vertex scaled by `size` (x, y, z factors)
         };
         Kind kind = Kind::Box;
         Eigen::Vector3d size = Eigen::Vector3d::Zero();
         Eigen::Isometry3d origin = Eigen::Isometry3d::Identity(); ///< shape frame in the link frame
+        /// Mesh only: the unscaled triangles, shared by every shape (and copy of a model) that uses
+        /// the same file, never modified.
+        std::shared_ptr<const TriangleMesh> mesh;
     };
 
     /// A rigid body of the robot.
@@ -54,8 +61,8 @@ namespace ompl_portfolio::robot
         bool movable() const { return type != Type::Fixed; }
     };
 
-    /// A kinematic tree read from a URDF file (urdfdom): links with box / cylinder / sphere collision
-    /// geometry, joints with origins, axes and limits, and forward kinematics in Eigen.
+    /// A kinematic tree read from a URDF file (urdfdom): links with box / cylinder / sphere / mesh
+    /// collision geometry, joints with origins, axes and limits, and forward kinematics in Eigen.
     ///
     /// Joints are stored in topological order (a joint's parent link is the root or the child of an
     /// earlier joint), so forward kinematics is one pass. A configuration of the whole model is one
@@ -64,11 +71,22 @@ namespace ompl_portfolio::robot
     {
     public:
         /// Reads a URDF file. Throws ompl_portfolio::Error naming the file and the element on a
-        /// missing or malformed file, and for geometry this reader does not support (meshes).
-        static RobotModel fromUrdfFile(const std::string &path);
+        /// missing or malformed file, and on a mesh that cannot be found or read.
+        ///
+        /// `<mesh filename= scale=>` is read through scene/MeshLoader (Assimp: STL, OBJ, COLLADA,
+        /// ...). A relative filename is relative to the URDF's folder, `file://` is stripped, and
+        /// `package://PKG/REST` is looked up as ROOT/PKG/REST (or ROOT/REST when ROOT's own folder
+        /// name is PKG) in `packageRoots`, then in the roots of the environment variable
+        /// kPackagePathVariable (colon-separated, like ROS_PACKAGE_PATH).
+        static RobotModel fromUrdfFile(const std::string &path, const std::vector<std::string> &packageRoots = {});
 
-        /// Reads URDF text; `source` names it in error messages.
-        static RobotModel fromUrdfString(const std::string &xml, const std::string &source);
+        /// Reads URDF text; `source` names it in error messages and its folder is where relative
+        /// mesh filenames start.
+        static RobotModel fromUrdfString(const std::string &xml, const std::string &source,
+                                         const std::vector<std::string> &packageRoots = {});
+
+        /// The environment variable with more package roots for `package://` mesh URIs.
+        static constexpr const char *kPackagePathVariable = "OMPL_PORTFOLIO_PACKAGE_PATH";
 
         const std::string &name() const { return name_; }
         const std::string &source() const { return source_; }

@@ -3,9 +3,11 @@
 
 #include "ompl_portfolio/core/Error.h"
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
 
 #include <ccd/ccd.h>
 
@@ -15,41 +17,33 @@
 
 namespace ompl_portfolio::robot
 {
+    /// Per-thread scratch, grown to the largest checker a thread has used.
+    struct RobotCollisionChecker::Scratch
+    {
+        std::vector<Eigen::Isometry3d> linkPoses;
+        std::vector<Eigen::Isometry3d> shapePoses;
+        std::vector<Eigen::AlignedBox3d> shapeBoxes;
+    };
+
     namespace
     {
-        /// Per-thread scratch, grown to the largest checker a thread has used.
-        struct Scratch
+        /// World box of a shape's local box (centre, half extents) posed at `pose`.
+        Eigen::AlignedBox3d worldBox(const Eigen::Isometry3d &pose, const Eigen::Vector3d &centre,
+                                     const Eigen::Vector3d &half)
         {
-            std::vector<Eigen::Isometry3d> linkPoses;
-            std::vector<Eigen::Isometry3d> shapePoses;
-            std::vector<Eigen::AlignedBox3d> shapeBoxes;
-        };
-
-        Scratch &scratch(std::size_t links, std::size_t shapes)
-        {
-            thread_local Scratch s;
-            if (s.linkPoses.size() < links)
-                s.linkPoses.resize(links);
-            if (s.shapePoses.size() < shapes)
-            {
-                s.shapePoses.resize(shapes);
-                s.shapeBoxes.resize(shapes);
-            }
-            return s;
-        }
-
-        Eigen::AlignedBox3d worldBox(const Eigen::Isometry3d &pose, const Eigen::Vector3d &half)
-        {
+            const Eigen::Vector3d middle = pose * centre;
             const Eigen::Vector3d extent = pose.linear().cwiseAbs() * half;
-            return Eigen::AlignedBox3d(pose.translation() - extent, pose.translation() + extent);
+            return Eigen::AlignedBox3d(middle - extent, middle + extent);
         }
 
-        /// A posed primitive as libccd's GJK sees it: a support function over kind, pose and size.
+        /// A posed shape as the narrow phase sees it: for libccd's GJK a support function over
+        /// kind, pose and size; for a pair with a mesh the FCL geometry.
         struct PosedShape
         {
             CollisionShape::Kind kind;
             const Eigen::Isometry3d *pose;
-            const Eigen::Vector3d *half; ///< halfExtents(); for a sphere x is the radius
+            const Eigen::Vector3d *half; ///< of localBounds(); for a sphere x is the radius
+            const fcl::CollisionGeometryd *geometry;
         };
 
         /// The point of the shape farthest along `dir` (world frame), as FCL's own libccd
@@ -79,6 +73,8 @@ namespace ompl_portfolio::robot
                 p = pose * corner;
                 break;
             }
+            case CollisionShape::Kind::Mesh: // never here: pairs with a mesh go to fcl::collide
+                break;
             case CollisionShape::Kind::Cylinder:
             {
                 const Eigen::Vector3d local = pose.linear().transpose() * d;
@@ -111,6 +107,21 @@ namespace ompl_portfolio::robot
             }();
             return settings;
         }
+
+        /// Narrow phase: GJK of libccd (the solver behind FCL's default narrow phase) on our own
+        /// support functions. fcl::collide would allocate two GJK objects per primitive pair
+        /// (GJKInitializer::createGJKObject) and a contact vector per box-box hit; this does not.
+        /// A mesh has no cheap support function (and need not be convex): FCL's BVH traversal.
+        bool shapesIntersect(const PosedShape &a, const PosedShape &b)
+        {
+            if (a.kind == CollisionShape::Kind::Mesh || b.kind == CollisionShape::Kind::Mesh)
+            {
+                const fcl::CollisionRequestd request;
+                fcl::CollisionResultd result;
+                return fcl::collide(a.geometry, *a.pose, b.geometry, *b.pose, request, result) > 0;
+            }
+            return ccdGJKIntersect(&a, &b, &gjkSettings()) != 0;
+        }
     } // namespace
 
     std::shared_ptr<fcl::CollisionGeometryd> RobotCollisionChecker::makeGeometry(const CollisionShape &shape)
@@ -123,22 +134,43 @@ namespace ompl_portfolio::robot
             return std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.y());
         case CollisionShape::Kind::Sphere:
             return std::make_shared<fcl::Sphered>(shape.size.x());
+        case CollisionShape::Kind::Mesh:
+            if (!shape.mesh)
+                throw Error("RobotCollisionChecker: a mesh shape without triangles");
+            // A fresh BVH that nothing else holds, so handing it out as mutable is safe (FCL's
+            // collision objects take non-const geometry).
+            return std::const_pointer_cast<MeshBvh>(
+                toBvh(shape.mesh->transformed(Eigen::Affine3d(Eigen::Scaling(shape.size)))));
         }
         throw Error("RobotCollisionChecker: unknown shape kind");
     }
 
-    Eigen::Vector3d RobotCollisionChecker::halfExtents(const CollisionShape &shape)
+    Eigen::AlignedBox3d RobotCollisionChecker::localBounds(const CollisionShape &shape)
     {
+        Eigen::Vector3d half = Eigen::Vector3d::Zero();
         switch (shape.kind)
         {
         case CollisionShape::Kind::Box:
-            return 0.5 * shape.size;
+            half = 0.5 * shape.size;
+            break;
         case CollisionShape::Kind::Cylinder:
-            return Eigen::Vector3d(shape.size.x(), shape.size.x(), 0.5 * shape.size.y());
+            half = Eigen::Vector3d(shape.size.x(), shape.size.x(), 0.5 * shape.size.y());
+            break;
         case CollisionShape::Kind::Sphere:
-            return Eigen::Vector3d::Constant(shape.size.x());
+            half = Eigen::Vector3d::Constant(shape.size.x());
+            break;
+        case CollisionShape::Kind::Mesh:
+        {
+            if (!shape.mesh)
+                throw Error("RobotCollisionChecker: a mesh shape without triangles");
+            const Eigen::AlignedBox3d unscaled = shape.mesh->bounds();
+            // A negative scale factor mirrors, so the scaled corners need not stay min/max.
+            Eigen::AlignedBox3d box(shape.size.cwiseProduct(unscaled.min()));
+            box.extend(shape.size.cwiseProduct(unscaled.max()));
+            return box;
         }
-        return Eigen::Vector3d::Zero();
+        }
+        return Eigen::AlignedBox3d(-half, half);
     }
 
     RobotCollisionChecker::RobotCollisionChecker(
@@ -148,11 +180,21 @@ namespace ompl_portfolio::robot
     {
         const auto &links = model_.links();
         const auto &joints = model_.joints();
+        const auto checked = [](const CollisionShape &shape)
+        {
+            const Eigen::AlignedBox3d bounds = localBounds(shape);
+            return CheckedShape{shape.kind, shape.origin, bounds.center(), 0.5 * bounds.sizes(),
+                                makeGeometry(shape)};
+        };
         for (std::size_t l = 0; l < links.size(); ++l)
             for (const auto &s : links[l].shapes)
-                shapes_.push_back({static_cast<int>(l), s.kind, s.origin, halfExtents(s)});
+                shapes_.push_back({checked(s), static_cast<int>(l)});
         for (const auto &o : obstacles)
-            obstacles_.push_back({o.kind, o.origin, halfExtents(o), worldBox(o.origin, halfExtents(o))});
+        {
+            SceneShape shape{checked(o), {}};
+            shape.box = worldBox(shape.origin, shape.boxCentre, shape.half);
+            obstacles_.push_back(std::move(shape));
+        }
 
         std::vector<bool> moving(joints.size(), movingJoints.empty());
         for (int j : movingJoints)
@@ -207,33 +249,61 @@ namespace ompl_portfolio::robot
         return inCollision(jointValues.data());
     }
 
-    bool RobotCollisionChecker::inCollision(const double *jointValues) const
+    std::vector<std::pair<int, int>>
+    RobotCollisionChecker::collidingLinkPairs(const std::vector<double> &jointValues) const
     {
-        Scratch &s = scratch(model_.links().size(), shapes_.size());
+        if (jointValues.size() != model_.joints().size())
+            throw Error(model_.source() + ": collidingLinkPairs: " + std::to_string(jointValues.size()) +
+                        " joint values, expected " + std::to_string(model_.joints().size()));
+        Scratch &s = placeShapes(jointValues.data());
+        std::set<std::pair<int, int>> pairs;
+        for (const auto &[a, b] : selfShapePairs_)
+        {
+            const std::pair<int, int> links{std::min(shapes_[a].link, shapes_[b].link),
+                                            std::max(shapes_[a].link, shapes_[b].link)};
+            if (!pairs.count(links) && s.shapeBoxes[a].intersects(s.shapeBoxes[b]) &&
+                shapesIntersect({shapes_[a].kind, &s.shapePoses[a], &shapes_[a].half, shapes_[a].geometry.get()},
+                                {shapes_[b].kind, &s.shapePoses[b], &shapes_[b].half, shapes_[b].geometry.get()}))
+                pairs.insert(links);
+        }
+        return {pairs.begin(), pairs.end()};
+    }
+
+    RobotCollisionChecker::Scratch &RobotCollisionChecker::placeShapes(const double *jointValues) const
+    {
+        thread_local Scratch s;
+        if (s.linkPoses.size() < model_.links().size())
+            s.linkPoses.resize(model_.links().size());
+        if (s.shapePoses.size() < shapes_.size())
+        {
+            s.shapePoses.resize(shapes_.size());
+            s.shapeBoxes.resize(shapes_.size());
+        }
         model_.forwardKinematics(jointValues, s.linkPoses.data());
         for (std::size_t i = 0; i < shapes_.size(); ++i)
         {
             s.shapePoses[i] = s.linkPoses[shapes_[i].link] * shapes_[i].origin;
-            s.shapeBoxes[i] = worldBox(s.shapePoses[i], shapes_[i].half);
+            s.shapeBoxes[i] = worldBox(s.shapePoses[i], shapes_[i].boxCentre, shapes_[i].half);
         }
-        // Narrow phase: GJK of libccd (the solver behind FCL's default narrow phase) on our own
-        // support functions. fcl::collide would allocate two GJK objects per primitive pair
-        // (GJKInitializer::createGJKObject) and a contact vector per box-box hit; this does not.
-        const ccd_t &gjk = gjkSettings();
-        const auto narrow = [&gjk](const PosedShape &a, const PosedShape &b)
-        { return ccdGJKIntersect(&a, &b, &gjk) != 0; };
+        return s;
+    }
+
+    bool RobotCollisionChecker::inCollision(const double *jointValues) const
+    {
+        Scratch &s = placeShapes(jointValues);
+        const auto posed = [&s, this](std::size_t i)
+        { return PosedShape{shapes_[i].kind, &s.shapePoses[i], &shapes_[i].half, shapes_[i].geometry.get()}; };
         // Scene first: in cluttered problems most invalid states touch the scene.
         for (std::size_t i = 0; i < shapes_.size(); ++i)
         {
-            const PosedShape link{shapes_[i].kind, &s.shapePoses[i], &shapes_[i].half};
+            const PosedShape link = posed(i);
             for (const auto &o : obstacles_)
-                if (s.shapeBoxes[i].intersects(o.box) && narrow(link, {o.kind, &o.pose, &o.half}))
+                if (s.shapeBoxes[i].intersects(o.box) &&
+                    shapesIntersect(link, {o.kind, &o.origin, &o.half, o.geometry.get()}))
                     return true;
         }
         for (const auto &[a, b] : selfShapePairs_)
-            if (s.shapeBoxes[a].intersects(s.shapeBoxes[b]) &&
-                narrow({shapes_[a].kind, &s.shapePoses[a], &shapes_[a].half},
-                       {shapes_[b].kind, &s.shapePoses[b], &shapes_[b].half}))
+            if (s.shapeBoxes[a].intersects(s.shapeBoxes[b]) && shapesIntersect(posed(a), posed(b)))
                 return true;
         return false;
     }

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/robot/RobotModel.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/scene/MeshLoader.h"
 
 #include <console_bridge/console.h>
 #include <ompl/util/Console.h>
@@ -9,8 +10,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -75,19 +79,98 @@ namespace ompl_portfolio::robot
                 out += (out.empty() ? "" : ", ") + n;
             return out;
         }
+
+        /// The mesh files of one URDF: URIs resolved to paths, each file read once (links often
+        /// share a mesh), so every shape of one file shares its triangles.
+        class MeshFiles
+        {
+        public:
+            MeshFiles(const std::string &source, const std::vector<std::string> &packageRoots)
+              : source_(source), folder_(std::filesystem::path(source).parent_path()), roots_(packageRoots)
+            {
+                if (const char *variable = std::getenv(RobotModel::kPackagePathVariable))
+                {
+                    std::stringstream list(variable);
+                    std::string root;
+                    while (std::getline(list, root, ':'))
+                        if (!root.empty())
+                            roots_.push_back(root);
+                }
+            }
+
+            std::shared_ptr<const TriangleMesh> load(const std::string &uri, const std::string &where)
+            {
+                const std::string path = resolve(uri, where);
+                auto &mesh = loaded_[path];
+                if (!mesh)
+                {
+                    // Only regular files: a device or FIFO named by a (hostile) URDF would never end.
+                    if (!std::filesystem::is_regular_file(path))
+                        throw Error(source_ + ": " + where + ": mesh '" + uri + "': no such file '" + path + "'");
+                    try
+                    {
+                        mesh = std::make_shared<const TriangleMesh>(readTriangleMesh(path));
+                    }
+                    catch (const Error &e)
+                    {
+                        throw Error(source_ + ": " + where + ": " + e.what());
+                    }
+                }
+                return mesh;
+            }
+
+        private:
+            std::string resolve(const std::string &uri, const std::string &where) const
+            {
+                const std::string packageScheme = "package://", fileScheme = "file://";
+                if (uri.rfind(fileScheme, 0) == 0)
+                    return uri.substr(fileScheme.size());
+                if (uri.rfind(packageScheme, 0) != 0)
+                {
+                    if (uri.find("://") != std::string::npos)
+                        throw Error(source_ + ": " + where + ": mesh '" + uri +
+                                    "': only package://, file:// and plain paths are supported");
+                    const std::filesystem::path path(uri);
+                    return (path.is_absolute() ? path : folder_ / path).string();
+                }
+                const std::string rest = uri.substr(packageScheme.size());
+                const std::size_t slash = rest.find('/');
+                if (slash == 0 || slash == std::string::npos || slash + 1 == rest.size())
+                    throw Error(source_ + ": " + where + ": mesh '" + uri +
+                                "': a package URI is package://PACKAGE/PATH");
+                const std::string package = rest.substr(0, slash), relative = rest.substr(slash + 1);
+                for (const std::string &root : roots_)
+                {
+                    const std::filesystem::path base(root);
+                    if (std::filesystem::exists(base / package / relative))
+                        return (base / package / relative).string();
+                    if (base.filename() == package && std::filesystem::exists(base / relative))
+                        return (base / relative).string();
+                }
+                throw Error(source_ + ": " + where + ": mesh '" + uri + "': package '" + package +
+                            "' not found in the package roots (" + (roots_.empty() ? "none given" : knownNames(roots_)) +
+                            "); pass packageRoots or set " + RobotModel::kPackagePathVariable);
+            }
+
+            const std::string &source_;
+            std::filesystem::path folder_;
+            std::vector<std::string> roots_;
+            std::map<std::string, std::shared_ptr<const TriangleMesh>> loaded_;
+        };
     } // namespace
 
-    RobotModel RobotModel::fromUrdfFile(const std::string &path)
+    RobotModel RobotModel::fromUrdfFile(const std::string &path, const std::vector<std::string> &packageRoots)
     {
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw Error(path + ": cannot open URDF file");
         std::ostringstream text;
         text << in.rdbuf();
-        return fromUrdfString(text.str(), path);
+        return fromUrdfString(text.str(), path, packageRoots);
     }
 
-    RobotModel RobotModel::fromUrdfString(const std::string &xml, const std::string &source)
+    RobotModel RobotModel::fromUrdfString(const std::string &xml, const std::string &source,
+                                          const std::vector<std::string> &packageRoots)
     {
         {
             // urdfdom's XML errors carry no line; TinyXML2's do.
@@ -125,6 +208,7 @@ namespace ompl_portfolio::robot
         if (!root)
             throw Error(source + ": malformed URDF: no root link");
 
+        MeshFiles meshFiles(source, packageRoots);
         // Breadth-first from the root: parents before children, so forward kinematics is one pass.
         std::vector<urdf::LinkConstSharedPtr> queue{root};
         for (std::size_t head = 0; head < queue.size(); ++head)
@@ -167,15 +251,17 @@ namespace ompl_portfolio::robot
                 case urdf::Geometry::MESH:
                 {
                     const auto &mesh = static_cast<const urdf::Mesh &>(g);
-                    throw Error(source + ": link '" + ul->name + "': <collision><geometry><mesh filename='" +
-                                mesh.filename + "'/> is not yet supported (use box, cylinder or sphere)");
+                    shape.kind = CollisionShape::Kind::Mesh;
+                    shape.size = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+                    shape.mesh = meshFiles.load(mesh.filename, "link '" + ul->name + "'");
+                    break;
                 }
                 default:
                     throw Error(source + ": link '" + ul->name + "': unknown collision geometry type");
                 }
                 // urdfdom fills missing numbers with 0 (`<box size="1 1"/>` reads as 1 1 0), so a
                 // degenerate primitive is the sign of a malformed attribute.
-                const int used = shape.kind == CollisionShape::Kind::Box        ? 3
+                const int used = shape.kind == CollisionShape::Kind::Box || shape.kind == CollisionShape::Kind::Mesh ? 3
                                  : shape.kind == CollisionShape::Kind::Cylinder ? 2
                                                                                 : 1;
                 if (!(shape.size.head(used).array() > 0.0).all() || !shape.size.allFinite())
@@ -183,9 +269,10 @@ namespace ompl_portfolio::robot
                     std::ostringstream size;
                     size << shape.size.head(used).transpose();
                     throw Error(source + ": link '" + ul->name + "': <collision> " +
-                                (used == 3   ? "<box size"
-                                 : used == 2 ? "<cylinder radius/length"
-                                             : "<sphere radius") +
+                                (shape.kind == CollisionShape::Kind::Mesh ? "<mesh scale"
+                                 : used == 3                              ? "<box size"
+                                 : used == 2                              ? "<cylinder radius/length"
+                                                                          : "<sphere radius") +
                                 "> '" + size.str() + "' must be positive numbers");
                 }
                 link.shapes.push_back(shape);
