@@ -109,6 +109,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/robot/RobotCollisionChecker.cpp
   src/ompl_portfolio/robot/GroupStateSpace.cpp
   src/ompl_portfolio/robot/MoveItYaml.cpp
+  src/ompl_portfolio/robot/DisabledCollisionSampling.cpp
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/graph/ProblemFeatures.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
@@ -196,6 +197,7 @@ add_executable(ompl_portfolio_cli
   src/cli/EnsembleCommand.cpp
   src/cli/CheckCommand.cpp
   src/cli/CalibrateCommand.cpp
+  src/cli/SrdfPairsCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

@@ -140,6 +140,7 @@ set_tests_properties(RepositoryHygiene PROPERTIES SKIP_RETURN_CODE 77)
 ompl_portfolio_add_test(test_robot
   SOURCES robot/RobotModelTest.cpp robot/SemanticDescriptionTest.cpp robot/RobotCollisionCheckerTest.cpp
           robot/GroupStateSpaceTest.cpp robot/MeshLinkTest.cpp robot/MoveItYamlTest.cpp
+          robot/DisabledCollisionSamplingTest.cpp
   LIBRARIES fcl Threads::Threads)
 target_compile_definitions(test_robot PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Counts heap allocations of a state check with a replaced operator new: its own executable, and

@@ -117,7 +117,8 @@ TEST(RobotCollisionChecker, SkipsAdjacentDisabledAndRigidlyAttachedLinks)
     EXPECT_FALSE(has("base_link", "shoulder_pan_link"));        // SRDF
     EXPECT_TRUE(has("base_link", "elbow_flex_link"));
     EXPECT_TRUE(has("torso_lift_link", "gripper_link"));
-    EXPECT_TRUE(has("shoulder_lift_link", "wrist_flex_link"));
+    EXPECT_FALSE(has("shoulder_lift_link", "wrist_flex_link")); // SRDF: never in collision when sampled
+    EXPECT_TRUE(has("shoulder_lift_link", "forearm_roll_link"));
     EXPECT_FALSE(has("wrist_roll_link", "gripper_link")); // fixed joint: adjacent
 
     EXPECT_THROW(RobotCollisionChecker(m, {{"base_link", "no_such_link"}}, {}), Error);
@@ -173,8 +174,9 @@ TEST(RobotCollisionChecker, AgreesWithBruteForceFclOnRandomConfigurations)
             ASSERT_EQ(checker.inCollision(q), expected) << name << " sample " << i;
             colliding += expected;
         }
-        // Both outcomes are well represented, so the comparison means something.
-        EXPECT_GT(colliding, n / 10) << name;
+        // Both outcomes are well represented, so the comparison means something (the Panda's SRDF
+        // disables its wrist pairs that collide in the default configuration, so fewer collide).
+        EXPECT_GT(colliding, n / 20) << name;
         EXPECT_LT(colliding, n * 9 / 10) << name;
     }
 }

@@ -33,7 +33,10 @@ TEST(SemanticDescription, ReadsGroupsStatesAndDisabledPairs)
               (std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "upperarm_roll_joint",
                                         "elbow_flex_joint", "forearm_roll_joint", "wrist_flex_joint",
                                         "wrist_roll_joint"}));
-    EXPECT_EQ(fetch.srdf.disabledCollisions.size(), 2u);
+    // srdf-pairs' output (9 adjacent + 17 never colliding), written into the file.
+    EXPECT_EQ(fetch.srdf.disabledCollisions.size(), 26u);
+    EXPECT_EQ(fetch.srdf.disabledCollisions[9],
+              std::make_pair(std::string("base_link"), std::string("shoulder_pan_link")));
     const auto tucked = fetch.srdf.configuration(fetch.model, "tucked", fetch.model.defaultConfiguration());
     EXPECT_DOUBLE_EQ(tucked[static_cast<std::size_t>(fetch.model.jointIndex("torso_lift_joint"))], 0.1);
     EXPECT_DOUBLE_EQ(tucked[static_cast<std::size_t>(fetch.model.jointIndex("elbow_flex_joint"))], 1.72);

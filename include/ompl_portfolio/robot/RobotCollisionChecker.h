@@ -47,6 +47,9 @@ namespace ompl_portfolio::robot
         /// The link pairs tested for self-collision (link indices, first < second).
         std::vector<std::pair<int, int>> selfCheckedLinkPairs() const;
 
+        /// True when one link is the other's nearest ancestor with geometry (always skipped).
+        bool adjacent(int linkA, int linkB) const;
+
         /// Those of selfCheckedLinkPairs() in collision at the configuration, all of them (no early
         /// exit; the scene is not tested). For tools such as the disabled-pair sampling: allocates.
         std::vector<std::pair<int, int>> collidingLinkPairs(const std::vector<double> &jointValues) const;
@@ -88,5 +91,6 @@ namespace ompl_portfolio::robot
         std::vector<RobotShape> shapes_;
         std::vector<SceneShape> obstacles_;
         std::vector<std::pair<int, int>> selfShapePairs_; ///< indices into shapes_
+        std::vector<int> geometricParent_;                ///< per link: nearest ancestor with geometry, -1
     };
 } // namespace ompl_portfolio::robot

@@ -206,7 +206,9 @@ namespace ompl_portfolio::robot
         }
         // The nearest ancestor link with geometry (adjacency) and the rigid body (the nearest
         // moving joint above, -1 for the root body) of every link.
-        std::vector<int> geometricParent(links.size(), -1), body(links.size(), -1);
+        std::vector<int> &geometricParent = geometricParent_;
+        geometricParent.assign(links.size(), -1);
+        std::vector<int> body(links.size(), -1);
         for (std::size_t l = 1; l < links.size(); ++l)
         {
             const Joint &joint = joints[links[l].parentJoint];
@@ -230,6 +232,13 @@ namespace ompl_portfolio::robot
                     continue;
                 selfShapePairs_.emplace_back(static_cast<int>(s), static_cast<int>(t));
             }
+    }
+
+    bool RobotCollisionChecker::adjacent(int linkA, int linkB) const
+    {
+        const auto parent = [this](int link)
+        { return link >= 0 && link < static_cast<int>(geometricParent_.size()) ? geometricParent_[link] : -2; };
+        return parent(linkA) == linkB || parent(linkB) == linkA;
     }
 
     std::vector<std::pair<int, int>> RobotCollisionChecker::selfCheckedLinkPairs() const
