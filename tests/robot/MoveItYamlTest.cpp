@@ -197,6 +197,25 @@ TEST(MoveItYaml, MalformedScenesNameFileAndFieldPath)
     EXPECT_EQ(sceneError("- just\n- a list\n"), "scene.yaml: document: expected a map of fields");
     EXPECT_EQ(sceneError("name: [unclosed\n"), "scene.yaml:2: malformed YAML: end of sequence flow not found");
 
+    EXPECT_EQ(sceneError(std::string(kObjects) + "    - {id: a, primitives: [{type: 2, dimensions: [1e12]}], "
+                                                 "primitive_poses: [{}]}\n"),
+              "scene.yaml: world.collision_objects[0].primitives[0].dimensions[0]: 1e12 is out of range (magnitude "
+              "above 1e9)");
+    // Aliases repeating a mesh of repeated vertices (a "billion laughs" of 10^9 values in a few
+    // kilobytes): the reader stops at its limit instead of running out of memory.
+    std::string bomb = "v: &v [0, 0, 0]\nm: &m {triangles: [[0, 1, 2]], vertices: [";
+    for (int i = 0; i < 1000; ++i)
+        bomb += std::string(i ? ", " : "") + "*v";
+    bomb += "]}\no: &o {id: o, meshes: [";
+    for (int i = 0; i < 1000; ++i)
+        bomb += std::string(i ? ", " : "") + "*m";
+    bomb += "], mesh_poses: [";
+    for (int i = 0; i < 1000; ++i)
+        bomb += std::string(i ? ", " : "") + "{}";
+    bomb += "]}\nworld: {collision_objects: [*o, *o, *o, *o, *o, *o, *o, *o, *o, *o]}\n";
+    const std::string bombError = sceneError(bomb);
+    EXPECT_NE(bombError.find("more than 10000000 values"), std::string::npos) << bombError;
+
     // An empty file is an empty scene, not an error.
     EXPECT_TRUE(planningSceneFromYaml("", "empty.yaml").objects.empty());
     EXPECT_NE(messageOf([] { readPlanningSceneYaml("/nonexistent/scene.yaml"); }).find("/nonexistent/scene.yaml"),

@@ -47,6 +47,13 @@ namespace ompl_portfolio::robot
             return !node.IsDefined() || node.IsNull() || ((node.IsSequence() || node.IsMap()) && node.size() == 0);
         }
 
+        /// Aliases let a short file repeat a large node many times over (YAML's "billion laughs");
+        /// the reader stops after this many values, far beyond any real scene.
+        constexpr std::size_t kMaxValues = 10'000'000;
+        /// Coordinates, sizes and joint values beyond this (m, rad, s) are garbage, and would
+        /// overflow the checker's bounding boxes.
+        constexpr double kMaxMagnitude = 1e9;
+
         /// A field skipped on purpose, and why; warned about only when it carries something.
         struct Skipped
         {
@@ -66,7 +73,14 @@ namespace ompl_portfolio::robot
 
             [[noreturn]] void fail(const std::string &path, const std::string &why) const
             {
-                throw Error(source_ + ": " + (path.empty() ? "document" : path) + ": " + oneLine(why));
+                throw Error(oneLine(source_ + ": " + (path.empty() ? "document" : path) + ": " + why));
+            }
+
+            /// Counts one value read against kMaxValues.
+            void count(const std::string &path)
+            {
+                if (++values_ > kMaxValues)
+                    fail(path, "more than " + std::to_string(kMaxValues) + " values (aliases repeating large nodes?)");
             }
 
             void warn(const std::string &path, const std::string &why)
@@ -83,6 +97,7 @@ namespace ompl_portfolio::robot
                     fail(path, "expected a map of fields");
                 for (const auto &entry : node)
                 {
+                    count(path);
                     if (!entry.first.IsScalar())
                         fail(path, "a key that is not a name");
                     const std::string &key = entry.first.Scalar();
@@ -106,8 +121,9 @@ namespace ompl_portfolio::robot
                 return YAML::Node(YAML::NodeType::Undefined);
             }
 
-            std::string text(const YAML::Node &node, const std::string &path) const
+            std::string text(const YAML::Node &node, const std::string &path)
             {
+                count(path);
                 if (!node.IsDefined() || node.IsNull())
                     return "";
                 if (!node.IsScalar())
@@ -115,26 +131,31 @@ namespace ompl_portfolio::robot
                 return node.Scalar();
             }
 
-            double number(const YAML::Node &node, const std::string &path) const
+            double number(const YAML::Node &node, const std::string &path)
             {
+                count(path);
                 if (!node.IsScalar())
                     fail(path, "expected a number");
                 double value = 0.0;
                 if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value))
                     fail(path, "expected a finite number, got '" + node.Scalar() + "'");
+                if (std::abs(value) > kMaxMagnitude)
+                    fail(path, node.Scalar() + " is out of range (magnitude above 1e9)");
                 return value;
             }
 
-            long integer(const YAML::Node &node, const std::string &path) const
+            long integer(const YAML::Node &node, const std::string &path)
             {
+                count(path);
                 long value = 0;
                 if (!node.IsScalar() || !YAML::convert<long>::decode(node, value))
                     fail(path, "expected an integer");
                 return value;
             }
 
-            bool boolean(const YAML::Node &node, const std::string &path) const
+            bool boolean(const YAML::Node &node, const std::string &path)
             {
+                count(path);
                 bool value = false;
                 if (node.IsScalar() && YAML::convert<bool>::decode(node, value))
                     return value;
@@ -267,6 +288,7 @@ namespace ompl_portfolio::robot
         private:
             const std::string &source_;
             std::vector<std::string> &warnings_;
+            std::size_t values_ = 0;
         };
 
         /// shape_msgs/SolidPrimitive as a collision shape at `pose`.
@@ -423,6 +445,10 @@ namespace ompl_portfolio::robot
                              {"default_entry_values", nullptr}});
             const YAML::Node names = Reader::field(node, "entry_names"), rows = Reader::field(node, "entry_values");
             const std::size_t n = reader.listSize(names, at(path, "entry_names"));
+            constexpr std::size_t kMaxEntries = 10000; // links and objects; the matrix has n * n values
+            if (n > kMaxEntries)
+                reader.fail(at(path, "entry_names"), std::to_string(n) + " entries, more than " +
+                                                         std::to_string(kMaxEntries));
             if (reader.listSize(rows, at(path, "entry_values")) != n)
                 reader.fail(at(path, "entry_values"),
                             std::to_string(rows.IsSequence() ? rows.size() : 0) + " rows for " + std::to_string(n) + " names");
