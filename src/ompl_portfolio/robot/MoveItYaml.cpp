@@ -10,6 +10,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <initializer_list>
 #include <memory>
 #include <set>
@@ -136,9 +137,15 @@ namespace ompl_portfolio::robot
                 count(path);
                 if (!node.IsScalar())
                     fail(path, "expected a number");
-                double value = 0.0;
-                if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-                    fail(path, "expected a finite number, got '" + node.Scalar() + "'");
+                // YAML 1.2's decimal notation, parsed by strtod: yaml-cpp's own conversion goes
+                // through a stringstream per value, too slow for large meshes.
+                const std::string &scalar = node.Scalar();
+                char *end = nullptr;
+                const double value = scalar.find_first_not_of("0123456789+-.eE") == std::string::npos
+                                         ? std::strtod(scalar.c_str(), &end)
+                                         : 0.0;
+                if (scalar.empty() || end != scalar.c_str() + scalar.size() || !std::isfinite(value))
+                    fail(path, "expected a finite number, got '" + scalar + "'");
                 if (std::abs(value) > kMaxMagnitude)
                     fail(path, node.Scalar() + " is out of range (magnitude above 1e9)");
                 return value;
