@@ -26,6 +26,7 @@ namespace ompl_portfolio::cli
     void addExplainCommand(CLI::App &app);
     void addEnsembleCommand(CLI::App &app);
     void addCalibrateCommand(CLI::App &app);
+    void addSrdfPairsCommand(CLI::App &app);
 
     /// `--shard I/N` of label and check into options.shardIndex / shardCount; throws Error.
     void parseShardOption(const std::string &text, LabelOptions &options);
