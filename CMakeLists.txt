@@ -93,6 +93,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/core/Svg.cpp
   src/ompl_portfolio/core/Strings.cpp
   src/ompl_portfolio/geometry/OrientedBox2D.cpp
+  src/ompl_portfolio/geometry/OctreeCollisionModel.cpp
   src/ompl_portfolio/scene/Scene.cpp
   src/ompl_portfolio/scene/SceneProvider.cpp
   src/ompl_portfolio/scene/OccupancyGrid.cpp
@@ -101,6 +102,10 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/MeshWriter.cpp
   src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
   src/ompl_portfolio/scene/SceneSvg.cpp
+  src/ompl_portfolio/scene/DepthCamera.cpp
+  src/ompl_portfolio/scene/Octree.cpp
+  src/ompl_portfolio/scene/OctreeSegmentation.cpp
+  src/ompl_portfolio/scene/OctomapSceneProvider.cpp
   src/ompl_portfolio/robot/RobotModel.cpp
   src/ompl_portfolio/robot/PlanningGroup.cpp
   src/ompl_portfolio/robot/SemanticDescription.cpp
@@ -129,7 +134,7 @@ target_include_directories(ompl_portfolio PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(ompl_portfolio PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(ompl_portfolio
-  PUBLIC ompl::ompl Eigen3::Eigen fcl
+  PUBLIC ompl::ompl Eigen3::Eigen fcl octomap
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api assimp::assimp ${CMAKE_DL_LIBS}
           urdfdom::urdfdom_model tinyxml2::tinyxml2 ccd)
 set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)

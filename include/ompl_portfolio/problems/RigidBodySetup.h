@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "ompl_portfolio/geometry/OctreeCollisionModel.h"
 #include "ompl_portfolio/problems/RigidBodyProblem.h"
+#include "ompl_portfolio/scene/OctomapSceneProvider.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 #include "ompl_portfolio/scene/TriangleMesh.h"
 
@@ -44,6 +46,31 @@ namespace ompl_portfolio
         mutable std::atomic<std::uint64_t> checks_{0};
     };
 
+    /// Collision of the robot (any FCL geometry: a box primitive, a mesh BVH) at the state's pose
+    /// against an occupancy octree (OctreeCollisionModel: only occupied voxels collide), plus the
+    /// state space's bounds; SE(2) states place the robot at z = 0 turned about z. Counts its
+    /// calls like MeshValidityChecker; isValid is thread-safe.
+    class OctreeValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        /// `si` must hold an SE2StateSpace or an SE3StateSpace; throws Error otherwise or for a
+        /// null robot or octree.
+        OctreeValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                              std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
+                              std::shared_ptr<const OctreeCollisionModel> octree);
+
+        bool isValid(const ompl::base::State *state) const override;
+
+        std::uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
+        void resetChecks() { checks_.store(0, std::memory_order_relaxed); }
+
+    private:
+        std::shared_ptr<const fcl::CollisionGeometry<double>> robot_;
+        std::shared_ptr<const OctreeCollisionModel> octree_;
+        bool se3_;
+        mutable std::atomic<std::uint64_t> checks_{0};
+    };
+
     /// The OMPL objects of one mesh problem, ready for any geometric planner.
     struct RigidBodyPlanningContext
     {
@@ -63,6 +90,30 @@ namespace ompl_portfolio
     RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem,
                                                   std::shared_ptr<const MeshBvh> robot,
                                                   std::shared_ptr<const MeshBvh> world);
+
+    /// The OMPL objects of a rigid-body problem planned against an octree.
+    struct RigidBodyOctreeContext
+    {
+        ompl::base::SpaceInformationPtr si;
+        ompl::base::ProblemDefinitionPtr pdef;
+        std::shared_ptr<OctreeValidityChecker> checker;
+    };
+
+    /// As makeRigidBodyContext, the world being the octree: the problem's `worldMesh` is not
+    /// used. Throws Error as makeRigidBodyContext.
+    RigidBodyOctreeContext makeRigidBodyOctreeContext(const RigidBodyProblem &problem,
+                                                      std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
+                                                      std::shared_ptr<const OctreeCollisionModel> octree);
+
+    /// The robot of a mesh problem (`robotMesh`, centred as OMPL.app centres it) as collision
+    /// geometry.
+    std::shared_ptr<const MeshBvh> loadRobotBvh(const RigidBodyProblem &problem);
+
+    /// The scene of a problem planned against an octree: the world's segmented obstacles and
+    /// the robot mesh's bounding box at the start and goal (as makeMeshSceneProvider does for a
+    /// world mesh). Throws Error like readRobotMesh.
+    std::shared_ptr<OctomapSceneProvider> makeOctomapSceneProvider(const RigidBodyProblem &problem,
+                                                                   std::shared_ptr<const OctreeWorld> world);
 
     /// The scene of a mesh problem: the world mesh's connected parts (loadMeshObjects) and the
     /// robot mesh's bounding box at the start and goal. Throws Error like loadMeshObjects.

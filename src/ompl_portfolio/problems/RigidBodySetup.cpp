@@ -13,6 +13,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include <cmath>
+#include <functional>
 
 namespace ompl_portfolio
 {
@@ -89,52 +90,97 @@ namespace ompl_portfolio
     {
         checkProblem(problem);
         // As OMPL.app: the robot's frame is centred on its vertices, the world stays as read.
-        return makeRigidBodyContext(problem, toBvh(readRobotMesh(problem.robotMesh, !problem.se3).mesh),
-                                    loadMesh(problem.worldMesh));
+        return makeRigidBodyContext(problem, loadRobotBvh(problem), loadMesh(problem.worldMesh));
+    }
+
+    OctreeValidityChecker::OctreeValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                                 std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
+                                                 std::shared_ptr<const OctreeCollisionModel> octree)
+        : ompl::base::StateValidityChecker(si), robot_(std::move(robot)), octree_(std::move(octree)),
+          se3_(isSe3(si->getStateSpace(), "octree validity checker"))
+    {
+        if (!robot_ || !octree_)
+            throw Error("octree validity checker: robot geometry and octree are required");
+    }
+
+    bool OctreeValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        checks_.fetch_add(1, std::memory_order_relaxed);
+        if (!si_->satisfiesBounds(state))
+            return false;
+        return !octree_->collides(*robot_, rigidBodyPose(state, se3_));
+    }
+
+    namespace
+    {
+        /// The problem's SE(2) or SE(3) space with its volume as bounds, and its start and goal.
+        template <typename Context, typename Checker>
+        Context contextOf(const RigidBodyProblem &problem, const std::function<std::shared_ptr<Checker>(
+                                                                const ompl::base::SpaceInformationPtr &)> &checker)
+        {
+            checkProblem(problem);
+
+            ompl::base::StateSpacePtr space;
+            const int axes = problem.se3 ? 3 : 2;
+            ompl::base::RealVectorBounds bounds(static_cast<unsigned>(axes));
+            for (int a = 0; a < axes; ++a)
+            {
+                bounds.setLow(static_cast<unsigned>(a), problem.volume.min()[a]);
+                bounds.setHigh(static_cast<unsigned>(a), problem.volume.max()[a]);
+            }
+            if (problem.se3)
+            {
+                auto se3 = std::make_shared<ompl::base::SE3StateSpace>();
+                se3->setBounds(bounds);
+                space = se3;
+            }
+            else
+            {
+                auto se2 = std::make_shared<ompl::base::SE2StateSpace>();
+                se2->setBounds(bounds);
+                space = se2;
+            }
+
+            Context context;
+            context.si = std::make_shared<ompl::base::SpaceInformation>(space);
+            context.checker = checker(context.si);
+            context.si->setStateValidityChecker(context.checker);
+            if (problem.longestValidSegmentFraction)
+                context.si->setStateValidityCheckingResolution(*problem.longestValidSegmentFraction);
+            context.si->setup();
+
+            ompl::base::ScopedState<> start(space), goal(space);
+            setState(start, problem.start, problem.se3);
+            setState(goal, problem.goal, problem.se3);
+            context.pdef = std::make_shared<ompl::base::ProblemDefinition>(context.si);
+            context.pdef->setStartAndGoalStates(start, goal);
+            return context;
+        }
+    } // namespace
+
+    RigidBodyOctreeContext makeRigidBodyOctreeContext(const RigidBodyProblem &problem,
+                                                      std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
+                                                      std::shared_ptr<const OctreeCollisionModel> octree)
+    {
+        return contextOf<RigidBodyOctreeContext, OctreeValidityChecker>(
+            problem, [&](const ompl::base::SpaceInformationPtr &si)
+            { return std::make_shared<OctreeValidityChecker>(si, robot, octree); });
+    }
+
+    std::shared_ptr<const MeshBvh> loadRobotBvh(const RigidBodyProblem &problem)
+    {
+        return toBvh(readRobotMesh(problem.robotMesh, !problem.se3).mesh);
     }
 
     RigidBodyPlanningContext makeRigidBodyContext(const RigidBodyProblem &problem,
                                                   std::shared_ptr<const MeshBvh> robot,
                                                   std::shared_ptr<const MeshBvh> world)
     {
-        checkProblem(problem);
-
-        ompl::base::StateSpacePtr space;
-        const int axes = problem.se3 ? 3 : 2;
-        ompl::base::RealVectorBounds bounds(static_cast<unsigned>(axes));
-        for (int a = 0; a < axes; ++a)
-        {
-            bounds.setLow(static_cast<unsigned>(a), problem.volume.min()[a]);
-            bounds.setHigh(static_cast<unsigned>(a), problem.volume.max()[a]);
-        }
-        if (problem.se3)
-        {
-            auto se3 = std::make_shared<ompl::base::SE3StateSpace>();
-            se3->setBounds(bounds);
-            space = se3;
-        }
-        else
-        {
-            auto se2 = std::make_shared<ompl::base::SE2StateSpace>();
-            se2->setBounds(bounds);
-            space = se2;
-        }
-
-        RigidBodyPlanningContext context;
-        context.si = std::make_shared<ompl::base::SpaceInformation>(space);
-        context.checker = std::make_shared<MeshValidityChecker>(context.si, robot, world);
-        context.si->setStateValidityChecker(context.checker);
-        if (problem.longestValidSegmentFraction)
-            context.si->setStateValidityCheckingResolution(*problem.longestValidSegmentFraction);
-        context.si->setup();
-
-        ompl::base::ScopedState<> start(space), goal(space);
-        setState(start, problem.start, problem.se3);
-        setState(goal, problem.goal, problem.se3);
-        context.pdef = std::make_shared<ompl::base::ProblemDefinition>(context.si);
-        context.pdef->setStartAndGoalStates(start, goal);
-        return context;
+        return contextOf<RigidBodyPlanningContext, MeshValidityChecker>(
+            problem, [&](const ompl::base::SpaceInformationPtr &si)
+            { return std::make_shared<MeshValidityChecker>(si, robot, world); });
     }
+
 
     namespace
     {
@@ -151,6 +197,15 @@ namespace ompl_portfolio
             return body;
         }
     } // namespace
+
+    std::shared_ptr<OctomapSceneProvider> makeOctomapSceneProvider(const RigidBodyProblem &problem,
+                                                                   std::shared_ptr<const OctreeWorld> world)
+    {
+        auto robot = std::make_shared<RigidBodySceneProvider>(problem.se3, problem.volume,
+                                                              std::vector<WorkspaceObject>{},
+                                                              robotBodyOf(readRobotMesh(problem.robotMesh, !problem.se3).mesh));
+        return std::make_shared<OctomapSceneProvider>(std::move(world), std::move(robot));
+    }
 
     std::shared_ptr<RigidBodySceneProvider> makeMeshSceneProvider(const RigidBodyProblem &problem)
     {

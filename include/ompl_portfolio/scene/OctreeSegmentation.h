@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/scene/Scene.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace octomap
+{
+    class OcTree;
+}
+
+namespace ompl_portfolio
+{
+    /// What happens to a floor or table top: the dominant horizontal layer at the bottom of the map.
+    enum class FloorHandling
+    {
+        FlatBox, ///< one flat axis-aligned box named "floor" (an obstacle the planner must respect)
+        Drop,    ///< left out of the objects (the floor of every scene says nothing about one)
+        Keep     ///< no floor detection: the floor's voxels are clustered like any others
+    };
+
+    /// How occupied voxels become objects.
+    struct SegmentationParameters
+    {
+        /// Components with fewer voxels (at the finest resolution) are noise and dropped.
+        std::size_t minVoxels{8};
+        FloorHandling floor{FloorHandling::FlatBox};
+        /// The lowest layers are a floor when one of them (within `floorLayers` of the lowest
+        /// occupied layer) holds at least this fraction of the occupied voxels' xy footprint
+        /// (the area of their bounding rectangle).
+        double floorFraction{0.5};
+        int floorLayers{3};
+        /// Oriented boxes (the smaller of a PCA box and the best box turned about z) or
+        /// axis-aligned boxes.
+        bool oriented{true};
+        /// Refuse maps with more occupied voxels than this at the finest resolution (pruned
+        /// leaves are expanded): segmentation memory is linear in it.
+        std::size_t maxVoxels{20'000'000};
+    };
+
+    /// Segments the occupied leaves of `tree` into obstacles: voxels (leaf centres at the finest
+    /// resolution) are connected through their 26 neighbours, so boxes that touch or are closer
+    /// than one voxel become one object; separate ones stay separate. Each component becomes a
+    /// WorkspaceObject of kind Obstacle, ShapeKind::Box, named "voxels/INDEX" (by descending
+    /// size), its box covering its voxels (centres +- half a voxel). With `dimension` 2 the
+    /// objects are planar (Scene.h): z = 0, zero thickness, boxes turned about z only. Throws
+    /// Error for parameters out of range or a map over maxVoxels.
+    std::vector<WorkspaceObject> segmentOctree(const octomap::OcTree &tree, const SegmentationParameters &parameters,
+                                               int dimension = 3);
+
+    /// Volume of the intersection over the union of two oriented boxes (their pose and
+    /// extents), sampled on a grid of spacing `step` over the union's bounds. Planar boxes
+    /// (both extents.z() == 0) are compared by area.
+    double boxIoU(const WorkspaceObject &a, const WorkspaceObject &b, double step);
+
+    /// How a segmented scene compares with the true one (obstacles only).
+    struct SegmentationComparison
+    {
+        std::size_t trueObjects{0};
+        std::size_t sensedObjects{0};
+        /// Mean over the true obstacles of the best IoU with any sensed obstacle.
+        double meanBestIoU{0.0};
+        /// IoU of the union of all true obstacles with the union of all sensed ones: blind to
+        /// how the volume is split into objects.
+        double unionIoU{0.0};
+    };
+
+    /// Compares obstacle lists with boxIoU's sampling at `step`.
+    SegmentationComparison compareObstacles(const std::vector<WorkspaceObject> &truth,
+                                            const std::vector<WorkspaceObject> &sensed, double step);
+} // namespace ompl_portfolio
