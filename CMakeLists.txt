@@ -106,6 +106,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/Octree.cpp
   src/ompl_portfolio/scene/OctreeSegmentation.cpp
   src/ompl_portfolio/scene/OctomapSceneProvider.cpp
+  src/ompl_portfolio/scene/SensedScene.cpp
   src/ompl_portfolio/robot/RobotModel.cpp
   src/ompl_portfolio/robot/PlanningGroup.cpp
   src/ompl_portfolio/robot/SemanticDescription.cpp
@@ -198,6 +199,7 @@ add_executable(ompl_portfolio_cli
   src/cli/EnsembleCommand.cpp
   src/cli/CheckCommand.cpp
   src/cli/CalibrateCommand.cpp
+  src/cli/SenseCommand.cpp
 )
 set_target_properties(ompl_portfolio_cli PROPERTIES OUTPUT_NAME ompl_portfolio)
 target_compile_options(ompl_portfolio_cli PRIVATE ${OMPL_PORTFOLIO_WARNINGS})

@@ -19,4 +19,5 @@ namespace ompl_portfolio::cli
     void addExplainCommand(CLI::App &app);
     void addEnsembleCommand(CLI::App &app);
     void addCalibrateCommand(CLI::App &app);
+    void addSenseCommand(CLI::App &app);
 } // namespace ompl_portfolio::cli

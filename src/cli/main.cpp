@@ -84,6 +84,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addExplainCommand(app);
     ompl_portfolio::cli::addEnsembleCommand(app);
     ompl_portfolio::cli::addCalibrateCommand(app);
+    ompl_portfolio::cli::addSenseCommand(app);
     checkNumericOptions(app);
     try
     {

@@ -69,6 +69,9 @@ namespace ompl_portfolio
         /// `world` may be empty (an empty workspace, as upstream); `robot` is required.
         std::string world;              ///< resolved mesh path, or empty
         std::string robot;              ///< resolved mesh path, or empty for a problems file
+        /// `octomap = FILE.bt` (or .ot): the obstacles are this occupancy octree instead of a
+        /// world mesh (exclusive with `world`); resolved path, or empty.
+        std::string octomap;
         CfgSpace space = CfgSpace::SE2; ///< meaningful for mesh problems only
         CfgPose start;
         CfgPose goal;

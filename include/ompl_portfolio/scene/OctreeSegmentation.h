@@ -32,8 +32,9 @@ namespace ompl_portfolio
         /// (the area of their bounding rectangle).
         double floorFraction{0.5};
         int floorLayers{3};
-        /// Oriented boxes (the smaller of a PCA box and the best box turned about z) or
-        /// axis-aligned boxes.
+        /// Oriented boxes or axis-aligned ones. Oriented: the smallest box over frames turned in
+        /// 1 degree steps about z and about each principal axis of the voxels (3D), or about z
+        /// only (planar).
         bool oriented{true};
         /// Refuse maps with more occupied voxels than this at the finest resolution (pruned
         /// leaves are expanded): segmentation memory is linear in it.
@@ -44,7 +45,8 @@ namespace ompl_portfolio
     /// resolution) are connected through their 26 neighbours, so boxes that touch or are closer
     /// than one voxel become one object; separate ones stay separate. Each component becomes a
     /// WorkspaceObject of kind Obstacle, ShapeKind::Box, named "voxels/INDEX" (by descending
-    /// size), its box covering its voxels (centres +- half a voxel). With `dimension` 2 the
+    /// size), its box spanning its voxel centres (the unbiased estimate of surfaces that cross
+    /// the outermost voxels anywhere), at least one voxel thick. With `dimension` 2 the
     /// objects are planar (Scene.h): z = 0, zero thickness, boxes turned about z only. Throws
     /// Error for parameters out of range or a map over maxVoxels.
     std::vector<WorkspaceObject> segmentOctree(const octomap::OcTree &tree, const SegmentationParameters &parameters,

@@ -99,7 +99,8 @@ namespace ompl_portfolio
                                                    "volume.max.z",   "threshold",
                                                    "objective",      "objective.threshold",
                                                    "problems",       "problems.first",
-                                                   "problems.count", "problems.ids"};
+                                                   "problems.count", "problems.ids",
+                                                   "octomap"};
 
         /// A key starting with one of these is one of ours: if it is not in problemKeys it is a
         /// typo, never a context parameter.
@@ -570,7 +571,7 @@ namespace ompl_portfolio
                 std::string firstMeshName;
                 for (const auto &kv : problem_)
                 {
-                    const bool mesh = kv.first == "world" || kv.first == "robot" ||
+                    const bool mesh = kv.first == "world" || kv.first == "robot" || kv.first == "octomap" ||
                                       startsWith(kv.first, "start.") || startsWith(kv.first, "goal.") ||
                                       startsWith(kv.first, "volume.");
                     if (mesh && (firstMeshKey == nullptr || kv.second.line < firstMeshKey->line))
@@ -653,8 +654,16 @@ namespace ompl_portfolio
                 if (robot == nullptr)
                     throw missing("robot", " (or 'problems = FILE.jsonl' for a problems file)");
                 p.robot = path(*robot, "robot");
-                if (const Entry *world = find(problem_, "world"))
+                const Entry *world = find(problem_, "world");
+                if (world != nullptr)
                     p.world = path(*world, "world");
+                if (const Entry *octomap = find(problem_, "octomap"))
+                {
+                    if (world != nullptr)
+                        throw at(std::max(world->line, octomap->line),
+                                 "'world' and 'octomap' are exclusive: the obstacles come from a mesh or an octree");
+                    p.octomap = path(*octomap, "octomap");
+                }
 
                 // As OMPL.app: SE3 when start/goal carry z and an axis, SE2 when they carry
                 // neither. Upstream quietly runs neither for a mixture; we name the missing key.

@@ -6,6 +6,7 @@
 #include "ompl_portfolio/problems/RigidBodySetup.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
+#include "ompl_portfolio/scene/OctomapSceneProvider.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -111,10 +112,55 @@ namespace ompl_portfolio
             return result;
         }
 
+        /// The config's [problem] with `octomap = FILE`: the robot mesh against the octree,
+        /// the portfolio seeing the octree's segmented obstacles (provider `octomap`).
+        BenchmarkExperiment octomapExperiment(const BenchmarkConfig &config)
+        {
+            const CfgProblem &cfg = config.problem;
+            RigidBodyProblem problem;
+            problem.robotMesh = cfg.robot;
+            problem.se3 = cfg.space == CfgSpace::SE3;
+            problem.start = poseOf(cfg.start, problem.se3);
+            problem.goal = poseOf(cfg.goal, problem.se3);
+            try
+            {
+                const auto world = loadOctreeWorld(cfg.octomap, SegmentationParameters(), problem.se3 ? 3 : 2);
+                if (cfg.volume)
+                    problem.volume = Eigen::AlignedBox3d(
+                        Eigen::Vector3d(cfg.volume->min[0], cfg.volume->min[1], cfg.volume->min[2]),
+                        Eigen::Vector3d(cfg.volume->max[0], cfg.volume->max[1], cfg.volume->max[2]));
+                else if (world->knownBounds.isEmpty())
+                    throw Error("octree '" + cfg.octomap + "' is empty: give the volume (volume.min.*, volume.max.*)");
+                else
+                    problem.volume = world->knownBounds; // the mapped space, as a world mesh's box
+                const auto robot = loadRobotBvh(problem);
+                const RigidBodyOctreeContext context = makeRigidBodyOctreeContext(problem, robot, world->collision);
+                const auto provider = makeOctomapSceneProvider(problem, world);
+                registerOctomapSceneProvider(provider);
+                BenchmarkExperiment experiment = experimentOf(cfg.name, context, provider);
+                const std::string file = std::filesystem::path(cfg.octomap).filename().string();
+                experiment.properties["octomap"] = file;
+                experiment.properties["robot"] = std::filesystem::path(cfg.robot).filename().string();
+                experiment.where = config.origin;
+                experiment.collidesWith = [robot, world, se3 = problem.se3, file](const ompl::base::State *state)
+                {
+                    return world->collision->collides(*robot, rigidBodyPose(state, se3)) ? "occupied voxels of " + file
+                                                                                        : std::string();
+                };
+                return experiment;
+            }
+            catch (const Error &e)
+            {
+                throw Error(config.origin + ": " + e.what());
+            }
+        }
+
         /// The config's [problem] as a mesh problem, as OMPL.app plans it.
         BenchmarkExperiment meshExperiment(const BenchmarkConfig &config)
         {
             const CfgProblem &cfg = config.problem;
+            if (!cfg.octomap.empty())
+                return octomapExperiment(config);
             RigidBodyProblem problem;
             problem.worldMesh = cfg.world;
             problem.robotMesh = cfg.robot;

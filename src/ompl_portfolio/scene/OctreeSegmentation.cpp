@@ -40,9 +40,10 @@ namespace ompl_portfolio
             double volume() const { return extents.prod(); }
         };
 
-        /// The tightest box with axes `rotation` around cubes of side `voxel` at `points`: along
-        /// a unit axis u a cube reaches voxel / 2 * (|ux| + |uy| + |uz|) from its centre.
-        FittedBox boxAlong(const std::vector<Eigen::Vector3d> &points, const Eigen::Matrix3d &rotation, double voxel)
+        /// The box with axes `rotation` around the voxel centres `points`. Centres, not voxel
+        /// corners: a surface crosses its outermost voxels anywhere in them, so the centres are
+        /// the unbiased estimate of where it is (corners would add a voxel to every extent).
+        FittedBox boxAlong(const std::vector<Eigen::Vector3d> &points, const Eigen::Matrix3d &rotation)
         {
             Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
             Eigen::Vector3d hi = -lo;
@@ -54,37 +55,43 @@ namespace ompl_portfolio
             }
             FittedBox box;
             box.rotation = rotation;
-            for (int a = 0; a < 3; ++a)
-            {
-                const double reach = 0.5 * voxel * rotation.col(a).cwiseAbs().sum();
-                lo[a] -= reach;
-                hi[a] += reach;
-            }
             box.centre = rotation * (0.5 * (lo + hi));
             box.extents = hi - lo;
             return box;
         }
 
-        Eigen::Matrix3d yawRotation(double yaw)
+        /// The smallest box of `base` turned about its own z axis, in 1 degree steps over a
+        /// quarter turn (a box's footprint repeats every 90 degrees); by footprint (`planar`) or
+        /// by volume.
+        FittedBox bestTurnedBox(const std::vector<Eigen::Vector3d> &points, const Eigen::Matrix3d &base, bool planar,
+                                double voxel)
         {
-            return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        }
-
-        /// The smallest box turned about z, in 1 degree steps over a quarter turn (a box's
-        /// footprint repeats every 90 degrees).
-        FittedBox bestYawBox(const std::vector<Eigen::Vector3d> &points, double voxel)
-        {
-            FittedBox best = boxAlong(points, Eigen::Matrix3d::Identity(), voxel);
+            // Thin sides count as a voxel thick, so a flat face does not win by being flat.
+            auto size = [&](const FittedBox &box)
+            {
+                const Eigen::Vector3d e = box.extents.array().max(voxel);
+                return planar ? e.x() * e.y() : e.prod();
+            };
+            FittedBox best = boxAlong(points, base);
+            double bestSize = size(best);
             for (int degrees = 1; degrees < 90; ++degrees)
             {
-                const FittedBox box = boxAlong(points, yawRotation(degrees * M_PI / 180.0), voxel);
-                if (box.extents.x() * box.extents.y() < best.extents.x() * best.extents.y())
+                const FittedBox box = boxAlong(
+                    points, base * Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+                const double boxSize = size(box);
+                if (boxSize < bestSize)
+                {
                     best = box;
+                    bestSize = boxSize;
+                }
             }
             return best;
         }
 
-        FittedBox pcaBox(const std::vector<Eigen::Vector3d> &points, double voxel)
+        /// Candidate frames for a 3D box: the principal axes of the points, each of them taken
+        /// as the axis to turn about (an object seen from a few sides is a partial surface, so
+        /// the principal axes alone are often off by tens of degrees).
+        std::vector<Eigen::Matrix3d> principalFrames(const std::vector<Eigen::Vector3d> &points)
         {
             Eigen::Vector3d mean = Eigen::Vector3d::Zero();
             for (const Eigen::Vector3d &p : points)
@@ -93,10 +100,17 @@ namespace ompl_portfolio
             Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
             for (const Eigen::Vector3d &p : points)
                 covariance += (p - mean) * (p - mean).transpose();
-            Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors();
-            if (axes.determinant() < 0.0)
-                axes.col(0) = -axes.col(0); // a rotation, not a reflection
-            return boxAlong(points, axes, voxel);
+            const Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors();
+            std::vector<Eigen::Matrix3d> frames;
+            for (int k = 0; k < 3; ++k)
+            {
+                Eigen::Matrix3d frame;
+                frame.col(0) = axes.col((k + 1) % 3);
+                frame.col(1) = axes.col((k + 2) % 3);
+                frame.col(2) = frame.col(0).cross(frame.col(1)); // right-handed, along axis k
+                frames.push_back(frame);
+            }
+            return frames;
         }
 
         WorkspaceObject objectOf(const FittedBox &box, std::string name, int dimension)
@@ -285,20 +299,27 @@ namespace ompl_portfolio
             points.reserve(components[i].size());
             for (PackedKey key : components[i])
                 points.push_back(centreOf(key));
-            FittedBox box = boxAlong(points, Eigen::Matrix3d::Identity(), voxel);
+            const bool planar = dimension == 2;
+            auto size = [&](const FittedBox &b)
+            {
+                const Eigen::Vector3d e = b.extents.array().max(voxel);
+                return planar ? e.x() * e.y() : e.prod();
+            };
+            FittedBox box = boxAlong(points, Eigen::Matrix3d::Identity());
             if (parameters.oriented)
             {
-                const FittedBox yaw = bestYawBox(points, voxel);
-                if (dimension == 2 ? yaw.extents.x() * yaw.extents.y() < box.extents.x() * box.extents.y()
-                                   : yaw.volume() < box.volume())
-                    box = yaw;
-                if (dimension == 3)
+                std::vector<Eigen::Matrix3d> frames{Eigen::Matrix3d::Identity()};
+                if (!planar)
+                    for (const Eigen::Matrix3d &frame : principalFrames(points))
+                        frames.push_back(frame);
+                for (const Eigen::Matrix3d &frame : frames)
                 {
-                    const FittedBox pca = pcaBox(points, voxel);
-                    if (pca.volume() < box.volume())
-                        box = pca;
+                    const FittedBox turned = bestTurnedBox(points, frame, planar, voxel);
+                    if (size(turned) < size(box))
+                        box = turned;
                 }
             }
+            box.extents = box.extents.array().max(voxel); // a layer of voxels is one voxel thick
             objects.push_back(objectOf(box, "voxels/" + std::to_string(i), dimension));
         }
         if (!floor.empty() && parameters.floor == FloorHandling::FlatBox)
@@ -306,7 +327,9 @@ namespace ompl_portfolio
             std::vector<Eigen::Vector3d> points;
             for (PackedKey key : floor)
                 points.push_back(centreOf(key));
-            objects.push_back(objectOf(boxAlong(points, Eigen::Matrix3d::Identity(), voxel), "floor", dimension));
+            FittedBox box = boxAlong(points, Eigen::Matrix3d::Identity());
+            box.extents = box.extents.array().max(voxel);
+            objects.push_back(objectOf(box, "floor", dimension));
         }
         return objects;
     }
