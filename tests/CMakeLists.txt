@@ -108,11 +108,18 @@ ompl_portfolio_add_test(test_eval
           eval/ExecutionResultsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 
+# Sensed scenes: the depth camera, octree files, segmentation, the octomap provider, and
+# rigid bodies planned against an octree (also from a .cfg with `octomap =`).
+ompl_portfolio_add_test(test_sensing
+  SOURCES scene/DepthCameraTest.cpp scene/OctreeTest.cpp scene/OctreeSegmentationTest.cpp
+          scene/OctomapSceneProviderTest.cpp problems/RigidBodyOctreeTest.cpp
+  LIBRARIES fcl octomap)
+
 # SVG drawing, evaluation plots and the obstacle ablation (`explain`).
 target_sources(test_core PRIVATE core/SvgTest.cpp)
 target_sources(test_scene PRIVATE scene/SceneSvgTest.cpp)
 target_sources(test_eval PRIVATE eval/SvgPlotTest.cpp eval/ObstacleAblationTest.cpp eval/EvaluationPlotsTest.cpp)
-target_sources(test_cli PRIVATE cli/ExplainCommandTest.cpp)
+target_sources(test_cli PRIVATE cli/ExplainCommandTest.cpp cli/SenseCommandTest.cpp)
 
 # No include runs from a lower layer to a higher one (order: CONTRIBUTING.md, "Layout").
 add_executable(include_layers layers/include_layers.cpp)

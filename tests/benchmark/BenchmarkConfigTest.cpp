@@ -603,3 +603,24 @@ problem.sampler = obstacle_based
         EXPECT_EQ(parseError(minimalProblem + "[planner]\nrrt=\nrrt.range=1\nrrt=\nrrt.range=2\n"), "");
     }
 } // namespace
+
+namespace
+{
+    using namespace ompl_portfolio;
+
+    TEST(BenchmarkConfig, ReadsAnOctomapProblem)
+    {
+        const std::string problem = "[problem]\nname = sensed\nrobot = robot.obj\noctomap = maps/room.bt\n"
+                                    "start.x = 0.1\nstart.y = 0.1\nstart.theta = 0\n"
+                                    "goal.x = 0.9\ngoal.y = 0.9\ngoal.theta = 0\n";
+        const BenchmarkConfig c = parseBenchmarkConfig(problem + "[planner]\nrrt=\n", "dir/bench.cfg");
+        EXPECT_EQ(c.problem.octomap, "dir/maps/room.bt");
+        EXPECT_TRUE(c.problem.world.empty());
+        EXPECT_EQ(c.problem.space, CfgSpace::SE2);
+
+        expectError(problem + "world = w.obj\n[planner]\nrrt=\n", 11, "'world' and 'octomap' are exclusive");
+        expectError("[problem]\nname = n\nproblems = p.jsonl\noctomap = m.bt\n[planner]\nrrt=\n", 4,
+                    "cannot be combined with 'problems'");
+        expectError("[problem]\nname = n\nrobot = r.obj\noctomap =\n[planner]\nrrt=\n", 4, "must not be empty");
+    }
+} // namespace
