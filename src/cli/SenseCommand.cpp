@@ -72,10 +72,10 @@ namespace ompl_portfolio::cli
                 segmentation.floor = floors.at(o->floor);
                 std::filesystem::create_directories(o->out);
 
-                std::printf("%-28s %6s %6s %8s %8s %8s %9s %9s %9s\n", "problem", "true", "sensed", "bestIoU",
+                std::printf("%-28s %6s %6s %6s %8s %8s %8s %9s %9s %9s\n", "problem", "true", "apart", "sensed", "bestIoU",
                             "unionIoU", "voxel_m", "sense_s", "octree_s", "segment_s");
                 double iou = 0.0, unionIou = 0.0, sense = 0.0, octree = 0.0, segment = 0.0;
-                std::size_t n = 0, countMatches = 0;
+                std::size_t n = 0, countMatches = 0, groupMatches = 0;
                 for (const ProblemRecord &record : readProblemFile(o->problems))
                 {
                     const Scene scene = record.problem->scene();
@@ -92,12 +92,13 @@ namespace ompl_portfolio::cli
                         if (object.kind == ObjectKind::Obstacle)
                             truth.push_back(object);
                     const SegmentationComparison c = compareObstacles(truth, sensed.obstacles, 0.5 * sensed.resolution);
-                    std::printf("%-28s %6zu %6zu %8.3f %8.3f %8.4f %9.3f %9.3f %9.3f\n", record.problem->id().c_str(),
-                                c.trueObjects, c.sensedObjects, c.meanBestIoU, c.unionIoU, sensed.resolution,
+                    std::printf("%-28s %6zu %6zu %6zu %8.3f %8.3f %8.4f %9.3f %9.3f %9.3f\n", record.problem->id().c_str(),
+                                c.trueObjects, c.separableGroups, c.sensedObjects, c.meanBestIoU, c.unionIoU, sensed.resolution,
                                 sensed.senseSeconds, sensed.octreeSeconds, sensed.segmentSeconds);
                     std::fflush(stdout);
                     ++n;
                     countMatches += c.trueObjects == c.sensedObjects;
+                    groupMatches += c.separableGroups == c.sensedObjects;
                     iou += c.meanBestIoU;
                     unionIou += c.unionIoU;
                     sense += sensed.senseSeconds;
@@ -107,9 +108,9 @@ namespace ompl_portfolio::cli
                 if (n == 0)
                     throw Error("'" + o->problems + "' holds no problem");
                 const double scale = 1.0 / static_cast<double>(n);
-                std::printf("%zu scenes: object count equal in %zu; mean best IoU %.3f, mean union IoU %.3f; per scene "
+                std::printf("%zu scenes: object count equal in %zu (to the separable groups of true boxes in %zu); mean best IoU %.3f, mean union IoU %.3f; per scene "
                             "sense %.3f s, octree %.3f s, segment %.3f s; octrees in %s\n",
-                            n, countMatches, iou * scale, unionIou * scale, sense * scale, octree * scale,
+                            n, countMatches, groupMatches, iou * scale, unionIou * scale, sense * scale, octree * scale,
                             segment * scale, o->out.c_str());
             });
     }

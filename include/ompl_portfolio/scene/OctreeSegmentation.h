@@ -29,7 +29,8 @@ namespace ompl_portfolio
         FloorHandling floor{FloorHandling::FlatBox};
         /// The lowest layers are a floor when one of them (within `floorLayers` of the lowest
         /// occupied layer) holds at least this fraction of the occupied voxels' xy footprint
-        /// (the area of their bounding rectangle).
+        /// (the area of their bounding rectangle) and at least twice as many voxels as any
+        /// layer above the floor (so the foot of a thin wall is not a floor).
         double floorFraction{0.5};
         int floorLayers{3};
         /// Oriented boxes or axis-aligned ones. Oriented: the smallest box over frames turned in
@@ -61,6 +62,9 @@ namespace ompl_portfolio
     struct SegmentationComparison
     {
         std::size_t trueObjects{0};
+        /// True obstacles joined where they overlap or are within `step` of each other: the most
+        /// objects any segmentation of their voxels can find.
+        std::size_t separableGroups{0};
         std::size_t sensedObjects{0};
         /// Mean over the true obstacles of the best IoU with any sensed obstacle.
         double meanBestIoU{0.0};

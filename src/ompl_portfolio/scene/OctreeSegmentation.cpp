@@ -4,6 +4,8 @@
 #include "ompl_portfolio/core/Error.h"
 
 #include <Eigen/Eigenvalues>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/distance.h>
 #include <octomap/OcTree.h>
 
 #include <algorithm>
@@ -238,16 +240,16 @@ namespace ompl_portfolio
                     lo[a] = std::min(lo[a], axisOf(key, a));
                     hi[a] = std::max(hi[a], axisOf(key, a));
                 }
-            std::vector<std::size_t> layer(static_cast<std::size_t>(parameters.floorLayers) + 1, 0);
+            std::vector<std::size_t> layer(hi[2] - lo[2] + 2, 0);
             for (PackedKey key : voxels)
-            {
-                const unsigned z = axisOf(key, 2) - lo[2];
-                if (z < layer.size())
-                    ++layer[z];
-            }
+                ++layer[axisOf(key, 2) - lo[2]];
             const double footprint = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1);
-            const auto top = std::max_element(layer.begin(), layer.end() - 1);
-            if (*top >= parameters.floorFraction * footprint)
+            const auto bottom = layer.begin() + std::min<std::ptrdiff_t>(parameters.floorLayers, layer.size() - 1);
+            const auto top = std::max_element(layer.begin(), bottom);
+            // A plane, not the foot of something standing there: a thin object (a wall) covers
+            // its own footprint in every layer, a floor is at least twice any layer above it.
+            const std::size_t above = top + 2 < layer.end() ? *std::max_element(top + 2, layer.end()) : 0;
+            if (*top >= parameters.floorFraction * footprint && *top >= 2 * above)
             {
                 // The densest bottom layer, everything below it and the one above it (depth
                 // noise spreads a plane over two layers).
@@ -374,6 +376,28 @@ namespace ompl_portfolio
                     best = std::max(best, boxIoU(t, s, step));
             total += best;
         }
+        // Union-find over the true boxes that touch (FCL's distance of solid boxes).
+        std::vector<std::size_t> group(truth.size());
+        for (std::size_t i = 0; i < group.size(); ++i)
+            group[i] = i;
+        auto root = [&](std::size_t i)
+        {
+            while (group[i] != i)
+                i = group[i] = group[group[i]];
+            return i;
+        };
+        for (std::size_t i = 0; i < truth.size(); ++i)
+            for (std::size_t j = i + 1; j < truth.size(); ++j)
+            {
+                const fcl::Boxd a(truth[i].extents.cwiseMax(1e-9)), b(truth[j].extents.cwiseMax(1e-9));
+                fcl::DistanceResultd result;
+                fcl::distance(&a, truth[i].pose.isometry(), &b, truth[j].pose.isometry(), fcl::DistanceRequestd(),
+                              result);
+                if (result.min_distance <= step)
+                    group[root(i)] = root(j);
+            }
+        for (std::size_t i = 0; i < truth.size(); ++i)
+            comparison.separableGroups += root(i) == i;
         comparison.meanBestIoU = truth.empty() ? 0.0 : total / static_cast<double>(truth.size());
         comparison.unionIoU = iouOf(sampledVolumes(a, b, all, step, planar));
         return comparison;
