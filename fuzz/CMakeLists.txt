@@ -4,11 +4,12 @@
 #    fuzz_<name>, run on fuzz/corpus/<name>;
 #  - in every build with tests: linked with ReplayMain.cpp as fuzz_<name>_replay, and ctest
 #    replays fuzz/corpus/<name> and the minimised crashers in fuzz/regressions/<name>.
-set(OMPL_PORTFOLIO_FUZZ_TARGETS problem_line model_file benchmark_config label_rows)
+set(OMPL_PORTFOLIO_FUZZ_TARGETS problem_line model_file benchmark_config label_rows octree_file)
 set(fuzz_source_problem_line FuzzProblemLine.cpp)
 set(fuzz_source_model_file FuzzModelFile.cpp)
 set(fuzz_source_benchmark_config FuzzBenchmarkConfig.cpp)
 set(fuzz_source_label_rows FuzzLabelRows.cpp)
+set(fuzz_source_octree_file FuzzOctreeFile.cpp)
 
 foreach(name IN LISTS OMPL_PORTFOLIO_FUZZ_TARGETS)
   if(OMPL_PORTFOLIO_FUZZ)

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// OctoMap .bt and .ot files (the `octomap =` key of a .cfg, the octomap scene provider): the
+// validating reader, then segmentation of what it accepted and FCL's view of the tree.
+#include "FuzzTarget.h"
+
+#include "ompl_portfolio/geometry/OctreeCollisionModel.h"
+#include "ompl_portfolio/scene/Octree.h"
+#include "ompl_portfolio/scene/OctreeSegmentation.h"
+
+#include <octomap/OcTree.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    const std::string bytes(reinterpret_cast<const char *>(data), size);
+    ompl_portfolio::fuzz::expectCleanRejection(
+        [&]
+        {
+            std::shared_ptr<const octomap::OcTree> tree = ompl_portfolio::parseOctree(bytes, "fuzz.bt");
+            ompl_portfolio::SegmentationParameters parameters;
+            parameters.maxVoxels = 100'000; // a huge pruned leaf is an Error, not a slow input
+            ompl_portfolio::segmentOctree(*tree, parameters);
+            const ompl_portfolio::OctreeCollisionModel model(tree);
+            (void)model.resolution();
+        });
+    return 0;
+}
