@@ -32,12 +32,15 @@ namespace ompl_portfolio::cli
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
-            "sense", "Scan each problem's obstacles with a simulated depth camera, write the octree (DIR/ID.bt), "
-                     "segment it and compare the objects with the true ones");
+            "sense",
+            "Scan each problem's obstacles with a simulated depth camera, write the octree (DIR/ID.bt), "
+            "segment it and compare the objects with the true ones");
         cmd->add_option("problems", o->problems, "Problem file (.jsonl)")->required();
-        cmd->add_option("--out", o->out, "Output directory for the octree files (created if missing)")->required();
-        cmd->add_option("--resolution", o->resolution, "Voxel size in m; 0: the longest side of the scene / 64 "
-                                                       "in [0.01, 0.05]")
+        cmd->add_option("--out", o->out, "Output directory for the octree files (created if missing)")
+            ->required();
+        cmd->add_option("--resolution", o->resolution,
+                        "Voxel size in m; 0: the longest side of the scene / 64 "
+                        "in [0.01, 0.05]")
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
         cmd->add_option("--viewpoints", o->viewpoints, "Camera viewpoints around the scene")
@@ -47,15 +50,21 @@ namespace ompl_portfolio::cli
         cmd->add_option("--noise", o->noise, "Standard deviation of the depth noise in m")
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
-        cmd->add_option("--width", o->width, "Image width in pixels")->check(CLI::Range(1, 4096))->capture_default_str();
-        cmd->add_option("--height", o->height, "Image height in pixels")->check(CLI::Range(1, 4096))->capture_default_str();
+        cmd->add_option("--width", o->width, "Image width in pixels")
+            ->check(CLI::Range(1, 4096))
+            ->capture_default_str();
+        cmd->add_option("--height", o->height, "Image height in pixels")
+            ->check(CLI::Range(1, 4096))
+            ->capture_default_str();
         cmd->add_option("--format", o->format, "Octree file format")
             ->check(CLI::IsMember({"bt", "ot"}))
             ->capture_default_str();
-        cmd->add_option("--floor", o->floor, "A floor plane becomes one flat box, is dropped, or is kept as voxels")
+        cmd->add_option("--floor", o->floor,
+                        "A floor plane becomes one flat box, is dropped, or is kept as voxels")
             ->check(CLI::IsMember({"box", "drop", "keep"}))
             ->capture_default_str();
-        cmd->add_option("--min-voxels", o->minVoxels, "Smaller voxel clusters are noise")->capture_default_str();
+        cmd->add_option("--min-voxels", o->minVoxels, "Smaller voxel clusters are noise")
+            ->capture_default_str();
         cmd->callback(
             [o]
             {
@@ -67,33 +76,38 @@ namespace ompl_portfolio::cli
                 sensing.camera.height = o->height;
                 SegmentationParameters segmentation;
                 segmentation.minVoxels = o->minVoxels;
-                static const std::map<std::string, FloorHandling> floors{
-                    {"box", FloorHandling::FlatBox}, {"drop", FloorHandling::Drop}, {"keep", FloorHandling::Keep}};
+                static const std::map<std::string, FloorHandling> floors{{"box", FloorHandling::FlatBox},
+                                                                         {"drop", FloorHandling::Drop},
+                                                                         {"keep", FloorHandling::Keep}};
                 segmentation.floor = floors.at(o->floor);
                 std::filesystem::create_directories(o->out);
 
-                std::printf("%-28s %6s %6s %6s %8s %8s %8s %9s %9s %9s\n", "problem", "true", "apart", "sensed", "bestIoU",
-                            "unionIoU", "voxel_m", "sense_s", "octree_s", "segment_s");
+                std::printf("%-28s %6s %6s %6s %8s %8s %8s %9s %9s %9s\n", "problem", "true", "apart",
+                            "sensed", "bestIoU", "unionIoU", "voxel_m", "sense_s", "octree_s", "segment_s");
                 double iou = 0.0, unionIou = 0.0, sense = 0.0, octree = 0.0, segment = 0.0;
                 std::size_t n = 0, countMatches = 0, groupMatches = 0;
                 for (const ProblemRecord &record : readProblemFile(o->problems))
                 {
                     const Scene scene = record.problem->scene();
                     const SensedScene sensed = senseAndSegment(
-                        scene, sensing, o->resolution > 0.0 ? std::optional<double>(o->resolution) : std::nullopt,
+                        scene, sensing,
+                        o->resolution > 0.0 ? std::optional<double>(o->resolution) : std::nullopt,
                         segmentation);
                     std::string name = record.problem->id();
                     for (char &c : name)
                         if (c == '/' || c == '\\')
                             c = '_';
-                    writeOctree(*sensed.octree, (std::filesystem::path(o->out) / (name + "." + o->format)).string());
+                    writeOctree(*sensed.octree,
+                                (std::filesystem::path(o->out) / (name + "." + o->format)).string());
                     std::vector<WorkspaceObject> truth;
                     for (const WorkspaceObject &object : scene.objects)
                         if (object.kind == ObjectKind::Obstacle)
                             truth.push_back(object);
-                    const SegmentationComparison c = compareObstacles(truth, sensed.obstacles, 0.5 * sensed.resolution);
-                    std::printf("%-28s %6zu %6zu %6zu %8.3f %8.3f %8.4f %9.3f %9.3f %9.3f\n", record.problem->id().c_str(),
-                                c.trueObjects, c.separableGroups, c.sensedObjects, c.meanBestIoU, c.unionIoU, sensed.resolution,
+                    const SegmentationComparison c =
+                        compareObstacles(truth, sensed.obstacles, 0.5 * sensed.resolution);
+                    std::printf("%-28s %6zu %6zu %6zu %8.3f %8.3f %8.4f %9.3f %9.3f %9.3f\n",
+                                record.problem->id().c_str(), c.trueObjects, c.separableGroups,
+                                c.sensedObjects, c.meanBestIoU, c.unionIoU, sensed.resolution,
                                 sensed.senseSeconds, sensed.octreeSeconds, sensed.segmentSeconds);
                     std::fflush(stdout);
                     ++n;
@@ -108,10 +122,11 @@ namespace ompl_portfolio::cli
                 if (n == 0)
                     throw Error("'" + o->problems + "' holds no problem");
                 const double scale = 1.0 / static_cast<double>(n);
-                std::printf("%zu scenes: object count equal in %zu (to the separable groups of true boxes in %zu); mean best IoU %.3f, mean union IoU %.3f; per scene "
+                std::printf("%zu scenes: object count equal in %zu (to the separable groups of true boxes in "
+                            "%zu); mean best IoU %.3f, mean union IoU %.3f; per scene "
                             "sense %.3f s, octree %.3f s, segment %.3f s; octrees in %s\n",
-                            n, countMatches, groupMatches, iou * scale, unionIou * scale, sense * scale, octree * scale,
-                            segment * scale, o->out.c_str());
+                            n, countMatches, groupMatches, iou * scale, unionIou * scale, sense * scale,
+                            octree * scale, segment * scale, o->out.c_str());
             });
     }
 } // namespace ompl_portfolio::cli

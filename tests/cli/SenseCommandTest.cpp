@@ -34,8 +34,10 @@ namespace
             EXPECT_DOUBLE_EQ(tree->getResolution(), 0.03);
             EXPECT_GT(tree->getNumLeafNodes(), 0u);
         }
-        expectOneLineError(runCli({"sense", dir.file("missing.jsonl"), "--out", dir.file("maps")}), {"missing.jsonl"});
-        const ProcessResult badFormat = runCli({"sense", problems, "--out", dir.file("maps"), "--format", "pcd"});
+        expectOneLineError(runCli({"sense", dir.file("missing.jsonl"), "--out", dir.file("maps")}),
+                           {"missing.jsonl"});
+        const ProcessResult badFormat =
+            runCli({"sense", problems, "--out", dir.file("maps"), "--format", "pcd"});
         EXPECT_TRUE(badFormat.exited && badFormat.exitCode != 0) << describe(badFormat);
     }
 } // namespace

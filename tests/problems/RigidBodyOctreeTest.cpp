@@ -66,7 +66,8 @@ namespace
             WorkspaceObject object;
             object.name = "box";
             object.pose.position = box.centre;
-            object.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(box.yaw, Eigen::Vector3d::UnitZ()));
+            object.pose.orientation =
+                Eigen::Quaterniond(Eigen::AngleAxisd(box.yaw, Eigen::Vector3d::UnitZ()));
             object.extents = box.size;
             scene.objects.push_back(object);
         }
@@ -117,9 +118,10 @@ namespace
         const RigidBodyProblem problem = unitCubeProblem();
         TriangleMesh world;
         for (const Box &box : boxes())
-            world.append(boxMesh(MeshBox{Eigen::Vector3d::Zero(), box.size, 0.0}), Eigen::Affine3d(box.frame().matrix()));
-        const RigidBodyPlanningContext truth =
-            makeRigidBodyContext(problem, toBvh(boxMesh(MeshBox{Eigen::Vector3d::Zero(), kRobot, 0.0})), toBvh(world));
+            world.append(boxMesh(MeshBox{Eigen::Vector3d::Zero(), box.size, 0.0}),
+                         Eigen::Affine3d(box.frame().matrix()));
+        const RigidBodyPlanningContext truth = makeRigidBodyContext(
+            problem, toBvh(boxMesh(MeshBox{Eigen::Vector3d::Zero(), kRobot, 0.0})), toBvh(world));
         const auto octree = std::make_shared<OctreeCollisionModel>(sensedOctree());
         const RigidBodyOctreeContext sensedBox =
             makeRigidBodyOctreeContext(problem, std::make_shared<fcl::Boxd>(kRobot), octree);
@@ -133,7 +135,8 @@ namespace
         int clear = 0;
         for (int i = 0; i < 400; ++i)
         {
-            const Eigen::Vector3d p(rng.uniform(0.05, 0.95), rng.uniform(0.05, 0.95), rng.uniform(0.05, 0.95));
+            const Eigen::Vector3d p(rng.uniform(0.05, 0.95), rng.uniform(0.05, 0.95),
+                                    rng.uniform(0.05, 0.95));
             const Eigen::Quaterniond q = randomRotation(rng);
             Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
             pose.translate(p);
@@ -142,8 +145,9 @@ namespace
             for (const Box &box : boxes())
             {
                 fcl::DistanceResultd result;
-                fcl::distance(std::make_shared<fcl::Boxd>(kRobot).get(), pose, std::make_shared<fcl::Boxd>(box.size).get(),
-                              box.frame(), fcl::DistanceRequestd(), result);
+                fcl::distance(std::make_shared<fcl::Boxd>(kRobot).get(), pose,
+                              std::make_shared<fcl::Boxd>(box.size).get(), box.frame(),
+                              fcl::DistanceRequestd(), result);
                 distance = std::min(distance, result.min_distance);
             }
             if (distance <= margin)
@@ -159,7 +163,8 @@ namespace
             const Box &box = boxes()[i % boxes().size()];
             const Eigen::Vector3d onTop =
                 box.frame() * Eigen::Vector3d(rng.uniform(-0.5, 0.5) * (box.size.x() - 2.0 * margin),
-                                              rng.uniform(-0.5, 0.5) * (box.size.y() - 2.0 * margin), 0.5 * box.size.z());
+                                              rng.uniform(-0.5, 0.5) * (box.size.y() - 2.0 * margin),
+                                              0.5 * box.size.z());
             const Eigen::Quaterniond q = randomRotation(rng);
             EXPECT_FALSE(valid(*truth.checker, truth.si, onTop, q));
             EXPECT_FALSE(valid(*sensedBox.checker, sensedBox.si, onTop, q)) << onTop.transpose();
@@ -175,15 +180,17 @@ namespace
         const test::TempDirectory dir;
         writeOctree(*sensedOctree(), dir.file("map.bt"));
         writeObj(dir.file("robot.obj"), {MeshBox{Eigen::Vector3d::Zero(), kRobot, 0.0}});
-        std::ofstream(dir.file("sensed.cfg")) << "[problem]\nname = sensed\nrobot = robot.obj\noctomap = map.bt\n"
-                                                 "start.x = 0.08\nstart.y = 0.08\nstart.z = 0.9\nstart.theta = 0\n"
-                                                 "start.axis.x = 0\nstart.axis.y = 0\nstart.axis.z = 1\n"
-                                                 "goal.x = 0.92\ngoal.y = 0.92\ngoal.z = 0.1\ngoal.theta = 0\n"
-                                                 "goal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
-                                                 "volume.min.x = 0\nvolume.min.y = 0\nvolume.min.z = 0\n"
-                                                 "volume.max.x = 1\nvolume.max.y = 1\nvolume.max.z = 1\n"
-                                                 "[planner]\nrrtconnect =\n";
-        std::vector<BenchmarkExperiment> experiments = experimentsOf(loadBenchmarkConfig(dir.file("sensed.cfg")));
+        std::ofstream(dir.file("sensed.cfg"))
+            << "[problem]\nname = sensed\nrobot = robot.obj\noctomap = map.bt\n"
+               "start.x = 0.08\nstart.y = 0.08\nstart.z = 0.9\nstart.theta = 0\n"
+               "start.axis.x = 0\nstart.axis.y = 0\nstart.axis.z = 1\n"
+               "goal.x = 0.92\ngoal.y = 0.92\ngoal.z = 0.1\ngoal.theta = 0\n"
+               "goal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
+               "volume.min.x = 0\nvolume.min.y = 0\nvolume.min.z = 0\n"
+               "volume.max.x = 1\nvolume.max.y = 1\nvolume.max.z = 1\n"
+               "[planner]\nrrtconnect =\n";
+        std::vector<BenchmarkExperiment> experiments =
+            experimentsOf(loadBenchmarkConfig(dir.file("sensed.cfg")));
         ASSERT_EQ(experiments.size(), 1u);
         BenchmarkExperiment &experiment = experiments[0];
         EXPECT_EQ(experiment.properties.at("octomap"), "map.bt");
@@ -192,7 +199,8 @@ namespace
         EXPECT_EQ(scene.count(ObjectKind::StartPose), 1u);
         EXPECT_EQ(sceneProviders().get(kOctomapSceneProviderName), experiment.scene);
 
-        experiment.setup->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(experiment.setup->getSpaceInformation()));
+        experiment.setup->setPlanner(
+            std::make_shared<ompl::geometric::RRTConnect>(experiment.setup->getSpaceInformation()));
         EXPECT_EQ(experiment.setup->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_GT(experiment.takeValidityChecks(), 0u);
         sceneProviders().remove(kOctomapSceneProviderName);
@@ -204,9 +212,10 @@ namespace
         EXPECT_EQ(experiment.collidesWith(onTop.get()), "occupied voxels of map.bt");
 
         std::ofstream(dir.file("broken.bt")) << "# Octomap OcTree binary file\nid OcTree\n";
-        std::ofstream(dir.file("broken.cfg")) << "[problem]\nname = b\nrobot = robot.obj\noctomap = broken.bt\n"
-                                                 "start.x = 0.1\nstart.y = 0.1\nstart.theta = 0\n"
-                                                 "goal.x = 0.9\ngoal.y = 0.9\ngoal.theta = 0\n[planner]\nrrt=\n";
+        std::ofstream(dir.file("broken.cfg"))
+            << "[problem]\nname = b\nrobot = robot.obj\noctomap = broken.bt\n"
+               "start.x = 0.1\nstart.y = 0.1\nstart.theta = 0\n"
+               "goal.x = 0.9\ngoal.y = 0.9\ngoal.theta = 0\n[planner]\nrrt=\n";
         try
         {
             experimentsOf(loadBenchmarkConfig(dir.file("broken.cfg")));

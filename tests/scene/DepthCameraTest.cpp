@@ -45,7 +45,8 @@ namespace
     TEST(DepthCamera, RayHitsTheNearFaceOfABoxAtItsExactDistance)
     {
         const std::vector<WorkspaceObject> objects{box({2.0, 0.0, 0.0}, {1.0, 1.0, 1.0})};
-        EXPECT_DOUBLE_EQ(*DepthCamera::castRay(objects, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), 1.5);
+        EXPECT_DOUBLE_EQ(*DepthCamera::castRay(objects, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()),
+                         1.5);
         EXPECT_FALSE(DepthCamera::castRay(objects, Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX()));
         EXPECT_FALSE(DepthCamera::castRay(objects, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY()));
         // A box turned 45 degrees about z shows its edge at centre - half diagonal.
@@ -55,8 +56,8 @@ namespace
         // The nearer of two boxes wins; from inside a box the ray meets its far wall.
         const std::vector<WorkspaceObject> two{box({5.0, 0.0, 0.0}, {1.0, 1.0, 1.0}), objects[0]};
         EXPECT_DOUBLE_EQ(*DepthCamera::castRay(two, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), 1.5);
-        EXPECT_DOUBLE_EQ(*DepthCamera::castRay(objects, Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d::UnitX()),
-                         0.5);
+        EXPECT_DOUBLE_EQ(
+            *DepthCamera::castRay(objects, Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d::UnitX()), 0.5);
     }
 
     TEST(DepthCamera, MeshObjectsGiveTheDepthOfTheSameBox)
@@ -80,7 +81,8 @@ namespace
         // The face x = 1.5 fills the view: every pixel reads depth 1.5 along the optical axis.
         const DepthCamera camera(smallCamera(0.0));
         const std::vector<WorkspaceObject> objects{box({2.0, 0.0, 0.0}, {1.0, 6.0, 6.0})};
-        const DepthScan scan = camera.scan(objects, lookAt(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), 1);
+        const DepthScan scan =
+            camera.scan(objects, lookAt(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), 1);
         ASSERT_EQ(scan.points.size(), 64u * 48u);
         EXPECT_EQ(scan.origin, Eigen::Vector3d::Zero());
         for (double depth : scan.depth)
@@ -157,9 +159,10 @@ namespace
         EXPECT_THROW(DepthCamera::castRay({other}, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), Error);
         WorkspaceObject hollow = box({2.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
         hollow.shape = ShapeKind::Mesh; // without geometry
-        EXPECT_THROW(DepthCamera::castRay({hollow}, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), Error);
-        EXPECT_THROW(viewpointsAround(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()), 0, 0.5,
-                                      DepthCamera()),
+        EXPECT_THROW(DepthCamera::castRay({hollow}, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()),
+                     Error);
+        EXPECT_THROW(viewpointsAround(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()),
+                                      0, 0.5, DepthCamera()),
                      Error);
     }
 

@@ -54,7 +54,8 @@ namespace
         EXPECT_TRUE(world->knownBounds.contains(Eigen::Vector3d(0.3, 0.5, 0.5)));
         WorkspaceObject body;
         body.extents = Eigen::Vector3d(0.1, 0.05, 0.05);
-        auto robot = std::make_shared<RigidBodySceneProvider>(true, truth.bounds, std::vector<WorkspaceObject>{}, body);
+        auto robot = std::make_shared<RigidBodySceneProvider>(true, truth.bounds,
+                                                              std::vector<WorkspaceObject>{}, body);
         const RegisteredOctomap registered(std::make_shared<OctomapSceneProvider>(world, robot));
 
         auto space = std::make_shared<ob::SE3StateSpace>();

@@ -51,9 +51,11 @@ namespace
     /// The sensed object whose centre is nearest to `truth`'s.
     const WorkspaceObject &nearest(const std::vector<WorkspaceObject> &objects, const WorkspaceObject &truth)
     {
-        return *std::min_element(objects.begin(), objects.end(), [&](const auto &a, const auto &b)
-                                 { return (a.pose.position - truth.pose.position).norm() <
-                                          (b.pose.position - truth.pose.position).norm(); });
+        return *std::min_element(objects.begin(), objects.end(),
+                                 [&](const auto &a, const auto &b) {
+                                     return (a.pose.position - truth.pose.position).norm() <
+                                            (b.pose.position - truth.pose.position).norm();
+                                 });
     }
 
     /// Extents along the true box's axes, whichever of the object's axes they correspond to.
@@ -81,7 +83,8 @@ namespace
             EXPECT_LE((found.pose.position - truth->pose.position).cwiseAbs().maxCoeff(), tolerance)
                 << found.pose.position.transpose();
             const Eigen::Vector3d extents = extentsAlong(found, *truth);
-            EXPECT_LE((extents - truth->extents).cwiseAbs().maxCoeff(), 2.0 * tolerance) << extents.transpose();
+            EXPECT_LE((extents - truth->extents).cwiseAbs().maxCoeff(), 2.0 * tolerance)
+                << extents.transpose();
             EXPECT_GT(boxIoU(found, *truth, 0.005), 0.6);
         }
         const SegmentationComparison comparison = compareObstacles({a, b}, sensed.obstacles, 0.005);

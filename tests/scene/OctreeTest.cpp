@@ -179,9 +179,11 @@ namespace
         expectFileError("", "empty");
         expectFileError("hello\n", "not an octree");
         expectFileError("# Octomap OcTree binary file\nid OcTree\nsize 1\nres 0.1\n", "no data line");
-        expectFileError("# Octomap OcTree binary file\nid ColorOcTree\nsize 1\nres 0.1\ndata\n", "wrong type");
+        expectFileError("# Octomap OcTree binary file\nid ColorOcTree\nsize 1\nres 0.1\ndata\n",
+                        "wrong type");
         expectFileError("# Octomap OcTree file\nid OcTreeStamped\nsize 1\nres 0.1\ndata\n", "wrong type");
-        expectFileError("# Octomap OcTree binary file\nid OcTree\nsize 1\nres -0.1\ndata\n", "bad resolution");
+        expectFileError("# Octomap OcTree binary file\nid OcTree\nsize 1\nres -0.1\ndata\n",
+                        "bad resolution");
         expectFileError("# Octomap OcTree binary file\nid OcTree\nsize x\nres 0.1\ndata\n", "bad size");
         expectFileError("# Octomap OcTree binary file\nid OcTree\nsize 1\nres 0.1\ncolour red\ndata\n",
                         "unknown field");
@@ -251,13 +253,14 @@ namespace
 
     TEST(Octree, DefaultResolutionFollowsTheSceneSize)
     {
-        EXPECT_NEAR(defaultOctreeResolution(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones())),
-                    1.0 / 64, 1e-12);
-        EXPECT_DOUBLE_EQ(
-            defaultOctreeResolution(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.3, 0.3, 0.3))),
-            0.01);
-        EXPECT_DOUBLE_EQ(
-            defaultOctreeResolution(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(20.0, 20.0, 0.0))),
-            0.05);
+        EXPECT_NEAR(
+            defaultOctreeResolution(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones())),
+            1.0 / 64, 1e-12);
+        EXPECT_DOUBLE_EQ(defaultOctreeResolution(
+                             Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.3, 0.3, 0.3))),
+                         0.01);
+        EXPECT_DOUBLE_EQ(defaultOctreeResolution(
+                             Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(20.0, 20.0, 0.0))),
+                         0.05);
     }
 } // namespace

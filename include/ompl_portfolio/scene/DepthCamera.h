@@ -21,7 +21,7 @@ namespace ompl_portfolio
         double horizontalFov{1.0471975511965976}; ///< radians (60 degrees); square pixels
         double minRange{0.05};                    ///< depths below this are no reading
         double maxRange{5.0};                     ///< depths beyond this are no reading
-        double depthNoise{0.002}; ///< standard deviation of the Gaussian depth noise (m)
+        double depthNoise{0.002};                 ///< standard deviation of the Gaussian depth noise (m)
     };
 
     /// One depth image turned into points, in the workspace frame.
@@ -71,9 +71,9 @@ namespace ompl_portfolio
     struct SensingParameters
     {
         DepthCameraParameters camera;
-        int viewpoints{3};        ///< 1 to 8, spread evenly on a circle around the scene
-        double elevation{0.6};    ///< radians above the horizontal plane of the scene's centre
-        std::uint64_t seed{1};    ///< viewpoint i uses seed + i
+        int viewpoints{3};     ///< 1 to 8, spread evenly on a circle around the scene
+        double elevation{0.6}; ///< radians above the horizontal plane of the scene's centre
+        std::uint64_t seed{1}; ///< viewpoint i uses seed + i
         /// Planar scenes (dimension 2) have no height: their boxes are sensed as prisms of this
         /// height standing on z = 0.
         double planarHeight{0.1};

@@ -28,8 +28,8 @@ namespace ompl_portfolio
 
     /// Segments `octree` (segmentOctree) and wraps it for collision checking.
     std::shared_ptr<const OctreeWorld> makeOctreeWorld(std::shared_ptr<const octomap::OcTree> octree,
-                                                       const SegmentationParameters &segmentation, int dimension,
-                                                       std::string source);
+                                                       const SegmentationParameters &segmentation,
+                                                       int dimension, std::string source);
 
     /// readOctree(path) + makeOctreeWorld. Errors as readOctree and segmentOctree.
     std::shared_ptr<const OctreeWorld> loadOctreeWorld(const std::string &path,

@@ -50,8 +50,8 @@ namespace ompl_portfolio
     /// the outermost voxels anywhere), at least one voxel thick. With `dimension` 2 the
     /// objects are planar (Scene.h): z = 0, zero thickness, boxes turned about z only. Throws
     /// Error for parameters out of range or a map over maxVoxels.
-    std::vector<WorkspaceObject> segmentOctree(const octomap::OcTree &tree, const SegmentationParameters &parameters,
-                                               int dimension = 3);
+    std::vector<WorkspaceObject> segmentOctree(const octomap::OcTree &tree,
+                                               const SegmentationParameters &parameters, int dimension = 3);
 
     /// Volume of the intersection over the union of two oriented boxes (their pose and
     /// extents), sampled on a grid of spacing `step` over the union's bounds. Planar boxes

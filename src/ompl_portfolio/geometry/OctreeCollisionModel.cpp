@@ -32,8 +32,7 @@ namespace ompl_portfolio
     {
         const fcl::CollisionRequestd request; // first contact only, no contact details
         fcl::CollisionResultd result;
-        fcl::collide(&body, pose, fclTree_.get(), fcl::Transform3d::Identity(), request,
-                     result);
+        fcl::collide(&body, pose, fclTree_.get(), fcl::Transform3d::Identity(), request, result);
         return result.isCollision();
     }
 } // namespace ompl_portfolio

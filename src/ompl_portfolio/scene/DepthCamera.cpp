@@ -20,9 +20,8 @@ namespace ompl_portfolio
         /// Entry and exit distances of a ray through the box [-half, half] (slab test), or
         /// nothing if it misses. Zero direction components are handled by the infinities of
         /// 1 / 0 (a ray parallel to a slab is inside it or misses it).
-        std::optional<std::pair<double, double>> slabs(const Eigen::Vector3d &origin,
-                                                       const Eigen::Vector3d &direction,
-                                                       const Eigen::Vector3d &half)
+        std::optional<std::pair<double, double>>
+        slabs(const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, const Eigen::Vector3d &half)
         {
             double enter = -kInfinity, exit = kInfinity;
             for (int a = 0; a < 3; ++a)
@@ -120,7 +119,8 @@ namespace ompl_portfolio
         }
     } // namespace
 
-    Eigen::Isometry3d lookAt(const Eigen::Vector3d &eye, const Eigen::Vector3d &target, const Eigen::Vector3d &up)
+    Eigen::Isometry3d lookAt(const Eigen::Vector3d &eye, const Eigen::Vector3d &target,
+                             const Eigen::Vector3d &up)
     {
         const Eigen::Vector3d view = target - eye;
         if (!(view.norm() > 0.0))
@@ -158,7 +158,8 @@ namespace ompl_portfolio
     }
 
     std::optional<double> DepthCamera::castRay(const std::vector<WorkspaceObject> &objects,
-                                               const Eigen::Vector3d &origin, const Eigen::Vector3d &direction)
+                                               const Eigen::Vector3d &origin,
+                                               const Eigen::Vector3d &direction)
     {
         std::optional<double> nearest;
         for (const WorkspaceObject &object : objects)
@@ -185,8 +186,8 @@ namespace ompl_portfolio
             for (int u = 0; u < p.width; ++u)
             {
                 // Through the pixel's centre; z = 1, so a point is ray * depth.
-                const Eigen::Vector3d ray((u + 0.5 - 0.5 * p.width) / focal, (v + 0.5 - 0.5 * p.height) / focal,
-                                          1.0);
+                const Eigen::Vector3d ray((u + 0.5 - 0.5 * p.width) / focal,
+                                          (v + 0.5 - 0.5 * p.height) / focal, 1.0);
                 const Eigen::Vector3d direction = pose.linear() * ray.normalized();
                 const auto hit = castRay(objects, scan.origin, direction);
                 if (!hit)
@@ -261,7 +262,8 @@ namespace ompl_portfolio
         const std::vector<Eigen::Isometry3d> poses =
             viewpointsAround(region, parameters.viewpoints, parameters.elevation, probe);
         // Far enough to see the far side of the region from every viewpoint.
-        const double reach = (poses.front().translation() - region.center()).norm() + region.diagonal().norm();
+        const double reach =
+            (poses.front().translation() - region.center()).norm() + region.diagonal().norm();
         cameraParameters.maxRange = std::max(cameraParameters.maxRange, reach);
         const DepthCamera camera(cameraParameters);
         std::vector<DepthScan> scans;

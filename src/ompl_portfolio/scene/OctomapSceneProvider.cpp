@@ -11,8 +11,8 @@
 namespace ompl_portfolio
 {
     std::shared_ptr<const OctreeWorld> makeOctreeWorld(std::shared_ptr<const octomap::OcTree> octree,
-                                                       const SegmentationParameters &segmentation, int dimension,
-                                                       std::string source)
+                                                       const SegmentationParameters &segmentation,
+                                                       int dimension, std::string source)
     {
         if (!octree)
             throw Error("octree world: no octree");
@@ -30,18 +30,20 @@ namespace ompl_portfolio
         octree->getMetricMin(x0, y0, z0);
         octree->getMetricMax(x1, y1, z1);
         if (octree->size() > 0)
-            world->knownBounds = Eigen::AlignedBox3d(Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1));
+            world->knownBounds =
+                Eigen::AlignedBox3d(Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1));
         world->collision = std::make_shared<const OctreeCollisionModel>(std::move(octree));
         return world;
     }
 
-    std::shared_ptr<const OctreeWorld> loadOctreeWorld(const std::string &path,
-                                                       const SegmentationParameters &segmentation, int dimension)
+    std::shared_ptr<const OctreeWorld>
+    loadOctreeWorld(const std::string &path, const SegmentationParameters &segmentation, int dimension)
     {
         return makeOctreeWorld(readOctree(path), segmentation, dimension, path);
     }
 
-    OctomapSceneProvider::OctomapSceneProvider(std::shared_ptr<const OctreeWorld> world, SceneProviderPtr robot)
+    OctomapSceneProvider::OctomapSceneProvider(std::shared_ptr<const OctreeWorld> world,
+                                               SceneProviderPtr robot)
         : world_(std::move(world)), robot_(std::move(robot))
     {
         if (!world_ || !robot_)

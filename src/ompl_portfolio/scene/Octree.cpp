@@ -131,8 +131,8 @@ namespace ompl_portfolio
             else if (line.compare(0, kFullHeader.size(), kFullHeader) == 0)
                 header.binary = false;
             else
-                throw fail("not an OctoMap .bt or .ot file (the first line is not '" + kBinaryHeader + "' or '" +
-                           kFullHeader + "')");
+                throw fail("not an OctoMap .bt or .ot file (the first line is not '" + kBinaryHeader +
+                           "' or '" + kFullHeader + "')");
 
             bool haveSize = false, haveResolution = false;
             for (int lines = 0;; ++lines)
@@ -177,7 +177,8 @@ namespace ompl_portfolio
                         used = 0;
                     }
                     if (used != value.size())
-                        throw fail("header field '" + key + "' is not a number ('" + value.substr(0, 40) + "')");
+                        throw fail("header field '" + key + "' is not a number ('" + value.substr(0, 40) +
+                                   "')");
                 }
                 else
                     throw fail("unknown header field '" + key.substr(0, 40) + "'");
@@ -203,15 +204,18 @@ namespace ompl_portfolio
                                                      double maxRange)
     {
         if (!(resolution > 0.0) || !std::isfinite(resolution))
-            throw Error("octree: the resolution must be a positive number, not " + std::to_string(resolution));
+            throw Error("octree: the resolution must be a positive number, not " +
+                        std::to_string(resolution));
         auto tree = std::make_shared<octomap::OcTree>(resolution);
         for (const DepthScan &scan : scans)
         {
             octomap::Pointcloud cloud;
             cloud.reserve(scan.points.size());
             for (const Eigen::Vector3d &p : scan.points)
-                cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-            const octomap::point3d origin(static_cast<float>(scan.origin.x()), static_cast<float>(scan.origin.y()),
+                cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                static_cast<float>(p.z()));
+            const octomap::point3d origin(static_cast<float>(scan.origin.x()),
+                                          static_cast<float>(scan.origin.y()),
                                           static_cast<float>(scan.origin.z()));
             tree->insertPointCloud(cloud, origin, maxRange, /*lazy_eval=*/false, /*discretize=*/true);
         }

@@ -65,8 +65,8 @@ namespace ompl_portfolio
         /// The smallest box of `base` turned about its own z axis, in 1 degree steps over a
         /// quarter turn (a box's footprint repeats every 90 degrees); by footprint (`planar`) or
         /// by volume.
-        FittedBox bestTurnedBox(const std::vector<Eigen::Vector3d> &points, const Eigen::Matrix3d &base, bool planar,
-                                double voxel)
+        FittedBox bestTurnedBox(const std::vector<Eigen::Vector3d> &points, const Eigen::Matrix3d &base,
+                                bool planar, double voxel)
         {
             // Thin sides count as a voxel thick, so a flat face does not win by being flat.
             auto size = [&](const FittedBox &box)
@@ -79,7 +79,8 @@ namespace ompl_portfolio
             for (int degrees = 1; degrees < 90; ++degrees)
             {
                 const FittedBox box = boxAlong(
-                    points, base * Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+                    points, base * Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ())
+                                       .toRotationMatrix());
                 const double boxSize = size(box);
                 if (boxSize < bestSize)
                 {
@@ -102,7 +103,8 @@ namespace ompl_portfolio
             Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
             for (const Eigen::Vector3d &p : points)
                 covariance += (p - mean) * (p - mean).transpose();
-            const Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors();
+            const Eigen::Matrix3d axes =
+                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors();
             std::vector<Eigen::Matrix3d> frames;
             for (int k = 0; k < 3; ++k)
             {
@@ -166,7 +168,8 @@ namespace ompl_portfolio
                 throw Error("box IoU: the sampling step must be positive");
             std::array<double, 3> counts{0.0, 0.0, 0.0};
             const Eigen::Vector3d size = bounds.sizes();
-            const int nx = static_cast<int>(std::ceil(size.x() / step)), ny = static_cast<int>(std::ceil(size.y() / step));
+            const int nx = static_cast<int>(std::ceil(size.x() / step)),
+                      ny = static_cast<int>(std::ceil(size.y() / step));
             const int nz = planar ? 1 : static_cast<int>(std::ceil(size.z() / step));
             if (double(nx) * ny * nz > 5e8)
                 throw Error("box IoU: the sampling step is too fine for the boxes' size");
@@ -176,10 +179,12 @@ namespace ompl_portfolio
                     {
                         const Eigen::Vector3d p =
                             bounds.min() + step * Eigen::Vector3d(i + 0.5, j + 0.5, planar ? 0.0 : k + 0.5);
-                        const bool inA = std::any_of(a.begin(), a.end(),
-                                                     [&](const WorkspaceObject *o) { return inside(*o, p, planar); });
-                        const bool inB = std::any_of(b.begin(), b.end(),
-                                                     [&](const WorkspaceObject *o) { return inside(*o, p, planar); });
+                        const bool inA =
+                            std::any_of(a.begin(), a.end(),
+                                        [&](const WorkspaceObject *o) { return inside(*o, p, planar); });
+                        const bool inB =
+                            std::any_of(b.begin(), b.end(),
+                                        [&](const WorkspaceObject *o) { return inside(*o, p, planar); });
                         counts[0] += inA;
                         counts[1] += inB;
                         counts[2] += inA && inB;
@@ -194,12 +199,13 @@ namespace ompl_portfolio
         }
     } // namespace
 
-    std::vector<WorkspaceObject> segmentOctree(const octomap::OcTree &tree, const SegmentationParameters &parameters,
-                                               int dimension)
+    std::vector<WorkspaceObject> segmentOctree(const octomap::OcTree &tree,
+                                               const SegmentationParameters &parameters, int dimension)
     {
         if (dimension != 2 && dimension != 3)
             throw Error("segmentation: dimension must be 2 or 3");
-        if (!(parameters.floorFraction > 0.0 && parameters.floorFraction <= 1.0) || parameters.floorLayers < 1)
+        if (!(parameters.floorFraction > 0.0 && parameters.floorFraction <= 1.0) ||
+            parameters.floorLayers < 1)
             throw Error("segmentation: floorFraction must be in (0, 1] and floorLayers positive");
         const double voxel = tree.getResolution();
 
@@ -244,7 +250,8 @@ namespace ompl_portfolio
             for (PackedKey key : voxels)
                 ++layer[axisOf(key, 2) - lo[2]];
             const double footprint = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1);
-            const auto bottom = layer.begin() + std::min<std::ptrdiff_t>(parameters.floorLayers, layer.size() - 1);
+            const auto bottom =
+                layer.begin() + std::min<std::ptrdiff_t>(parameters.floorLayers, layer.size() - 1);
             const auto top = std::max_element(layer.begin(), bottom);
             // A plane, not the foot of something standing there: a thin object (a wall) covers
             // its own footprint in every layer, a floor is at least twice any layer above it.
@@ -278,8 +285,8 @@ namespace ompl_portfolio
                         for (int dz = -1; dz <= 1; ++dz)
                         {
                             const int nx = x + dx, ny = y + dy, nz = z + dz;
-                            if ((dx | dy | dz) == 0 || nx < 0 || ny < 0 || nz < 0 || nx > 0xffff || ny > 0xffff ||
-                                nz > 0xffff)
+                            if ((dx | dy | dz) == 0 || nx < 0 || ny < 0 || nz < 0 || nx > 0xffff ||
+                                ny > 0xffff || nz > 0xffff)
                                 continue;
                             const PackedKey neighbour = pack(unsigned(nx), unsigned(ny), unsigned(nz));
                             if (unvisited.erase(neighbour) > 0)
@@ -292,7 +299,8 @@ namespace ompl_portfolio
         // Largest first; ties by first key, so the order does not depend on the hash set.
         for (auto &component : components)
             std::sort(component.begin(), component.end());
-        std::sort(components.begin(), components.end(), [](const auto &a, const auto &b)
+        std::sort(components.begin(), components.end(),
+                  [](const auto &a, const auto &b)
                   { return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front(); });
 
         for (std::size_t i = 0; i < components.size(); ++i)
@@ -391,8 +399,8 @@ namespace ompl_portfolio
             {
                 const fcl::Boxd a(truth[i].extents.cwiseMax(1e-9)), b(truth[j].extents.cwiseMax(1e-9));
                 fcl::DistanceResultd result;
-                fcl::distance(&a, truth[i].pose.isometry(), &b, truth[j].pose.isometry(), fcl::DistanceRequestd(),
-                              result);
+                fcl::distance(&a, truth[i].pose.isometry(), &b, truth[j].pose.isometry(),
+                              fcl::DistanceRequestd(), result);
                 if (result.min_distance <= step)
                     group[root(i)] = root(j);
             }
