@@ -101,9 +101,10 @@ namespace ompl_portfolio
 
     /// As makeRigidBodyContext, the world being the octree: the problem's `worldMesh` is not
     /// used. Throws Error as makeRigidBodyContext.
-    RigidBodyOctreeContext makeRigidBodyOctreeContext(const RigidBodyProblem &problem,
-                                                      std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
-                                                      std::shared_ptr<const OctreeCollisionModel> octree);
+    RigidBodyOctreeContext
+    makeRigidBodyOctreeContext(const RigidBodyProblem &problem,
+                               std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
+                               std::shared_ptr<const OctreeCollisionModel> octree);
 
     /// The robot of a mesh problem (`robotMesh`, centred as OMPL.app centres it) as collision
     /// geometry.

@@ -661,7 +661,8 @@ namespace ompl_portfolio
                 {
                     if (world != nullptr)
                         throw at(std::max(world->line, octomap->line),
-                                 "'world' and 'octomap' are exclusive: the obstacles come from a mesh or an octree");
+                                 "'world' and 'octomap' are exclusive: the obstacles come from a mesh or an "
+                                 "octree");
                     p.octomap = path(*octomap, "octomap");
                 }
 

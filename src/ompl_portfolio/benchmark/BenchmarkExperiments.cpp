@@ -124,17 +124,20 @@ namespace ompl_portfolio
             problem.goal = poseOf(cfg.goal, problem.se3);
             try
             {
-                const auto world = loadOctreeWorld(cfg.octomap, SegmentationParameters(), problem.se3 ? 3 : 2);
+                const auto world =
+                    loadOctreeWorld(cfg.octomap, SegmentationParameters(), problem.se3 ? 3 : 2);
                 if (cfg.volume)
                     problem.volume = Eigen::AlignedBox3d(
                         Eigen::Vector3d(cfg.volume->min[0], cfg.volume->min[1], cfg.volume->min[2]),
                         Eigen::Vector3d(cfg.volume->max[0], cfg.volume->max[1], cfg.volume->max[2]));
                 else if (world->knownBounds.isEmpty())
-                    throw Error("octree '" + cfg.octomap + "' is empty: give the volume (volume.min.*, volume.max.*)");
+                    throw Error("octree '" + cfg.octomap +
+                                "' is empty: give the volume (volume.min.*, volume.max.*)");
                 else
                     problem.volume = world->knownBounds; // the mapped space, as a world mesh's box
                 const auto robot = loadRobotBvh(problem);
-                const RigidBodyOctreeContext context = makeRigidBodyOctreeContext(problem, robot, world->collision);
+                const RigidBodyOctreeContext context =
+                    makeRigidBodyOctreeContext(problem, robot, world->collision);
                 const auto provider = makeOctomapSceneProvider(problem, world);
                 registerOctomapSceneProvider(provider);
                 BenchmarkExperiment experiment = experimentOf(cfg.name, context, provider);
@@ -142,10 +145,12 @@ namespace ompl_portfolio
                 experiment.properties["octomap"] = file;
                 experiment.properties["robot"] = std::filesystem::path(cfg.robot).filename().string();
                 experiment.where = config.origin;
-                experiment.collidesWith = [robot, world, se3 = problem.se3, file](const ompl::base::State *state)
+                experiment.collidesWith =
+                    [robot, world, se3 = problem.se3, file](const ompl::base::State *state)
                 {
-                    return world->collision->collides(*robot, rigidBodyPose(state, se3)) ? "occupied voxels of " + file
-                                                                                        : std::string();
+                    return world->collision->collides(*robot, rigidBodyPose(state, se3))
+                               ? "occupied voxels of " + file
+                               : std::string();
                 };
                 return experiment;
             }

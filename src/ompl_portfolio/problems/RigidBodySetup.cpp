@@ -115,8 +115,9 @@ namespace ompl_portfolio
     {
         /// The problem's SE(2) or SE(3) space with its volume as bounds, and its start and goal.
         template <typename Context, typename Checker>
-        Context contextOf(const RigidBodyProblem &problem, const std::function<std::shared_ptr<Checker>(
-                                                                const ompl::base::SpaceInformationPtr &)> &checker)
+        Context contextOf(
+            const RigidBodyProblem &problem,
+            const std::function<std::shared_ptr<Checker>(const ompl::base::SpaceInformationPtr &)> &checker)
         {
             checkProblem(problem);
 
@@ -158,9 +159,10 @@ namespace ompl_portfolio
         }
     } // namespace
 
-    RigidBodyOctreeContext makeRigidBodyOctreeContext(const RigidBodyProblem &problem,
-                                                      std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
-                                                      std::shared_ptr<const OctreeCollisionModel> octree)
+    RigidBodyOctreeContext
+    makeRigidBodyOctreeContext(const RigidBodyProblem &problem,
+                               std::shared_ptr<const fcl::CollisionGeometry<double>> robot,
+                               std::shared_ptr<const OctreeCollisionModel> octree)
     {
         return contextOf<RigidBodyOctreeContext, OctreeValidityChecker>(
             problem, [&](const ompl::base::SpaceInformationPtr &si)
@@ -181,7 +183,6 @@ namespace ompl_portfolio
             { return std::make_shared<MeshValidityChecker>(si, robot, world); });
     }
 
-
     namespace
     {
         /// The robot mesh's bounding box in the robot frame, its geometry centred on the box.
@@ -201,9 +202,9 @@ namespace ompl_portfolio
     std::shared_ptr<OctomapSceneProvider> makeOctomapSceneProvider(const RigidBodyProblem &problem,
                                                                    std::shared_ptr<const OctreeWorld> world)
     {
-        auto robot = std::make_shared<RigidBodySceneProvider>(problem.se3, problem.volume,
-                                                              std::vector<WorkspaceObject>{},
-                                                              robotBodyOf(readRobotMesh(problem.robotMesh, !problem.se3).mesh));
+        auto robot = std::make_shared<RigidBodySceneProvider>(
+            problem.se3, problem.volume, std::vector<WorkspaceObject>{},
+            robotBodyOf(readRobotMesh(problem.robotMesh, !problem.se3).mesh));
         return std::make_shared<OctomapSceneProvider>(std::move(world), std::move(robot));
     }
 
