@@ -4,7 +4,7 @@
 #    fuzz_<name>, run on fuzz/corpus/<name>;
 #  - in every build with tests: linked with ReplayMain.cpp as fuzz_<name>_replay, and ctest
 #    replays fuzz/corpus/<name> and the minimised crashers in fuzz/regressions/<name>.
-set(OMPL_PORTFOLIO_FUZZ_TARGETS problem_line model_file benchmark_config label_rows urdf srdf moveit_yaml)
+set(OMPL_PORTFOLIO_FUZZ_TARGETS problem_line model_file benchmark_config label_rows urdf srdf moveit_yaml octree_file)
 set(fuzz_source_problem_line FuzzProblemLine.cpp)
 set(fuzz_source_model_file FuzzModelFile.cpp)
 set(fuzz_source_benchmark_config FuzzBenchmarkConfig.cpp)
@@ -12,11 +12,12 @@ set(fuzz_source_label_rows FuzzLabelRows.cpp)
 set(fuzz_source_urdf FuzzUrdf.cpp)
 set(fuzz_source_srdf FuzzSrdf.cpp)
 set(fuzz_source_moveit_yaml FuzzMoveItYaml.cpp)
-# The robot readers live in the runtime library: their targets need not build the tools.
+set(fuzz_source_octree_file FuzzOctreeFile.cpp)
+# The robot and octree readers live in the runtime library: their targets need not build the tools.
 foreach(name IN ITEMS problem_line model_file benchmark_config label_rows)
   set(fuzz_libraries_${name} ompl_portfolio_tools SQLite::SQLite3)
 endforeach()
-foreach(name IN ITEMS urdf srdf moveit_yaml)
+foreach(name IN ITEMS urdf srdf moveit_yaml octree_file)
   set(fuzz_libraries_${name} ompl_portfolio)
 endforeach()
 
