@@ -101,11 +101,13 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/MeshWriter.cpp
   src/ompl_portfolio/scene/RigidBodySceneProvider.cpp
   src/ompl_portfolio/scene/SceneSvg.cpp
+  src/ompl_portfolio/scene/ArmSceneProvider.cpp
   src/ompl_portfolio/robot/RobotModel.cpp
   src/ompl_portfolio/robot/PlanningGroup.cpp
   src/ompl_portfolio/robot/SemanticDescription.cpp
   src/ompl_portfolio/robot/RobotCollisionChecker.cpp
   src/ompl_portfolio/robot/GroupStateSpace.cpp
+  src/ompl_portfolio/robot/InverseKinematics.cpp
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/graph/ProblemFeatures.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
@@ -145,6 +147,8 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/problems/RigidBodyFamily.cpp
   src/ompl_portfolio/problems/ProblemFile.cpp
   src/ompl_portfolio/problems/MeshExport.cpp
+  src/ompl_portfolio/problems/ArmFamily.cpp
+  src/ompl_portfolio/problems/ArmGenerator.cpp
   src/ompl_portfolio/dataset/LabelDatabase.cpp
   src/ompl_portfolio/dataset/DatasetSummary.cpp
   src/ompl_portfolio/dataset/RuntimeDataset.cpp
@@ -172,6 +176,10 @@ add_library(ompl_portfolio_tools SHARED
 )
 add_library(ompl_portfolio::ompl_portfolio_tools ALIAS ompl_portfolio_tools)
 target_compile_options(ompl_portfolio_tools PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+# Relative robot files of arm problem lines are found in the shipped robot folder, after the
+# current directory and $OMPL_PORTFOLIO_ROBOT_PATH (problems/ArmFamily.h: resolveRobotFile).
+target_compile_definitions(ompl_portfolio_tools PRIVATE
+  OMPL_PORTFOLIO_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/robots")
 target_link_libraries(ompl_portfolio_tools
   PUBLIC ompl_portfolio
   PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api)

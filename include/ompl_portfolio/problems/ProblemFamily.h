@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ompl_portfolio
 {
@@ -19,10 +21,16 @@ namespace ompl_portfolio
         /// Problem `index` of the sequence of `seed`: always the same bytes, independent of how
         /// many are generated. Empty for a family without a generator.
         std::function<ProblemPtr(std::uint64_t seed, std::uint64_t index)> generate;
+        /// A generator of this family with options (`generate --option KEY=VALUE`), e.g. the
+        /// robots and scene families of "arm"; throws Error naming an unknown option. Empty for a
+        /// family whose generator takes none.
+        std::function<std::function<ProblemPtr(std::uint64_t seed, std::uint64_t index)>(
+            const std::vector<std::pair<std::string, std::string>> &options)>
+            configure;
     };
 
-    /// Registry of problem families by name; "nav2d" (Nav2dGenerator with default parameters)
-    /// and "rigid-body" (RigidBodyBoxGenerator) are registered on first use.
+    /// Registry of problem families by name; "nav2d" (Nav2dGenerator with default parameters),
+    /// "rigid-body" (RigidBodyBoxGenerator) and "arm" (ArmGenerator) are registered on first use.
     Registry<ProblemFamily> &problemFamilies();
 
     /// A problem line of any registered family: field `family` picks the reader. Throws Error

@@ -33,6 +33,11 @@ namespace ompl_portfolio::robot
         void copyToGroupValues(const ompl::base::State *state, double *values) const;
         void setFromGroupValues(ompl::base::State *state, const double *values) const;
 
+        /// Default projection (for KPIECE1, SBL, STRIDE, ProjEST...): the values of the first two
+        /// bounded group joints, cells 1/20 of their ranges, as MoveIt's configurations of the
+        /// Fetch and Panda arms project onto `joints(shoulder_pan, shoulder_lift)`.
+        void registerProjections() override;
+
     private:
         /// Where group joint i lives: component 0 index `index`, or SO(2) component `index`.
         struct Slot

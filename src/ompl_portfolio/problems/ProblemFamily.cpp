@@ -3,6 +3,8 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "../core/JsonNesting.h"
+#include "ompl_portfolio/problems/ArmFamily.h"
+#include "ompl_portfolio/problems/ArmGenerator.h"
 #include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/RigidBodyFamily.h"
@@ -32,7 +34,8 @@ namespace ompl_portfolio
                     ProblemFamily{[](const std::string &line)
                                   { return makeNav2dFamilyProblem(problemFromJsonLine(line)); },
                                   [generator = Nav2dGenerator()](std::uint64_t seed, std::uint64_t index)
-                                  { return makeNav2dFamilyProblem(generator.generate(seed, index)); }});
+                                  { return makeNav2dFamilyProblem(generator.generate(seed, index)); },
+                                  {}});
                 registry.add(RigidBodyFamilyProblem::kFamily,
                              ProblemFamily{[](const std::string &line) -> ProblemPtr
                                            { return RigidBodyFamilyProblem::fromJsonLine(line); },
@@ -40,7 +43,20 @@ namespace ompl_portfolio
                                                std::uint64_t seed, std::uint64_t index) -> ProblemPtr {
                                                return std::make_shared<RigidBodyFamilyProblem>(
                                                    generator.generate(seed, index));
-                                           }});
+                                           },
+                                           {}});
+                auto armGenerator = [](const ArmGenerator &generator)
+                {
+                    return [generator](std::uint64_t seed, std::uint64_t index) -> ProblemPtr
+                    { return std::make_shared<ArmFamilyProblem>(generator.generate(seed, index)); };
+                };
+                registry.add(
+                    ArmFamilyProblem::kFamily,
+                    ProblemFamily{[](const std::string &line) -> ProblemPtr
+                                  { return ArmFamilyProblem::fromJsonLine(line); },
+                                  armGenerator(ArmGenerator()),
+                                  [armGenerator](const std::vector<std::pair<std::string, std::string>> &options)
+                                  { return armGenerator(ArmGenerator(ArmGeneratorParameters::fromOptions(options))); }});
             });
         return registry;
     }

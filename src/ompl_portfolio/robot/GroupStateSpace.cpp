@@ -3,7 +3,10 @@
 
 #include "ompl_portfolio/core/Error.h"
 
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/SpaceInformation.h>
+
+#include <algorithm>
 
 namespace ompl_portfolio::robot
 {
@@ -80,6 +83,48 @@ namespace ompl_portfolio::robot
             else
                 c->as<ompl::base::RealVectorStateSpace::StateType>(0)->values[slots_[i].index] = values[i];
         }
+    }
+
+    namespace
+    {
+        /// The first `dimension` values of the space's RealVectorStateSpace component.
+        class BoundedJointProjection : public ompl::base::ProjectionEvaluator
+        {
+        public:
+            BoundedJointProjection(const ompl::base::StateSpace *space,
+                                   std::shared_ptr<ompl::base::RealVectorStateSpace> joints, unsigned int dimension)
+                : ompl::base::ProjectionEvaluator(space), joints_(std::move(joints)), dimension_(dimension)
+            {
+            }
+            unsigned int getDimension() const override { return dimension_; }
+            void defaultCellSizes() override
+            {
+                cellSizes_.resize(dimension_);
+                const ompl::base::RealVectorBounds &bounds = joints_->getBounds();
+                for (unsigned int i = 0; i < dimension_; ++i)
+                    cellSizes_[i] = (bounds.high[i] - bounds.low[i]) / 20.0;
+            }
+            void project(const ompl::base::State *state, Eigen::Ref<Eigen::VectorXd> projection) const override
+            {
+                const auto *values =
+                    state->as<ompl::base::CompoundState>()->as<ompl::base::RealVectorStateSpace::StateType>(0);
+                for (unsigned int i = 0; i < dimension_; ++i)
+                    projection[i] = values->values[i];
+            }
+
+        private:
+            std::shared_ptr<ompl::base::RealVectorStateSpace> joints_;
+            unsigned int dimension_;
+        };
+    } // namespace
+
+    void GroupStateSpace::registerProjections()
+    {
+        if (!hasBounded_)
+            return;
+        auto joints = std::static_pointer_cast<ompl::base::RealVectorStateSpace>(getSubspace(0));
+        registerDefaultProjection(
+            std::make_shared<BoundedJointProjection>(this, joints, std::min(2u, joints->getDimension())));
     }
 
     RobotValidityChecker::RobotValidityChecker(const ompl::base::SpaceInformationPtr &si,

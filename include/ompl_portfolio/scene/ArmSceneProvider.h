@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "ompl_portfolio/robot/PlanningGroup.h"
+#include "ompl_portfolio/robot/RobotModel.h"
+#include "ompl_portfolio/scene/SceneProvider.h"
+
+#include <string>
+#include <vector>
+
+namespace ompl_portfolio
+{
+    /// A named collision primitive of an arm's scene; `shape.origin` is its pose in the robot's
+    /// root frame.
+    struct ArmObstacle
+    {
+        std::string name;
+        robot::CollisionShape shape;
+    };
+
+    /// The bounding box of a collision primitive as a workspace object (centre pose, full
+    /// extents along its own axes).
+    WorkspaceObject workspaceObjectOf(const ArmObstacle &obstacle);
+
+    /// The paper's 3D workspace objects of an arm: one per obstacle, then one per robot link
+    /// that has collision geometry, at the configuration `full` (one value per model joint): the
+    /// bounding box of the link's shapes in the link frame, posed by forward kinematics.
+    /// Links that a group joint moves are ObjectKind::ActiveLink, the others InactiveLink.
+    std::vector<WorkspaceObject> armWorkspaceObjects(const robot::RobotModel &model,
+                                                     const robot::PlanningGroup &group,
+                                                     const std::vector<double> &full,
+                                                     const std::vector<ArmObstacle> &obstacles);
+
+    /// Workspace bounds of an arm scene: the robot's reach box (2.4 x 2.4 x 2.2 m around the root,
+    /// z from -0.6) grown to hold every object.
+    Eigen::AlignedBox3d armSceneBounds(const std::vector<WorkspaceObject> &objects);
+
+    /// The scene of an arm planning problem (dimension 3): the obstacles and the robot's links
+    /// at the problem's first start state, as armWorkspaceObjects. The state space must be the
+    /// robot::GroupStateSpace of `group`; the joints outside the group keep `base`.
+    class ArmSceneProvider : public SceneProvider
+    {
+    public:
+        /// Throws Error if `base` does not hold one value per model joint.
+        ArmSceneProvider(robot::RobotModel model, robot::PlanningGroup group, std::vector<double> base,
+                         std::vector<ArmObstacle> obstacles);
+
+        /// Throws Error if the space is not a GroupStateSpace of the group's size or there is no
+        /// start state.
+        Scene sceneFor(const ompl::base::ProblemDefinition &pdef) const override;
+
+    private:
+        robot::RobotModel model_;
+        robot::PlanningGroup group_;
+        std::vector<double> base_;
+        std::vector<ArmObstacle> obstacles_;
+    };
+} // namespace ompl_portfolio

@@ -1,0 +1,436 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/problems/ArmFamily.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "../core/JsonNesting.h"
+#include "JsonFields.h"
+#include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/robot/GroupStateSpace.h"
+#include "ompl_portfolio/robot/RobotCollisionChecker.h"
+
+#include <fcl/narrowphase/collision.h>
+#include <nlohmann/json.hpp>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#ifndef OMPL_PORTFOLIO_ROBOTS_DIR
+#define OMPL_PORTFOLIO_ROBOTS_DIR ""
+#endif
+
+namespace ompl_portfolio
+{
+    using nlohmann::ordered_json;
+    using namespace json_fields;
+    namespace fs = std::filesystem;
+
+    namespace
+    {
+        /// RobotValidityChecker that counts its calls (the labeller records a planner's checks).
+        class CountingRobotValidityChecker : public robot::RobotValidityChecker
+        {
+        public:
+            using robot::RobotValidityChecker::RobotValidityChecker;
+            bool isValid(const ompl::base::State *state) const override
+            {
+                checks_.fetch_add(1, std::memory_order_relaxed);
+                return robot::RobotValidityChecker::isValid(state);
+            }
+            std::uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
+            void resetChecks() { checks_.store(0, std::memory_order_relaxed); }
+
+        private:
+            mutable std::atomic<std::uint64_t> checks_{0};
+        };
+
+        const char *shapeName(robot::CollisionShape::Kind kind)
+        {
+            switch (kind)
+            {
+            case robot::CollisionShape::Kind::Box:
+                return "box";
+            case robot::CollisionShape::Kind::Cylinder:
+                return "cylinder";
+            case robot::CollisionShape::Kind::Sphere:
+                return "sphere";
+            }
+            return "box";
+        }
+
+        ordered_json toJson(const Eigen::Vector3d &v)
+        {
+            return ordered_json::array({v.x(), v.y(), v.z()});
+        }
+
+        ordered_json obstacleToJson(const ArmObstacle &obstacle)
+        {
+            const robot::CollisionShape &s = obstacle.shape;
+            ordered_json j;
+            j["name"] = obstacle.name;
+            j["shape"] = shapeName(s.kind);
+            if (s.kind == robot::CollisionShape::Kind::Box)
+                j["size"] = toJson(s.size);
+            else
+                j["radius"] = s.size.x();
+            if (s.kind == robot::CollisionShape::Kind::Cylinder)
+                j["length"] = s.size.y();
+            j["position"] = toJson(s.origin.translation());
+            const Eigen::Quaterniond q(s.origin.linear());
+            j["orientation"] = ordered_json::array({q.w(), q.x(), q.y(), q.z()});
+            return j;
+        }
+
+        double positive(const ordered_json &j, const char *key, const std::string &path)
+        {
+            const double v = number(field(j, key, path), path + key);
+            if (!(v > 0.0))
+                throw Error("field '" + path + key + "' must be positive");
+            return v;
+        }
+
+        ArmObstacle obstacleFromJson(const ordered_json &j, const std::string &path)
+        {
+            if (!j.is_object())
+                throw Error("field '" + path.substr(0, path.size() - 1) + "' must be an object");
+            ArmObstacle obstacle;
+            obstacle.name = text(j, "name", path);
+            const std::string shape = text(j, "shape", path);
+            robot::CollisionShape &s = obstacle.shape;
+            if (shape == "box")
+            {
+                s.kind = robot::CollisionShape::Kind::Box;
+                const auto size = numbers(field(j, "size", path), 3, path + "size");
+                s.size = Eigen::Vector3d(size[0], size[1], size[2]);
+                if (!(s.size.minCoeff() > 0.0))
+                    throw Error("field '" + path + "size' must hold positive side lengths");
+            }
+            else if (shape == "cylinder")
+            {
+                s.kind = robot::CollisionShape::Kind::Cylinder;
+                s.size = Eigen::Vector3d(positive(j, "radius", path), positive(j, "length", path), 0.0);
+            }
+            else if (shape == "sphere")
+            {
+                s.kind = robot::CollisionShape::Kind::Sphere;
+                s.size = Eigen::Vector3d(positive(j, "radius", path), 0.0, 0.0);
+            }
+            else
+                throw Error("field '" + path + "shape' must be \"box\", \"cylinder\" or \"sphere\"");
+            const auto p = numbers(field(j, "position", path), 3, path + "position");
+            const auto q = numbers(field(j, "orientation", path), 4, path + "orientation");
+            const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
+            if (!(rotation.norm() > 1e-9))
+                throw Error("field '" + path + "orientation' must not be zero");
+            s.origin = Eigen::Translation3d(p[0], p[1], p[2]) * rotation.normalized();
+            return obstacle;
+        }
+
+        std::vector<double> jointVector(const ordered_json &j, const char *key, std::size_t n)
+        {
+            return numbers(field(j, key, ""), n, key);
+        }
+
+        void checkInLimits(const robot::RobotModel &model, const robot::PlanningGroup &group,
+                           const std::vector<double> &values, const std::string &what)
+        {
+            if (values.size() != group.size())
+                throw Error("field '" + what + "' has " + std::to_string(values.size()) + " values, group '" +
+                            group.name() + "' has " + std::to_string(group.size()) + " joints");
+            for (std::size_t i = 0; i < values.size(); ++i)
+            {
+                const robot::Joint &joint = model.joints()[group.jointIndices()[i]];
+                if (!std::isfinite(values[i]))
+                    throw Error("field '" + what + "' must hold finite numbers");
+                if (joint.type != robot::Joint::Type::Continuous &&
+                    (values[i] < joint.lower - 1e-9 || values[i] > joint.upper + 1e-9))
+                    throw Error("field '" + what + "[" + std::to_string(i) + "]' = " + std::to_string(values[i]) +
+                                " is outside the limits of joint '" + joint.name + "' [" +
+                                std::to_string(joint.lower) + ", " + std::to_string(joint.upper) + "]");
+            }
+        }
+    } // namespace
+
+    std::string resolveRobotFile(const std::string &path)
+    {
+        if (path.empty())
+            throw Error("empty robot file name");
+        const fs::path given(path);
+        if (given.is_absolute())
+        {
+            if (!fs::exists(given))
+                throw Error("robot file '" + path + "' does not exist");
+            return path;
+        }
+        std::vector<fs::path> places{fs::current_path()};
+        if (const char *env = std::getenv("OMPL_PORTFOLIO_ROBOT_PATH"))
+        {
+            const std::string dirs(env);
+            for (std::size_t begin = 0; begin <= dirs.size();)
+            {
+                const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
+                if (end > begin)
+                    places.emplace_back(dirs.substr(begin, end - begin));
+                begin = end + 1;
+            }
+        }
+        if (*OMPL_PORTFOLIO_ROBOTS_DIR)
+            places.emplace_back(OMPL_PORTFOLIO_ROBOTS_DIR);
+        std::string tried;
+        for (const fs::path &place : places)
+        {
+            const fs::path candidate = place / given;
+            if (fs::exists(candidate))
+                return candidate.string();
+            tried += (tried.empty() ? "" : ", ") + place.string();
+        }
+        throw Error("robot file '" + path + "' not found (looked in " + tried + ")");
+    }
+
+    std::shared_ptr<const ArmRobot> ArmRobot::load(const std::string &urdf, const std::string &srdf)
+    {
+        static std::mutex mutex;
+        static std::map<std::pair<std::string, std::string>, std::shared_ptr<const ArmRobot>> cache;
+        const std::string urdfFile = resolveRobotFile(urdf), srdfFile = resolveRobotFile(srdf);
+        const auto key = std::make_pair(fs::weakly_canonical(urdfFile).string() + "|" + urdf,
+                                        fs::weakly_canonical(srdfFile).string() + "|" + srdf);
+        std::lock_guard<std::mutex> lock(mutex);
+        auto found = cache.find(key);
+        if (found != cache.end())
+            return found->second;
+        robot::RobotModel model = robot::RobotModel::fromUrdfFile(urdfFile);
+        robot::SemanticDescription semantics = robot::SemanticDescription::fromFile(srdfFile, model);
+        auto robot = std::make_shared<const ArmRobot>(ArmRobot{urdf, srdf, std::move(model), std::move(semantics)});
+        cache.emplace(key, robot);
+        return robot;
+    }
+
+    ArmFamilyProblem::ArmFamilyProblem(std::string id, std::shared_ptr<const ArmRobot> robot, std::string group,
+                                       std::vector<std::pair<std::string, double>> baseValues,
+                                       std::vector<ArmObstacle> obstacles, std::vector<double> start,
+                                       std::vector<double> goal, std::optional<double> longestValidSegmentFraction,
+                                       std::string generatorJson)
+        : id_(std::move(id)), robot_(std::move(robot)),
+          group_(robot_ ? robot_->semantics.planningGroup(robot_->model, group)
+                        : throw Error("arm problem: no robot")),
+          baseValues_(std::move(baseValues)), obstacles_(std::move(obstacles)), start_(std::move(start)),
+          goal_(std::move(goal)), longestValidSegmentFraction_(longestValidSegmentFraction),
+          generatorJson_(std::move(generatorJson))
+    {
+        if (id_.empty())
+            throw Error("arm problem: empty id");
+        const robot::RobotModel &model = robot_->model;
+        base_ = model.defaultConfiguration();
+        for (const auto &[name, value] : baseValues_)
+        {
+            const int j = model.findJoint(name);
+            if (j < 0)
+                throw Error("field 'base_configuration': robot '" + model.name() + "' has no joint '" + name + "'");
+            const robot::Joint &joint = model.joints()[j];
+            if (!std::isfinite(value) || (joint.type != robot::Joint::Type::Continuous &&
+                                          (value < joint.lower - 1e-9 || value > joint.upper + 1e-9)))
+                throw Error("field 'base_configuration." + name + "' = " + std::to_string(value) +
+                            " is outside the joint's limits");
+            base_[j] = value;
+        }
+        checkInLimits(model, group_, start_, "start");
+        checkInLimits(model, group_, goal_, "goal");
+        if (longestValidSegmentFraction_ &&
+            !(*longestValidSegmentFraction_ > 0.0 && *longestValidSegmentFraction_ <= 1.0))
+            throw Error("field 'longest_valid_segment_fraction' must be a number in (0, 1]");
+    }
+
+    std::vector<double> ArmFamilyProblem::fullConfiguration(const std::vector<double> &groupValues) const
+    {
+        if (groupValues.size() != group_.size())
+            throw Error("arm problem '" + id_ + "': " + std::to_string(groupValues.size()) +
+                        " group values, expected " + std::to_string(group_.size()));
+        std::vector<double> full = base_;
+        group_.scatter(groupValues.data(), full.data());
+        return full;
+    }
+
+    PlanningContext ArmFamilyProblem::planningContext() const
+    {
+        const robot::RobotModel &model = robot_->model;
+        auto space = std::make_shared<robot::GroupStateSpace>(
+            model, group_,
+            longestValidSegmentFraction_.value_or(robot::GroupStateSpace::kDefaultLongestValidSegmentFraction));
+        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        std::vector<robot::CollisionShape> shapes;
+        for (const ArmObstacle &obstacle : obstacles_)
+            shapes.push_back(obstacle.shape);
+        auto collision = std::make_shared<const robot::RobotCollisionChecker>(
+            model, robot_->semantics.disabledCollisions, shapes, group_.jointIndices());
+        auto checker = std::make_shared<CountingRobotValidityChecker>(si, collision, group_, base_);
+        si->setStateValidityChecker(checker);
+        si->setup();
+
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        ompl::base::ScopedState<> start(si), goal(si);
+        space->setFromGroupValues(start.get(), start_.data());
+        space->setFromGroupValues(goal.get(), goal_.data());
+        pdef->addStartState(start);
+        auto goalState = std::make_shared<ompl::base::GoalState>(si);
+        goalState->setState(goal);
+        pdef->setGoal(goalState);
+
+        const std::shared_ptr<const ArmRobot> robot = robot_;
+        const std::vector<int> moving = group_.jointIndices();
+        const std::vector<ArmObstacle> obstacles = obstacles_;
+        const robot::PlanningGroup group = group_;
+        const std::vector<double> base = base_;
+        auto describe = [robot, moving, obstacles, group, base, space](const ompl::base::State *state)
+        {
+            std::vector<double> values(group.size()), full = base;
+            space->copyToGroupValues(state, values.data());
+            group.scatter(values.data(), full.data());
+            return describeArmCollision(*robot, moving, obstacles, full);
+        };
+        return PlanningContext{si, pdef, [checker] { return checker->checks(); },
+                               [checker] { checker->resetChecks(); }, describe};
+    }
+
+    SceneProviderPtr ArmFamilyProblem::sceneProvider() const
+    {
+        return std::make_shared<ArmSceneProvider>(robot_->model, group_, base_, obstacles_);
+    }
+
+    Scene ArmFamilyProblem::scene() const
+    {
+        Scene scene;
+        scene.dimension = 3;
+        scene.objects = armWorkspaceObjects(robot_->model, group_, fullConfiguration(start_), obstacles_);
+        scene.bounds = armSceneBounds(scene.objects);
+        return scene;
+    }
+
+    std::string ArmFamilyProblem::toJsonLine() const
+    {
+        ordered_json j;
+        j["format"] = kProblemFormat;
+        j["id"] = id_;
+        j["family"] = family_;
+        j["robot"] = {{"urdf", robot_->urdf}, {"srdf", robot_->srdf}};
+        j["group"] = group_.name();
+        ordered_json base = ordered_json::object();
+        for (const auto &[name, value] : baseValues_)
+            base[name] = value;
+        j["base_configuration"] = std::move(base);
+        ordered_json obstacles = ordered_json::array();
+        for (const ArmObstacle &obstacle : obstacles_)
+            obstacles.push_back(obstacleToJson(obstacle));
+        j["obstacles"] = std::move(obstacles);
+        j["start"] = start_;
+        j["goal"] = goal_;
+        if (longestValidSegmentFraction_)
+            j["longest_valid_segment_fraction"] = *longestValidSegmentFraction_;
+        j["generator"] = ordered_json::parse(generatorJson_);
+        return j.dump();
+    }
+
+    std::shared_ptr<const ArmFamilyProblem> ArmFamilyProblem::fromJsonLine(const std::string &line)
+    {
+        requireJsonNesting(line);
+        ordered_json j;
+        try
+        {
+            j = ordered_json::parse(line);
+        }
+        catch (const nlohmann::json::exception &e)
+        {
+            throw Error(std::string("not valid JSON (") + e.what() + ")");
+        }
+        if (!j.is_object())
+            throw Error("a problem line must be a JSON object");
+        if (text(j, "format", "") != kProblemFormat)
+            throw Error("field 'format' must be \"" + std::string(kProblemFormat) + "\"");
+        const std::string id = text(j, "id", "");
+        if (text(j, "family", "") != kFamily)
+            throw Error("field 'family' must be \"" + std::string(kFamily) + "\"");
+        const ordered_json &robotField = field(j, "robot", "");
+        const std::string urdf = text(robotField, "urdf", "robot.");
+        const std::string srdf = text(robotField, "srdf", "robot.");
+        std::shared_ptr<const ArmRobot> robot;
+        try
+        {
+            robot = ArmRobot::load(urdf, srdf);
+        }
+        catch (const Error &e)
+        {
+            throw Error(std::string("field 'robot': ") + e.what());
+        }
+        const std::string group = text(j, "group", "");
+
+        std::vector<std::pair<std::string, double>> baseValues;
+        if (j.contains("base_configuration"))
+        {
+            const ordered_json &base = j["base_configuration"];
+            if (!base.is_object())
+                throw Error("field 'base_configuration' must be an object of joint name -> value");
+            for (auto it = base.begin(); it != base.end(); ++it)
+                baseValues.emplace_back(it.key(), number(it.value(), "base_configuration." + it.key()));
+        }
+        std::vector<ArmObstacle> obstacles;
+        const ordered_json &list = field(j, "obstacles", "");
+        if (!list.is_array())
+            throw Error("field 'obstacles' must be an array");
+        for (std::size_t i = 0; i < list.size(); ++i)
+            obstacles.push_back(obstacleFromJson(list[i], "obstacles[" + std::to_string(i) + "]."));
+
+        std::optional<double> fraction;
+        if (j.contains("longest_valid_segment_fraction"))
+            fraction = number(j["longest_valid_segment_fraction"], "longest_valid_segment_fraction");
+        const ordered_json &generator = field(j, "generator", "");
+        if (!generator.is_object())
+            throw Error("field 'generator' must be an object");
+        try
+        {
+            return std::make_shared<ArmFamilyProblem>(id, robot, group, std::move(baseValues), std::move(obstacles),
+                                                      jointVector(j, "start", 0), jointVector(j, "goal", 0),
+                                                      fraction, generator.dump());
+        }
+        catch (const Error &e)
+        {
+            const std::string what = e.what();
+            // PlanningGroup and the SRDF name the group; say which field it came from.
+            if (what.find("field '") == std::string::npos)
+                throw Error("field 'group': " + what);
+            throw;
+        }
+    }
+
+    std::string describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
+                                     const std::vector<ArmObstacle> &obstacles, const std::vector<double> &full)
+    {
+        const robot::RobotModel &model = robot.model;
+        const std::vector<Eigen::Isometry3d> poses = model.forwardKinematics(full);
+        auto collide = [](const robot::CollisionShape &a, const Eigen::Isometry3d &poseA,
+                          const robot::CollisionShape &b, const Eigen::Isometry3d &poseB)
+        {
+            const fcl::CollisionObjectd oa(robot::RobotCollisionChecker::makeGeometry(a), poseA);
+            const fcl::CollisionObjectd ob(robot::RobotCollisionChecker::makeGeometry(b), poseB);
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            return fcl::collide(&oa, &ob, request, result) > 0;
+        };
+        for (std::size_t l = 0; l < model.links().size(); ++l)
+            for (const robot::CollisionShape &shape : model.links()[l].shapes)
+                for (const ArmObstacle &obstacle : obstacles)
+                    if (collide(shape, poses[l] * shape.origin, obstacle.shape, obstacle.shape.origin))
+                        return model.links()[l].name + " and " + obstacle.name;
+        std::vector<robot::CollisionShape> none;
+        const robot::RobotCollisionChecker checker(model, robot.semantics.disabledCollisions, none, movingJoints);
+        for (const auto &[first, second] : checker.selfCheckedLinkPairs())
+            for (const robot::CollisionShape &a : model.links()[first].shapes)
+                for (const robot::CollisionShape &b : model.links()[second].shapes)
+                    if (collide(a, poses[first] * a.origin, b, poses[second] * b.origin))
+                        return model.links()[first].name + " and " + model.links()[second].name;
+        return "";
+    }
+} // namespace ompl_portfolio

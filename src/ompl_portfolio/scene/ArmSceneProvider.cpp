@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ompl_portfolio/scene/ArmSceneProvider.h"
+
+#include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/robot/GroupStateSpace.h"
+#include "ompl_portfolio/robot/RobotCollisionChecker.h"
+
+#include <ompl/base/SpaceInformation.h>
+
+namespace ompl_portfolio
+{
+    namespace
+    {
+        /// The shape's bounding box in the frame its origin is given in.
+        Eigen::AlignedBox3d boxInParent(const robot::CollisionShape &shape)
+        {
+            const Eigen::Vector3d half = robot::RobotCollisionChecker::halfExtents(shape);
+            Eigen::AlignedBox3d box;
+            for (int corner = 0; corner < 8; ++corner)
+            {
+                const Eigen::Vector3d local((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                                            (corner & 4 ? 1 : -1) * half.z());
+                box.extend(shape.origin * local);
+            }
+            return box;
+        }
+    } // namespace
+
+    WorkspaceObject workspaceObjectOf(const ArmObstacle &obstacle)
+    {
+        WorkspaceObject object;
+        object.name = obstacle.name;
+        object.kind = ObjectKind::Obstacle;
+        object.pose.position = obstacle.shape.origin.translation();
+        object.pose.orientation = Eigen::Quaterniond(obstacle.shape.origin.linear()).normalized();
+        object.extents = 2.0 * robot::RobotCollisionChecker::halfExtents(obstacle.shape);
+        return object;
+    }
+
+    std::vector<WorkspaceObject> armWorkspaceObjects(const robot::RobotModel &model,
+                                                     const robot::PlanningGroup &group,
+                                                     const std::vector<double> &full,
+                                                     const std::vector<ArmObstacle> &obstacles)
+    {
+        std::vector<WorkspaceObject> objects;
+        for (const ArmObstacle &obstacle : obstacles)
+            objects.push_back(workspaceObjectOf(obstacle));
+
+        // A link is active when a group joint lies on its path to the root.
+        std::vector<bool> groupJoint(model.joints().size(), false);
+        for (int j : group.jointIndices())
+            groupJoint[j] = true;
+        const std::vector<Eigen::Isometry3d> poses = model.forwardKinematics(full);
+        for (std::size_t l = 0; l < model.links().size(); ++l)
+        {
+            const robot::Link &link = model.links()[l];
+            if (link.shapes.empty())
+                continue;
+            bool active = false;
+            for (int at = static_cast<int>(l); model.links()[at].parentJoint >= 0 && !active;)
+            {
+                const int joint = model.links()[at].parentJoint;
+                active = groupJoint[joint];
+                at = model.joints()[joint].parentLink;
+            }
+            Eigen::AlignedBox3d box;
+            for (const robot::CollisionShape &shape : link.shapes)
+                box.extend(boxInParent(shape));
+            WorkspaceObject object;
+            object.name = link.name;
+            object.kind = active ? ObjectKind::ActiveLink : ObjectKind::InactiveLink;
+            object.pose.position = poses[l] * box.center();
+            object.pose.orientation = Eigen::Quaterniond(poses[l].linear()).normalized();
+            object.extents = box.sizes();
+            objects.push_back(std::move(object));
+        }
+        return objects;
+    }
+
+    Eigen::AlignedBox3d armSceneBounds(const std::vector<WorkspaceObject> &objects)
+    {
+        Eigen::AlignedBox3d bounds(Eigen::Vector3d(-1.2, -1.2, -0.6), Eigen::Vector3d(1.2, 1.2, 1.6));
+        for (const WorkspaceObject &object : objects)
+        {
+            const Eigen::Matrix3d r = object.pose.orientation.toRotationMatrix();
+            const Eigen::Vector3d half = 0.5 * (r.cwiseAbs() * object.extents);
+            bounds.extend(object.pose.position - half);
+            bounds.extend(object.pose.position + half);
+        }
+        return bounds;
+    }
+
+    ArmSceneProvider::ArmSceneProvider(robot::RobotModel model, robot::PlanningGroup group,
+                                       std::vector<double> base, std::vector<ArmObstacle> obstacles)
+        : model_(std::move(model)), group_(std::move(group)), base_(std::move(base)),
+          obstacles_(std::move(obstacles))
+    {
+        if (base_.size() != model_.joints().size())
+            throw Error("arm scene provider: base configuration has " + std::to_string(base_.size()) +
+                        " values, robot '" + model_.name() + "' has " + std::to_string(model_.joints().size()) +
+                        " joints");
+    }
+
+    Scene ArmSceneProvider::sceneFor(const ompl::base::ProblemDefinition &pdef) const
+    {
+        const auto *space =
+            dynamic_cast<const robot::GroupStateSpace *>(pdef.getSpaceInformation()->getStateSpace().get());
+        if (!space || space->groupSize() != group_.size())
+            throw Error("arm scene provider: the problem's state space is not the joint space of group '" +
+                        group_.name() + "'");
+        if (pdef.getStartStateCount() == 0)
+            throw Error("arm scene provider: the problem has no start state");
+        std::vector<double> values(group_.size()), full = base_;
+        space->copyToGroupValues(pdef.getStartState(0), values.data());
+        group_.scatter(values.data(), full.data());
+        Scene scene;
+        scene.dimension = 3;
+        scene.objects = armWorkspaceObjects(model_, group_, full, obstacles_);
+        scene.bounds = armSceneBounds(scene.objects);
+        return scene;
+    }
+} // namespace ompl_portfolio
