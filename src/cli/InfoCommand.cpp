@@ -4,7 +4,9 @@
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/dataset/DatasetSummary.h"
 #include "ompl_portfolio/dataset/RuntimeDataset.h"
+#include "ompl_portfolio/planning/PlannerRegistry.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace ompl_portfolio::cli
@@ -82,6 +84,17 @@ namespace ompl_portfolio::cli
                             "SBS/oracle %.3f\n",
                             s.unsolvedProblems, solved, s.sbs.c_str(), s.sbsTotalSeconds, s.oracleTotalSeconds,
                             s.oracleTotalSeconds > 0 ? s.sbsTotalSeconds / s.oracleTotalSeconds : 0.0);
+                // What a user gets without choosing a planner, per family (one problem each).
+                std::vector<std::string> families;
+                for (const ProblemRecord &record : db.problems())
+                {
+                    const std::string &family = record.problem->family();
+                    if (std::find(families.begin(), families.end(), family) != families.end())
+                        continue;
+                    families.push_back(family);
+                    std::printf("OMPL's own choice (SelfConfig::getDefaultPlanner) for family %s: %s\n",
+                                family.c_str(), omplDefaultPlannerName(record.problem->planningContext().pdef).c_str());
+                }
             });
     }
 } // namespace ompl_portfolio::cli

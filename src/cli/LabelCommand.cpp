@@ -62,7 +62,7 @@ namespace ompl_portfolio::cli
             "command after a kill)");
         cmd->add_option("--problems", o->problems, "Problem file (.jsonl)")->required();
         cmd->add_option("--db", o->db, "Label database (created if missing)")->required();
-        cmd->add_option("--planners", o->planners, "Comma-separated planner names")
+        cmd->add_option("--planners", o->planners, "Comma-separated planner names; a portfolio name (paper, arm) stands for its planners")
             ->delimiter(',')
             ->capture_default_str();
         cmd->add_option("--runs", o->label.runs, "Runs per problem and planner")->capture_default_str();
@@ -82,7 +82,7 @@ namespace ompl_portfolio::cli
             [o]
             {
                 LabelOptions options = o->label;
-                options.planners = o->planners;
+                options.planners = expandPortfolioNames(o->planners);
                 parseShard(o->shard, options);
                 options.progress = parseProgress(o->progress);
                 validate(options);

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ompl_portfolio
@@ -21,6 +22,26 @@ namespace ompl_portfolio
 
     /// The paper's portfolio, in its order: RRT, RRTConnect, TRRT, LazyRRT.
     const std::vector<std::string> &defaultPortfolio();
+
+    /// The balanced portfolio for arms (issue 13): twelve OMPL planners with default parameters
+    /// that differ in kind - uni- and bidirectional trees (RRT, RRTConnect), cost-aware trees
+    /// (TRRT, BiTRRT), lazy checking (LazyRRT), projection-guided exploration (KPIECE1,
+    /// BKPIECE1, LBKPIECE1, STRIDE), expansive trees (BiEST, SBL) and a roadmap (PRM).
+    const std::vector<std::string> &armPortfolio();
+
+    /// Planner lists by name, for `label --planners NAME`: "paper" (defaultPortfolio()) and
+    /// "arm" (armPortfolio()).
+    const std::vector<std::pair<std::string, std::vector<std::string>>> &namedPortfolios();
+
+    /// `names` with each entry that names a portfolio (namedPortfolios()) replaced by its
+    /// planners. Throws Error for a planner given twice or unknown (listing the known ones).
+    std::vector<std::string> expandPortfolioNames(const std::vector<std::string> &names);
+
+    /// The name of the planner OMPL picks by itself for this problem
+    /// (ompl::tools::SelfConfig::getDefaultPlanner: LBKPIECE1 for a sampleable goal in a space
+    /// with a default projection, KPIECE1 without a sampleable goal, RRTConnect / RRT without a
+    /// projection) - what a user gets without choosing.
+    std::string omplDefaultPlannerName(const ompl::base::ProblemDefinitionPtr &pdef);
 
     /// The `children` parameter of a meta-planner (PortfolioPlanner, RacePlanner): comma-separated
     /// names from plannerFactories(), blanks around them ignored. Throws Error for an unknown name (listing

@@ -23,15 +23,16 @@ namespace ompl_portfolio
     {
         std::vector<std::string> robots{armGeneratorRobots()};
         std::vector<std::string> scenes{armSceneFamilies()};
-        /// Share of goals from inverse kinematics of an end-effector pose relative to an object
-        /// (inside a shelf, above the table, into the box); the rest, and every goal of the house
+        /// Share of starts and of goals (drawn independently) from inverse kinematics of an
+        /// end-effector pose relative to an object (inside a shelf, above the table, into the
+        /// box), as MotionBenchMaker makes them; the rest, and every start and goal of the house
         /// family (the paper's setting), are random collision-free configurations.
-        double ikGoalFraction{0.7};
+        double ikFraction{0.5};
         int configurationDraws{2000}; ///< random configurations tried for one collision-free one
         int sceneAttempts{8};         ///< scene draws tried for a valid start and goal
 
         /// Parses generator options (`generate --option KEY=VALUE`): robots=fetch,panda,
-        /// scenes=table_pick,..., ik_goal_fraction=0.7. Throws Error naming an unknown key or value.
+        /// scenes=table_pick,..., ik_fraction=0.5. Throws Error naming an unknown key or value.
         static ArmGeneratorParameters fromOptions(const std::vector<std::pair<std::string, std::string>> &options);
     };
 
@@ -40,8 +41,7 @@ namespace ompl_portfolio
     /// drawn with MotionBenchMaker's variation (the whole scene shifted by up to +-0.1 m in x and
     /// y and turned about the robot's vertical axis within the family's yaw range, small objects
     /// moved on their own, clutter counts random); the start is a random collision-free
-    /// configuration, the goal an IK solution for a pose relative to an object or a random
-    /// collision-free configuration. When no valid start and goal are found in sceneAttempts
+    /// configuration or an IK solution for a pose relative to an object, and so is the goal. When no valid start and goal are found in sceneAttempts
     /// scene draws, the last draw is kept (it labels as an invalid start or goal).
     class ArmGenerator
     {

@@ -6,6 +6,7 @@
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "ompl_portfolio/planning/RacePlanner.h"
 
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/planners/AnytimePathShortening.h>
 #include <ompl/geometric/planners/cforest/CForest.h>
 #include <ompl/geometric/planners/est/BiEST.h>
@@ -28,6 +29,7 @@
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/tools/config/SelfConfig.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
@@ -96,6 +98,52 @@ namespace ompl_portfolio
     {
         static const std::vector<std::string> names{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
         return names;
+    }
+
+    const std::vector<std::string> &armPortfolio()
+    {
+        static const std::vector<std::string> names{"RRTConnect", "RRT",      "BiTRRT",    "TRRT",
+                                                    "LazyRRT",    "KPIECE1",  "BKPIECE1",  "LBKPIECE1",
+                                                    "BiEST",      "SBL",      "PRM",       "STRIDE"};
+        return names;
+    }
+
+    const std::vector<std::pair<std::string, std::vector<std::string>>> &namedPortfolios()
+    {
+        static const std::vector<std::pair<std::string, std::vector<std::string>>> portfolios{
+            {"paper", defaultPortfolio()}, {"arm", armPortfolio()}};
+        return portfolios;
+    }
+
+    std::vector<std::string> expandPortfolioNames(const std::vector<std::string> &names)
+    {
+        std::vector<std::string> result;
+        auto add = [&result](const std::string &name)
+        {
+            plannerFactories().get(name); // throws for an unknown name, listing the known ones
+            if (std::find(result.begin(), result.end(), name) != result.end())
+                throw Error("planner '" + name + "' is listed twice");
+            result.push_back(name);
+        };
+        for (const std::string &name : names)
+        {
+            const auto &portfolios = namedPortfolios();
+            const auto named = std::find_if(portfolios.begin(), portfolios.end(),
+                                            [&name](const auto &entry) { return entry.first == name; });
+            if (named == portfolios.end())
+                add(name);
+            else
+                for (const std::string &planner : named->second)
+                    add(planner);
+        }
+        return result;
+    }
+
+    std::string omplDefaultPlannerName(const ompl::base::ProblemDefinitionPtr &pdef)
+    {
+        if (!pdef || !pdef->getGoal())
+            throw Error("the OMPL default planner needs a problem definition with a goal");
+        return ompl::tools::SelfConfig::getDefaultPlanner(pdef->getGoal())->getName();
     }
 
     std::vector<std::string> childPlannerNames(const std::string &names, const std::string &parent)

@@ -417,22 +417,22 @@ namespace ompl_portfolio
                 p.robots = list(value);
             else if (key == "scenes")
                 p.scenes = list(value);
-            else if (key == "ik_goal_fraction")
+            else if (key == "ik_fraction")
             {
                 try
                 {
                     std::size_t used = 0;
-                    p.ikGoalFraction = std::stod(value, &used);
+                    p.ikFraction = std::stod(value, &used);
                     if (used != value.size())
                         throw std::invalid_argument(value);
                 }
                 catch (const std::exception &)
                 {
-                    throw Error("arm generator option 'ik_goal_fraction' must be a number, got '" + value + "'");
+                    throw Error("arm generator option 'ik_fraction' must be a number, got '" + value + "'");
                 }
             }
             else
-                throw Error("unknown arm generator option '" + key + "' (known: robots, scenes, ik_goal_fraction)");
+                throw Error("unknown arm generator option '" + key + "' (known: robots, scenes, ik_fraction)");
         }
         return p;
     }
@@ -447,8 +447,8 @@ namespace ompl_portfolio
         for (const std::string &s : p.scenes)
             if (std::find(armSceneFamilies().begin(), armSceneFamilies().end(), s) == armSceneFamilies().end())
                 throw Error("unknown arm scene family '" + s + "' (known: " + joined(armSceneFamilies()) + ")");
-        if (!(p.ikGoalFraction >= 0.0 && p.ikGoalFraction <= 1.0))
-            throw Error("arm generator: ik_goal_fraction must be in [0, 1]");
+        if (!(p.ikFraction >= 0.0 && p.ikFraction <= 1.0))
+            throw Error("arm generator: ik_fraction must be in [0, 1]");
         if (p.configurationDraws < 1 || p.sceneAttempts < 1)
             throw Error("arm generator: configurationDraws and sceneAttempts must be positive");
     }
@@ -470,7 +470,7 @@ namespace ompl_portfolio
         std::vector<std::pair<std::string, double>> baseValues;
         std::vector<ArmObstacle> obstacles;
         std::vector<double> start, goal;
-        std::string goalKind;
+        std::string startKind, goalKind;
         for (int attempt = 0; attempt < p.sceneAttempts; ++attempt)
         {
             baseValues.clear();
@@ -507,48 +507,47 @@ namespace ompl_portfolio
                 group.scatter(q.data(), scratch.data());
                 return !checker.inCollision(scratch.data());
             };
-            auto randomValid = [&](std::vector<double> &q)
+            // An end of the problem: by IK of a pose at an object (ikFraction of the time, where
+            // the family has targets), else a random collision-free configuration; the goal at
+            // least 0.5 rad (joint-space norm) from the start.
+            auto drawEnd = [&](std::vector<double> &q, std::string &kind, const std::vector<double> *other)
             {
+                auto farEnough = [&](const std::vector<double> &c) { return !other || groupDistance(c, *other) > 0.5; };
+                if (!draft.targets.empty() && rng.unit() < p.ikFraction)
+                    for (int draw = 0; draw < 10; ++draw)
+                    {
+                        const TargetRegion &target = draft.targets[static_cast<std::size_t>(
+                            rng.integer(0, static_cast<int>(draft.targets.size()) - 1))];
+                        const Eigen::AlignedBox3d &box = target.positions;
+                        const Eigen::Vector3d local(rng.uniform(box.min().x(), box.max().x()),
+                                                    rng.uniform(box.min().y(), box.max().y()),
+                                                    rng.uniform(box.min().z(), box.max().z()));
+                        const Eigen::Isometry3d pose = targetPose(spec, variation * local,
+                                                                  variation.linear() * target.approach,
+                                                                  rng.uniform(-M_PI / 6, M_PI / 6));
+                        robot::IkOptions options;
+                        options.restarts = 10;
+                        const auto solution =
+                            ik.solve(pose, full, rng, options, nullptr,
+                                     [&](const std::vector<double> &c) { return valid(c) && farEnough(c); });
+                        if (solution)
+                        {
+                            q = *solution;
+                            kind = "ik:" + target.object;
+                            return true;
+                        }
+                    }
+                kind = "random";
                 for (int draw = 0; draw < p.configurationDraws; ++draw)
                 {
                     q = ik.randomGroupValues(rng);
-                    if (valid(q))
+                    if (valid(q) && farEnough(q))
                         return true;
                 }
                 return false;
             };
-            const bool startFound = randomValid(start);
-            bool goalFound = false;
-            goalKind = "random";
-            if (startFound && !draft.targets.empty() && rng.unit() < p.ikGoalFraction)
-            {
-                for (int draw = 0; draw < 10 && !goalFound; ++draw)
-                {
-                    const TargetRegion &target =
-                        draft.targets[static_cast<std::size_t>(rng.integer(0, static_cast<int>(draft.targets.size()) - 1))];
-                    const Eigen::Vector3d local(rng.uniform(target.positions.min().x(), target.positions.max().x()),
-                                                rng.uniform(target.positions.min().y(), target.positions.max().y()),
-                                                rng.uniform(target.positions.min().z(), target.positions.max().z()));
-                    const Eigen::Isometry3d pose = targetPose(spec, variation * local, variation.linear() * target.approach,
-                                                              rng.uniform(-M_PI / 6, M_PI / 6));
-                    robot::IkOptions options;
-                    options.restarts = 10;
-                    const auto solution = ik.solve(pose, full, rng, options, nullptr,
-                                                   [&](const std::vector<double> &q)
-                                                   { return valid(q) && groupDistance(q, start) > 0.5; });
-                    if (solution)
-                    {
-                        goal = *solution;
-                        goalFound = true;
-                        goalKind = "ik:" + target.object;
-                    }
-                }
-            }
-            if (startFound && !goalFound)
-            {
-                goalKind = "random";
-                goalFound = randomValid(goal);
-            }
+            const bool startFound = drawEnd(start, startKind, nullptr);
+            const bool goalFound = startFound && drawEnd(goal, goalKind, &start);
             if (!startFound)
                 start = ik.randomGroupValues(rng);
             if (!goalFound)
@@ -560,7 +559,7 @@ namespace ompl_portfolio
         std::snprintf(id, sizeof id, "arm-%s-%s-s%llu-%06llu", spec.name.c_str(), family.c_str(),
                       static_cast<unsigned long long>(seed), static_cast<unsigned long long>(index));
         const nlohmann::ordered_json generator = {{"name", "arm-scenes"}, {"seed", seed}, {"index", index},
-                                                  {"robot", spec.name},   {"scene", family}, {"goal", goalKind}};
+                                                  {"robot", spec.name},   {"scene", family}, {"start", startKind}, {"goal", goalKind}};
         return ArmFamilyProblem(id, robot, spec.group, std::move(baseValues), std::move(obstacles), std::move(start),
                                 std::move(goal), std::nullopt, generator.dump());
     }
