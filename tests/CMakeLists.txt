@@ -137,6 +137,12 @@ set_tests_properties(RepositoryHygiene PROPERTIES SKIP_RETURN_CODE 77)
 
 # Robot descriptions (URDF, SRDF), forward kinematics, the FCL collision checker and the group
 # state space; reads the shipped data/robots/ files.
+# Arm problems (issue 13): inverse kinematics, the arm family and its generator.
+ompl_portfolio_add_test(test_arm
+  SOURCES robot/InverseKinematicsTest.cpp problems/ArmFamilyTest.cpp
+  LIBRARIES nlohmann_json::nlohmann_json fcl Threads::Threads)
+target_compile_definitions(test_arm PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 ompl_portfolio_add_test(test_robot
   SOURCES robot/RobotModelTest.cpp robot/SemanticDescriptionTest.cpp robot/RobotCollisionCheckerTest.cpp
           robot/GroupStateSpaceTest.cpp

@@ -10,12 +10,17 @@
 
 namespace ompl_portfolio
 {
-    /// A named collision primitive of an arm's scene; `shape.origin` is its pose in the robot's
-    /// root frame.
+    /// A named collision primitive of an arm's scene, posed in the robot's root frame. The pose
+    /// keeps its quaternion as given, so a problem line reads back to the same bytes.
     struct ArmObstacle
     {
         std::string name;
-        robot::CollisionShape shape;
+        robot::CollisionShape::Kind kind{robot::CollisionShape::Kind::Box};
+        Eigen::Vector3d size{Eigen::Vector3d::Zero()}; ///< as robot::CollisionShape::size
+        Pose pose;
+
+        /// The primitive with `origin` = the pose (root frame).
+        robot::CollisionShape collisionShape() const;
     };
 
     /// The bounding box of a collision primitive as a workspace object (centre pose, full

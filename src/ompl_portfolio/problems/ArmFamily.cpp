@@ -70,18 +70,17 @@ namespace ompl_portfolio
 
         ordered_json obstacleToJson(const ArmObstacle &obstacle)
         {
-            const robot::CollisionShape &s = obstacle.shape;
             ordered_json j;
             j["name"] = obstacle.name;
-            j["shape"] = shapeName(s.kind);
-            if (s.kind == robot::CollisionShape::Kind::Box)
-                j["size"] = toJson(s.size);
+            j["shape"] = shapeName(obstacle.kind);
+            if (obstacle.kind == robot::CollisionShape::Kind::Box)
+                j["size"] = toJson(obstacle.size);
             else
-                j["radius"] = s.size.x();
-            if (s.kind == robot::CollisionShape::Kind::Cylinder)
-                j["length"] = s.size.y();
-            j["position"] = toJson(s.origin.translation());
-            const Eigen::Quaterniond q(s.origin.linear());
+                j["radius"] = obstacle.size.x();
+            if (obstacle.kind == robot::CollisionShape::Kind::Cylinder)
+                j["length"] = obstacle.size.y();
+            j["position"] = toJson(obstacle.pose.position);
+            const Eigen::Quaterniond &q = obstacle.pose.orientation;
             j["orientation"] = ordered_json::array({q.w(), q.x(), q.y(), q.z()});
             return j;
         }
@@ -101,33 +100,36 @@ namespace ompl_portfolio
             ArmObstacle obstacle;
             obstacle.name = text(j, "name", path);
             const std::string shape = text(j, "shape", path);
-            robot::CollisionShape &s = obstacle.shape;
             if (shape == "box")
             {
-                s.kind = robot::CollisionShape::Kind::Box;
+                obstacle.kind = robot::CollisionShape::Kind::Box;
                 const auto size = numbers(field(j, "size", path), 3, path + "size");
-                s.size = Eigen::Vector3d(size[0], size[1], size[2]);
-                if (!(s.size.minCoeff() > 0.0))
+                obstacle.size = Eigen::Vector3d(size[0], size[1], size[2]);
+                if (!(obstacle.size.minCoeff() > 0.0))
                     throw Error("field '" + path + "size' must hold positive side lengths");
             }
             else if (shape == "cylinder")
             {
-                s.kind = robot::CollisionShape::Kind::Cylinder;
-                s.size = Eigen::Vector3d(positive(j, "radius", path), positive(j, "length", path), 0.0);
+                obstacle.kind = robot::CollisionShape::Kind::Cylinder;
+                obstacle.size = Eigen::Vector3d(positive(j, "radius", path), positive(j, "length", path), 0.0);
             }
             else if (shape == "sphere")
             {
-                s.kind = robot::CollisionShape::Kind::Sphere;
-                s.size = Eigen::Vector3d(positive(j, "radius", path), 0.0, 0.0);
+                obstacle.kind = robot::CollisionShape::Kind::Sphere;
+                obstacle.size = Eigen::Vector3d(positive(j, "radius", path), 0.0, 0.0);
             }
             else
                 throw Error("field '" + path + "shape' must be \"box\", \"cylinder\" or \"sphere\"");
             const auto p = numbers(field(j, "position", path), 3, path + "position");
             const auto q = numbers(field(j, "orientation", path), 4, path + "orientation");
-            const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
+            Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
             if (!(rotation.norm() > 1e-9))
                 throw Error("field '" + path + "orientation' must not be zero");
-            s.origin = Eigen::Translation3d(p[0], p[1], p[2]) * rotation.normalized();
+            // A unit quaternion is kept bit for bit (so lines read back to the same bytes).
+            if (std::abs(rotation.norm() - 1.0) > 1e-12)
+                rotation.normalize();
+            obstacle.pose.position = Eigen::Vector3d(p[0], p[1], p[2]);
+            obstacle.pose.orientation = rotation;
             return obstacle;
         }
 
@@ -264,7 +266,7 @@ namespace ompl_portfolio
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         std::vector<robot::CollisionShape> shapes;
         for (const ArmObstacle &obstacle : obstacles_)
-            shapes.push_back(obstacle.shape);
+            shapes.push_back(obstacle.collisionShape());
         auto collision = std::make_shared<const robot::RobotCollisionChecker>(
             model, robot_->semantics.disabledCollisions, shapes, group_.jointIndices());
         auto checker = std::make_shared<CountingRobotValidityChecker>(si, collision, group_, base_);
@@ -422,8 +424,11 @@ namespace ompl_portfolio
         for (std::size_t l = 0; l < model.links().size(); ++l)
             for (const robot::CollisionShape &shape : model.links()[l].shapes)
                 for (const ArmObstacle &obstacle : obstacles)
-                    if (collide(shape, poses[l] * shape.origin, obstacle.shape, obstacle.shape.origin))
+                {
+                    const robot::CollisionShape other = obstacle.collisionShape();
+                    if (collide(shape, poses[l] * shape.origin, other, other.origin))
                         return model.links()[l].name + " and " + obstacle.name;
+                }
         std::vector<robot::CollisionShape> none;
         const robot::RobotCollisionChecker checker(model, robot.semantics.disabledCollisions, none, movingJoints);
         for (const auto &[first, second] : checker.selfCheckedLinkPairs())

@@ -75,13 +75,21 @@ namespace ompl_portfolio
             return pose;
         }
 
+        Pose poseOf(const Eigen::Isometry3d &isometry)
+        {
+            Pose pose;
+            pose.position = isometry.translation();
+            pose.orientation = Eigen::Quaterniond(isometry.linear()).normalized();
+            return pose;
+        }
+
         ArmObstacle box(std::string name, const Eigen::Vector3d &size, const Eigen::Isometry3d &pose)
         {
             ArmObstacle o;
             o.name = std::move(name);
-            o.shape.kind = CollisionShape::Kind::Box;
-            o.shape.size = size;
-            o.shape.origin = pose;
+            o.kind = CollisionShape::Kind::Box;
+            o.size = size;
+            o.pose = poseOf(pose);
             return o;
         }
 
@@ -94,9 +102,9 @@ namespace ompl_portfolio
         {
             ArmObstacle o;
             o.name = std::move(name);
-            o.shape.kind = CollisionShape::Kind::Cylinder;
-            o.shape.size = Eigen::Vector3d(radius, length, 0.0);
-            o.shape.origin = placed(centre);
+            o.kind = CollisionShape::Kind::Cylinder;
+            o.size = Eigen::Vector3d(radius, length, 0.0);
+            o.pose = poseOf(placed(centre));
             return o;
         }
 
@@ -487,7 +495,7 @@ namespace ompl_portfolio
             obstacles.clear();
             for (ArmObstacle &o : draft.obstacles)
             {
-                o.shape.origin = variation * o.shape.origin;
+                o.pose = poseOf(variation * o.pose.isometry());
                 obstacles.push_back(std::move(o));
             }
             if (spec.name == "panda")
@@ -498,7 +506,7 @@ namespace ompl_portfolio
                 full[model.jointIndex(name)] = value;
             std::vector<CollisionShape> shapes;
             for (const ArmObstacle &o : obstacles)
-                shapes.push_back(o.shape);
+                shapes.push_back(o.collisionShape());
             const robot::RobotCollisionChecker checker(model, robot->semantics.disabledCollisions, shapes,
                                                        group.jointIndices());
             std::vector<double> scratch = full;

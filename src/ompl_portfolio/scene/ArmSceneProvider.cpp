@@ -26,14 +26,22 @@ namespace ompl_portfolio
         }
     } // namespace
 
+    robot::CollisionShape ArmObstacle::collisionShape() const
+    {
+        robot::CollisionShape shape;
+        shape.kind = kind;
+        shape.size = size;
+        shape.origin = pose.isometry();
+        return shape;
+    }
+
     WorkspaceObject workspaceObjectOf(const ArmObstacle &obstacle)
     {
         WorkspaceObject object;
         object.name = obstacle.name;
         object.kind = ObjectKind::Obstacle;
-        object.pose.position = obstacle.shape.origin.translation();
-        object.pose.orientation = Eigen::Quaterniond(obstacle.shape.origin.linear()).normalized();
-        object.extents = 2.0 * robot::RobotCollisionChecker::halfExtents(obstacle.shape);
+        object.pose = obstacle.pose;
+        object.extents = 2.0 * robot::RobotCollisionChecker::halfExtents(obstacle.collisionShape());
         return object;
     }
 
