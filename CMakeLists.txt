@@ -149,6 +149,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/problems/MeshExport.cpp
   src/ompl_portfolio/problems/ArmFamily.cpp
   src/ompl_portfolio/problems/ArmGenerator.cpp
+  src/ompl_portfolio/problems/ArmPicture.cpp
   src/ompl_portfolio/dataset/LabelDatabase.cpp
   src/ompl_portfolio/dataset/DatasetSummary.cpp
   src/ompl_portfolio/dataset/RuntimeDataset.cpp
@@ -197,6 +198,7 @@ add_executable(ompl_portfolio_cli
   src/cli/PredictCommand.cpp
   src/cli/BenchmarkCommand.cpp
   src/cli/ExportMeshesCommand.cpp
+  src/cli/PictureCommand.cpp
   src/cli/EvaluateCommand.cpp
   src/cli/ExplainCommand.cpp
   src/cli/EnsembleCommand.cpp

@@ -34,7 +34,7 @@ ompl_portfolio_add_test(test_label
 
 ompl_portfolio_add_test(test_cli
   SOURCES cli/Subprocess.cpp cli/CliTest.cpp cli/KillResumeTest.cpp cli/BenchmarkCommandTest.cpp
-          cli/EvaluateCommandTest.cpp cli/CheckCommandTest.cpp
+          cli/EvaluateCommandTest.cpp cli/CheckCommandTest.cpp cli/ArmCommandsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(test_cli PRIVATE OMPL_PORTFOLIO_CLI="$<TARGET_FILE:ompl_portfolio_cli>"
   OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -15,6 +15,7 @@ namespace ompl_portfolio::cli
     void addPredictCommand(CLI::App &app);
     void addBenchmarkCommand(CLI::App &app);
     void addExportMeshesCommand(CLI::App &app);
+    void addPictureCommand(CLI::App &app);
     void addEvaluateCommand(CLI::App &app);
     void addExplainCommand(CLI::App &app);
     void addEnsembleCommand(CLI::App &app);

@@ -80,6 +80,7 @@ int main(int argc, char **argv)
     ompl_portfolio::cli::addPredictCommand(app);
     ompl_portfolio::cli::addBenchmarkCommand(app);
     ompl_portfolio::cli::addExportMeshesCommand(app);
+    ompl_portfolio::cli::addPictureCommand(app);
     ompl_portfolio::cli::addEvaluateCommand(app);
     ompl_portfolio::cli::addExplainCommand(app);
     ompl_portfolio::cli::addEnsembleCommand(app);

@@ -5,6 +5,7 @@
 #include "ompl_portfolio/label/ProblemProbe.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/problems/ArmGenerator.h"
+#include "ompl_portfolio/problems/ArmPicture.h"
 #include "ompl_portfolio/problems/ProblemFamily.h"
 #include "support/ErrorOf.h"
 
@@ -214,6 +215,22 @@ namespace
             EXPECT_NE(message.find(c.expected), std::string::npos) << message;
             EXPECT_EQ(message.find('\n'), std::string::npos) << message;
         }
+    }
+
+    TEST(ArmFamily, PictureShowsObstaclesAndTheRobotAtStartAndGoal)
+    {
+        const ArmFamilyProblem &arm = asArm(sampleProblems()[0]);
+        const std::string svg = armProblemSvg(arm);
+        EXPECT_EQ(svg, armProblemSvg(arm)); // byte-stable
+        std::size_t polygons = 0;
+        for (std::size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1))
+            ++polygons;
+        std::size_t robotShapes = 0;
+        for (const robot::Link &link : arm.robot().model.links())
+            robotShapes += link.shapes.size();
+        // Two projections of every obstacle and of the robot at start and goal (no spheres here).
+        EXPECT_EQ(polygons, 2 * (arm.obstacles().size() + 2 * robotShapes));
+        EXPECT_NE(svg.find(arm.id()), std::string::npos);
     }
 
     TEST(ArmFamily, RobotFilesResolveAgainstTheShippedFolder)

@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "../core/JsonNesting.h"
+#include "JsonFields.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/problems/Nav2dProblem.h"
 #include "ompl_portfolio/problems/RigidBodySetup.h"
@@ -19,38 +20,10 @@
 namespace ompl_portfolio
 {
     using nlohmann::ordered_json;
+    using namespace json_fields;
 
     namespace
     {
-        const ordered_json &field(const ordered_json &j, const char *key, const std::string &path)
-        {
-            if (!j.is_object() || !j.contains(key))
-                throw Error("missing field '" + path + key + "'");
-            return j.at(key);
-        }
-
-        std::string text(const ordered_json &j, const char *key, const std::string &path)
-        {
-            const ordered_json &v = field(j, key, path);
-            if (!v.is_string() || v.get<std::string>().empty())
-                throw Error("field '" + path + key + "' must be a non-empty string");
-            return v.get<std::string>();
-        }
-
-        std::vector<double> numbers(const ordered_json &v, std::size_t n, const std::string &path)
-        {
-            if (!v.is_array() || v.size() != n)
-                throw Error("field '" + path + "' must be an array of " + std::to_string(n) + " numbers");
-            std::vector<double> out;
-            for (const auto &x : v)
-            {
-                if (!x.is_number() || !std::isfinite(x.get<double>()))
-                    throw Error("field '" + path + "' must hold finite numbers");
-                out.push_back(x.get<double>());
-            }
-            return out;
-        }
-
         Eigen::Vector3d vector3(const ordered_json &j, const char *key, const std::string &path)
         {
             const auto v = numbers(field(j, key, path), 3, path + key);
@@ -148,7 +121,7 @@ namespace ompl_portfolio
                 : makeRigidBodyContext(problem_);
         const auto checker = context.checker;
         return PlanningContext{context.si, context.pdef, [checker] { return checker->checks(); },
-                               [checker] { checker->resetChecks(); }};
+                               [checker] { checker->resetChecks(); }, {}};
     }
 
     SceneProviderPtr RigidBodyFamilyProblem::sceneProvider() const
