@@ -382,6 +382,9 @@ namespace ompl_portfolio
         const ordered_json &list = field(j, "obstacles", "");
         if (!list.is_array())
             throw Error("field 'obstacles' must be an array");
+        if (list.size() > kMaxObstacles)
+            throw Error("field 'obstacles' holds " + std::to_string(list.size()) +
+                        " obstacles; a problem holds at most " + std::to_string(kMaxObstacles));
         for (std::size_t i = 0; i < list.size(); ++i)
             obstacles.push_back(obstacleFromJson(list[i], "obstacles[" + std::to_string(i) + "]."));
 

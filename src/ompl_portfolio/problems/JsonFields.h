@@ -16,6 +16,9 @@ namespace ompl_portfolio::json_fields
 {
     using nlohmann::ordered_json;
 
+    /// The most obstacles one problem line may hold (docs/formats.md, "Limits").
+    constexpr std::size_t kMaxObstacles = 100000;
+
     inline const ordered_json &field(const ordered_json &j, const char *key, const std::string &path)
     {
         if (!j.is_object() || !j.contains(key))

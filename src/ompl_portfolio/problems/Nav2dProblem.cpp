@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 
 #include "../core/JsonNesting.h"
+#include "JsonFields.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +18,7 @@ namespace ompl_portfolio
     {
         /// Beyond this a problem is not a planning benchmark but a memory exhaustion attempt: the
         /// workspace graph, the occupancy grid and collision checking all grow with it.
-        constexpr std::size_t kMaxObstacles = 100000;
+        using json_fields::kMaxObstacles;
     } // namespace
 
     OrientedBox2D PlanarBox::toOrientedBox() const
