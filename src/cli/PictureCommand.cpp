@@ -19,8 +19,9 @@ namespace ompl_portfolio::cli
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
-            "picture", "Draw one problem as an SVG: an arm problem in top and side projections with the robot "
-                       "at start and goal, a planar problem as its scene");
+            "picture",
+            "Draw one problem as an SVG: an arm problem in top and side projections with the robot "
+            "at start and goal, a planar problem as its scene");
         cmd->add_option("--problems", o->problems, "Problem file (.jsonl)")->required();
         cmd->add_option("--id", o->id, "Id of the problem to draw")->required();
         cmd->add_option("--out", o->out, "SVG file to write")->required();

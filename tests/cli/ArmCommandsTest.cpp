@@ -30,19 +30,21 @@ namespace
         const std::size_t kept = readProblemFile(problems).size();
         ASSERT_GE(kept, 1U) << generated.out;
 
-        expectSuccess(runCli({"label", "--problems", problems, "--db", db, "--planners", "RRTConnect,SBL", "--runs",
-                              "1", "--timeout", "2", "--jobs", "1", "--progress", "none"}));
+        expectSuccess(runCli({"label", "--problems", problems, "--db", db, "--planners", "RRTConnect,SBL",
+                              "--runs", "1", "--timeout", "2", "--jobs", "1", "--progress", "none"}));
         const test::ProcessResult info = runCli({"info", db});
         expectSuccess(info);
-        EXPECT_NE(info.out.find("OMPL's own choice (SelfConfig::getDefaultPlanner) for family arm: LBKPIECE1"),
-                  std::string::npos)
+        EXPECT_NE(
+            info.out.find("OMPL's own choice (SelfConfig::getDefaultPlanner) for family arm: LBKPIECE1"),
+            std::string::npos)
             << info.out;
 
         const std::string cfg = dir.file("arm.cfg");
         test::writeBytes(cfg, "[problem]\nname = arm\nproblems = " + problems +
                                   "\nproblems.count = 1\n[benchmark]\ntime_limit = 2\nrun_count = 1\n"
                                   "simplify = false\n[planner]\nportfolio =\nrrtconnect =\n");
-        const test::ProcessResult bench = runCli({"benchmark", cfg, "--out", dir.file("bench"), "--seed", "1"});
+        const test::ProcessResult bench =
+            runCli({"benchmark", cfg, "--out", dir.file("bench"), "--seed", "1"});
         expectSuccess(bench);
         EXPECT_NE((bench.out + bench.err).find("this one is spatial"), std::string::npos) << describe(bench);
 
@@ -57,17 +59,17 @@ namespace
     TEST(ArmCommands, BadGeneratorOptionsAndPlannerListsAreOneLineErrors)
     {
         const test::TempDirectory dir;
-        test::expectOneLineError(runCli({"generate", "--family", "arm", "--count", "1", "--option", "room=attic",
-                                         "--out", dir.file("a.jsonl")}),
+        test::expectOneLineError(runCli({"generate", "--family", "arm", "--count", "1", "--option",
+                                         "room=attic", "--out", dir.file("a.jsonl")}),
                                  {"unknown arm generator option 'room'"});
-        test::expectOneLineError(runCli({"generate", "--family", "arm", "--count", "1", "--option", "noequals",
-                                         "--out", dir.file("a.jsonl")}),
+        test::expectOneLineError(runCli({"generate", "--family", "arm", "--count", "1", "--option",
+                                         "noequals", "--out", dir.file("a.jsonl")}),
                                  {"--option must be KEY=VALUE"});
         test::expectOneLineError(runCli({"generate", "--family", "nav2d", "--count", "1", "--option", "a=b",
                                          "--out", dir.file("a.jsonl")}),
                                  {"takes no --option"});
-        test::expectOneLineError(runCli({"picture", "--problems", dir.file("none.jsonl"), "--id", "x", "--out",
-                                         dir.file("x.svg")}),
+        test::expectOneLineError(runCli({"picture", "--problems", dir.file("none.jsonl"), "--id", "x",
+                                         "--out", dir.file("x.svg")}),
                                  {"none.jsonl"});
     }
 } // namespace

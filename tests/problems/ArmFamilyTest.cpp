@@ -83,7 +83,8 @@ namespace
         {
             const PlanningContext context = problem->planningContext();
             const auto *goal = context.pdef->getGoal()->as<ompl::base::GoalState>();
-            const bool ok = context.si->isValid(context.pdef->getStartState(0)) && context.si->isValid(goal->getState());
+            const bool ok =
+                context.si->isValid(context.pdef->getStartState(0)) && context.si->isValid(goal->getState());
             valid += ok;
             if (ok)
             {
@@ -109,12 +110,14 @@ namespace
                 links += !link.shapes.empty();
             EXPECT_EQ(scene.count(ObjectKind::ActiveLink) + scene.count(ObjectKind::InactiveLink), links);
             // Fetch: base and torso stay (the torso joint is not in group "arm"); Panda: link0.
-            EXPECT_EQ(scene.count(ObjectKind::InactiveLink), arm.robot().model.name() == "fetch_arm" ? 2u : 1u);
+            EXPECT_EQ(scene.count(ObjectKind::InactiveLink),
+                      arm.robot().model.name() == "fetch_arm" ? 2u : 1u);
             for (const WorkspaceObject &object : scene.objects)
                 EXPECT_TRUE(scene.bounds.contains(object.pose.position)) << object.name;
             // The provider (what a PortfolioPlanner asks) sees the same scene.
             const PlanningContext context = problem->planningContext();
-            EXPECT_EQ(sceneFingerprint(problem->sceneProvider()->sceneFor(*context.pdef)), sceneFingerprint(scene));
+            EXPECT_EQ(sceneFingerprint(problem->sceneProvider()->sceneFor(*context.pdef)),
+                      sceneFingerprint(scene));
         }
     }
 
@@ -139,7 +142,11 @@ namespace
         EXPECT_GE(planners.size(), 8u);
         EXPECT_EQ(expandPortfolioNames({"arm"}), planners);
         EXPECT_EQ(expandPortfolioNames({"paper"}), defaultPortfolio());
-        EXPECT_NE(errorOf([] { expandPortfolioNames({"arm", "RRT"}); }).find("'RRT' is listed twice"),
+        EXPECT_NE(errorOf(
+                      [] {
+                          expandPortfolioNames({"arm", "RRT"});
+                      })
+                      .find("'RRT' is listed twice"),
                   std::string::npos);
         const PlanningContext context = sampleProblems()[0]->planningContext();
         // Every planner sets up (projections included) and takes a few iterations.
@@ -160,8 +167,9 @@ namespace
         const ProbeOutcome outcome = probeProblem(*sampleProblems()[0], {"RRTConnect"}, 10.0);
         EXPECT_TRUE(outcome.solved);
         EXPECT_EQ(outcome.planner, "RRTConnect");
-        EXPECT_NE(errorOf([] { probeProblem(*sampleProblems()[0], {"NoSuchPlanner"}, 1.0); }).find("NoSuchPlanner"),
-                  std::string::npos);
+        EXPECT_NE(
+            errorOf([] { probeProblem(*sampleProblems()[0], {"NoSuchPlanner"}, 1.0); }).find("NoSuchPlanner"),
+            std::string::npos);
         std::map<std::string, ProbeTally> tallies;
         tallies["box"] = ProbeTally{3, 1};
         EXPECT_EQ(formatProbeTallies(tallies), "box: kept 3, discarded 1 (25.0 %)\n");
@@ -169,16 +177,33 @@ namespace
 
     TEST(ArmFamily, GeneratorOptionsChooseRobotsAndScenes)
     {
-        const auto generate = problemFamilies().get("arm").configure({{"robots", "panda"}, {"scenes", "cage,box"}});
+        const auto generate =
+            problemFamilies().get("arm").configure({{"robots", "panda"}, {"scenes", "cage,box"}});
         EXPECT_EQ(generate(1, 0)->id(), "arm-panda-cage-s1-000000");
         EXPECT_EQ(generate(1, 1)->id(), "arm-panda-box-s1-000001");
-        EXPECT_NE(errorOf([] { ArmGeneratorParameters::fromOptions({{"robot", "panda"}}); }).find("option 'robot'"),
+        EXPECT_NE(errorOf(
+                      [] {
+                          ArmGeneratorParameters::fromOptions({{"robot", "panda"}});
+                      })
+                      .find("option 'robot'"),
                   std::string::npos);
-        EXPECT_NE(errorOf([] { ArmGenerator(ArmGeneratorParameters::fromOptions({{"scenes", "attic"}})); }).find("'attic'"),
+        EXPECT_NE(errorOf(
+                      [] {
+                          ArmGenerator(ArmGeneratorParameters::fromOptions({{"scenes", "attic"}}));
+                      })
+                      .find("'attic'"),
                   std::string::npos);
-        EXPECT_NE(errorOf([] { ArmGenerator(ArmGeneratorParameters::fromOptions({{"robots", "ur5"}})); }).find("'ur5'"),
+        EXPECT_NE(errorOf(
+                      [] {
+                          ArmGenerator(ArmGeneratorParameters::fromOptions({{"robots", "ur5"}}));
+                      })
+                      .find("'ur5'"),
                   std::string::npos);
-        EXPECT_NE(errorOf([] { ArmGeneratorParameters::fromOptions({{"ik_fraction", "half"}}); }).find("ik_fraction"),
+        EXPECT_NE(errorOf(
+                      [] {
+                          ArmGeneratorParameters::fromOptions({{"ik_fraction", "half"}});
+                      })
+                      .find("ik_fraction"),
                   std::string::npos);
     }
 
@@ -192,19 +217,31 @@ namespace
         };
         const std::vector<Case> cases{
             {[](ordered_json &j) { j["robot"].erase("urdf"); }, "'robot.urdf'"},
-            {[](ordered_json &j) { j["robot"]["urdf"] = "nowhere/none.urdf"; }, "field 'robot': robot file 'nowhere/none.urdf' not found"},
+            {[](ordered_json &j) { j["robot"]["urdf"] = "nowhere/none.urdf"; },
+             "field 'robot': robot file 'nowhere/none.urdf' not found"},
             {[](ordered_json &j) { j["group"] = "legs"; }, "legs"},
-            {[](ordered_json &j) { j["start"] = ordered_json::array({0.0, 1.0}); }, "field 'start' has 2 values"},
+            {[](ordered_json &j) {
+                 j["start"] = ordered_json::array({0.0, 1.0});
+             },
+             "field 'start' has 2 values"},
             {[](ordered_json &j) { j["goal"][1] = 9.0; }, "field 'goal[1]'"},
             {[](ordered_json &j) { j["goal"][0] = "x"; }, "field 'goal'"},
             {[](ordered_json &j) { j["base_configuration"]["elbow"] = 0.1; }, "no joint 'elbow'"},
-            {[](ordered_json &j) { j["base_configuration"]["torso_lift_joint"] = 2.0; }, "'base_configuration.torso_lift_joint'"},
+            {[](ordered_json &j) { j["base_configuration"]["torso_lift_joint"] = 2.0; },
+             "'base_configuration.torso_lift_joint'"},
             {[](ordered_json &j) { j["obstacles"][0]["shape"] = "cone"; }, "'obstacles[0].shape'"},
-            {[](ordered_json &j) { j["obstacles"][1]["size"] = ordered_json::array({1, 0, 1}); }, "'obstacles[1].size'"},
-            {[](ordered_json &j) { j["obstacles"][0]["orientation"] = ordered_json::array({0, 0, 0, 0}); }, "'obstacles[0].orientation'"},
+            {[](ordered_json &j) {
+                 j["obstacles"][1]["size"] = ordered_json::array({1, 0, 1});
+             },
+             "'obstacles[1].size'"},
+            {[](ordered_json &j) {
+                 j["obstacles"][0]["orientation"] = ordered_json::array({0, 0, 0, 0});
+             },
+             "'obstacles[0].orientation'"},
             {[](ordered_json &j) { j["obstacles"][2].erase("position"); }, "'obstacles[2].position'"},
             {[](ordered_json &j) { j["obstacles"] = 3; }, "'obstacles'"},
-            {[](ordered_json &j) { j["longest_valid_segment_fraction"] = 2.0; }, "'longest_valid_segment_fraction'"},
+            {[](ordered_json &j) { j["longest_valid_segment_fraction"] = 2.0; },
+             "'longest_valid_segment_fraction'"},
             {[](ordered_json &j) { j["generator"] = "x"; }, "'generator'"},
         };
         for (const Case &c : cases)
@@ -223,7 +260,8 @@ namespace
         const std::string svg = armProblemSvg(arm);
         EXPECT_EQ(svg, armProblemSvg(arm)); // byte-stable
         std::size_t polygons = 0;
-        for (std::size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1))
+        for (std::size_t at = svg.find("<polygon"); at != std::string::npos;
+             at = svg.find("<polygon", at + 1))
             ++polygons;
         std::size_t robotShapes = 0;
         for (const robot::Link &link : arm.robot().model.links())

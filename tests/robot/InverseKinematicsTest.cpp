@@ -78,7 +78,8 @@ namespace
         ASSERT_TRUE(solution);
         EXPECT_LT((ik.tipPose(*solution, full).translation() - target.translation()).norm(), 1.1e-3);
         // A callback that rejects everything makes every attempt fail.
-        EXPECT_FALSE(ik.solve(target, full, rng, options, nullptr, [](const std::vector<double> &) { return false; }));
+        EXPECT_FALSE(
+            ik.solve(target, full, rng, options, nullptr, [](const std::vector<double> &) { return false; }));
         // The seed is tried first: seeded with an exact solution, the answer is that solution.
         const auto again = ik.solve(target, full, rng, options, &*solution);
         ASSERT_TRUE(again);
@@ -86,7 +87,8 @@ namespace
     }
 
     INSTANTIATE_TEST_SUITE_P(ShippedRobots, InverseKinematicsTest,
-                             ::testing::Values(IkCase{"fetch", "gripper_link"}, IkCase{"panda", "panda_link8"}),
+                             ::testing::Values(IkCase{"fetch", "gripper_link"},
+                                               IkCase{"panda", "panda_link8"}),
                              [](const auto &info) { return std::string(info.param.robot); });
 
     TEST(InverseKinematics, RejectsATipNoGroupJointMoves)

@@ -32,7 +32,8 @@ namespace ompl_portfolio
         std::size_t discarded{0};
         double discardedFraction() const
         {
-            return kept + discarded ? static_cast<double>(discarded) / static_cast<double>(kept + discarded) : 0.0;
+            return kept + discarded ? static_cast<double>(discarded) / static_cast<double>(kept + discarded)
+                                    : 0.0;
         }
     };
 

@@ -93,5 +93,6 @@ namespace ompl_portfolio
     /// collision) for the first colliding pair found by FCL, "" when collision-free. For error
     /// messages and tests, not for planning (it allocates).
     std::string describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
-                                     const std::vector<ArmObstacle> &obstacles, const std::vector<double> &full);
+                                     const std::vector<ArmObstacle> &obstacles,
+                                     const std::vector<double> &full);
 } // namespace ompl_portfolio

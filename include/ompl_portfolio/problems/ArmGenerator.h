@@ -33,7 +33,8 @@ namespace ompl_portfolio
 
         /// Parses generator options (`generate --option KEY=VALUE`): robots=fetch,panda,
         /// scenes=table_pick,..., ik_fraction=0.5. Throws Error naming an unknown key or value.
-        static ArmGeneratorParameters fromOptions(const std::vector<std::pair<std::string, std::string>> &options);
+        static ArmGeneratorParameters
+        fromOptions(const std::vector<std::pair<std::string, std::string>> &options);
     };
 
     /// Deterministic generator of arm problems: problem `index` of `seed` is always the same
@@ -41,8 +42,9 @@ namespace ompl_portfolio
     /// drawn with MotionBenchMaker's variation (the whole scene shifted by up to +-0.1 m in x and
     /// y and turned about the robot's vertical axis within the family's yaw range, small objects
     /// moved on their own, clutter counts random); the start is a random collision-free
-    /// configuration or an IK solution for a pose relative to an object, and so is the goal. When no valid start and goal are found in sceneAttempts
-    /// scene draws, the last draw is kept (it labels as an invalid start or goal).
+    /// configuration or an IK solution for a pose relative to an object, and so is the goal. When no valid
+    /// start and goal are found in sceneAttempts scene draws, the last draw is kept (it labels as an invalid
+    /// start or goal).
     class ArmGenerator
     {
     public:

@@ -17,13 +17,13 @@ namespace ompl_portfolio::robot
     /// of the shipped 7-DOF arms within a few restarts (tests/robot/InverseKinematicsTest.cpp).
     struct IkOptions
     {
-        int restarts{30};              ///< random initial configurations after the given seed
-        int iterations{150};           ///< damped least-squares steps per attempt
-        double damping{0.05};          ///< lambda of (J J^T + lambda^2 I)
-        double maxStep{0.3};           ///< largest joint change per step (rad or m)
-        double positionTolerance{1e-3}; ///< metres
+        int restarts{30};                  ///< random initial configurations after the given seed
+        int iterations{150};               ///< damped least-squares steps per attempt
+        double damping{0.05};              ///< lambda of (J J^T + lambda^2 I)
+        double maxStep{0.3};               ///< largest joint change per step (rad or m)
+        double positionTolerance{1e-3};    ///< metres
         double orientationTolerance{1e-2}; ///< radians
-        bool orientation{true};        ///< false: position only (3 rows of the Jacobian)
+        bool orientation{true};            ///< false: position only (3 rows of the Jacobian)
     };
 
     /// Damped-least-squares inverse kinematics of a planning group for one tip link, with random

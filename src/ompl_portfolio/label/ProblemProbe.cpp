@@ -61,8 +61,8 @@ namespace ompl_portfolio
         for (const auto &[group, tally] : tallies)
         {
             char line[256];
-            std::snprintf(line, sizeof line, "%s: kept %zu, discarded %zu (%.1f %%)\n", group.c_str(), tally.kept,
-                          tally.discarded, 100.0 * tally.discardedFraction());
+            std::snprintf(line, sizeof line, "%s: kept %zu, discarded %zu (%.1f %%)\n", group.c_str(),
+                          tally.kept, tally.discarded, 100.0 * tally.discardedFraction());
             out += line;
         }
         return out;

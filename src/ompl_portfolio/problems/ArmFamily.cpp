@@ -111,7 +111,8 @@ namespace ompl_portfolio
             else if (shape == "cylinder")
             {
                 obstacle.kind = robot::CollisionShape::Kind::Cylinder;
-                obstacle.size = Eigen::Vector3d(positive(j, "radius", path), positive(j, "length", path), 0.0);
+                obstacle.size =
+                    Eigen::Vector3d(positive(j, "radius", path), positive(j, "length", path), 0.0);
             }
             else if (shape == "sphere")
             {
@@ -151,9 +152,10 @@ namespace ompl_portfolio
                     throw Error("field '" + what + "' must hold finite numbers");
                 if (joint.type != robot::Joint::Type::Continuous &&
                     (values[i] < joint.lower - 1e-9 || values[i] > joint.upper + 1e-9))
-                    throw Error("field '" + what + "[" + std::to_string(i) + "]' = " + std::to_string(values[i]) +
-                                " is outside the limits of joint '" + joint.name + "' [" +
-                                std::to_string(joint.lower) + ", " + std::to_string(joint.upper) + "]");
+                    throw Error("field '" + what + "[" + std::to_string(i) +
+                                "]' = " + std::to_string(values[i]) + " is outside the limits of joint '" +
+                                joint.name + "' [" + std::to_string(joint.lower) + ", " +
+                                std::to_string(joint.upper) + "]");
             }
         }
     } // namespace
@@ -207,15 +209,18 @@ namespace ompl_portfolio
             return found->second;
         robot::RobotModel model = robot::RobotModel::fromUrdfFile(urdfFile);
         robot::SemanticDescription semantics = robot::SemanticDescription::fromFile(srdfFile, model);
-        auto robot = std::make_shared<const ArmRobot>(ArmRobot{urdf, srdf, std::move(model), std::move(semantics)});
+        auto robot =
+            std::make_shared<const ArmRobot>(ArmRobot{urdf, srdf, std::move(model), std::move(semantics)});
         cache.emplace(key, robot);
         return robot;
     }
 
-    ArmFamilyProblem::ArmFamilyProblem(std::string id, std::shared_ptr<const ArmRobot> robot, std::string group,
+    ArmFamilyProblem::ArmFamilyProblem(std::string id, std::shared_ptr<const ArmRobot> robot,
+                                       std::string group,
                                        std::vector<std::pair<std::string, double>> baseValues,
                                        std::vector<ArmObstacle> obstacles, std::vector<double> start,
-                                       std::vector<double> goal, std::optional<double> longestValidSegmentFraction,
+                                       std::vector<double> goal,
+                                       std::optional<double> longestValidSegmentFraction,
                                        std::string generatorJson)
         : id_(std::move(id)), robot_(std::move(robot)),
           group_(robot_ ? robot_->semantics.planningGroup(robot_->model, group)
@@ -232,7 +237,8 @@ namespace ompl_portfolio
         {
             const int j = model.findJoint(name);
             if (j < 0)
-                throw Error("field 'base_configuration': robot '" + model.name() + "' has no joint '" + name + "'");
+                throw Error("field 'base_configuration': robot '" + model.name() + "' has no joint '" + name +
+                            "'");
             const robot::Joint &joint = model.joints()[j];
             if (!std::isfinite(value) || (joint.type != robot::Joint::Type::Continuous &&
                                           (value < joint.lower - 1e-9 || value > joint.upper + 1e-9)))
@@ -262,7 +268,8 @@ namespace ompl_portfolio
         const robot::RobotModel &model = robot_->model;
         auto space = std::make_shared<robot::GroupStateSpace>(
             model, group_,
-            longestValidSegmentFraction_.value_or(robot::GroupStateSpace::kDefaultLongestValidSegmentFraction));
+            longestValidSegmentFraction_.value_or(
+                robot::GroupStateSpace::kDefaultLongestValidSegmentFraction));
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         std::vector<robot::CollisionShape> shapes;
         for (const ArmObstacle &obstacle : obstacles_)
@@ -396,9 +403,9 @@ namespace ompl_portfolio
             throw Error("field 'generator' must be an object");
         try
         {
-            return std::make_shared<ArmFamilyProblem>(id, robot, group, std::move(baseValues), std::move(obstacles),
-                                                      jointVector(j, "start", 0), jointVector(j, "goal", 0),
-                                                      fraction, generator.dump());
+            return std::make_shared<ArmFamilyProblem>(id, robot, group, std::move(baseValues),
+                                                      std::move(obstacles), jointVector(j, "start", 0),
+                                                      jointVector(j, "goal", 0), fraction, generator.dump());
         }
         catch (const Error &e)
         {
@@ -411,7 +418,8 @@ namespace ompl_portfolio
     }
 
     std::string describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
-                                     const std::vector<ArmObstacle> &obstacles, const std::vector<double> &full)
+                                     const std::vector<ArmObstacle> &obstacles,
+                                     const std::vector<double> &full)
     {
         const robot::RobotModel &model = robot.model;
         const std::vector<Eigen::Isometry3d> poses = model.forwardKinematics(full);
@@ -433,7 +441,8 @@ namespace ompl_portfolio
                         return model.links()[l].name + " and " + obstacle.name;
                 }
         std::vector<robot::CollisionShape> none;
-        const robot::RobotCollisionChecker checker(model, robot.semantics.disabledCollisions, none, movingJoints);
+        const robot::RobotCollisionChecker checker(model, robot.semantics.disabledCollisions, none,
+                                                   movingJoints);
         for (const auto &[first, second] : checker.selfCheckedLinkPairs())
             for (const robot::CollisionShape &a : model.links()[first].shapes)
                 for (const robot::CollisionShape &b : model.links()[second].shapes)

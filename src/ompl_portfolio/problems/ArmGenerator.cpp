@@ -27,9 +27,9 @@ namespace ompl_portfolio
         {
             std::string name, urdf, srdf, group, tipLink;
             Eigen::Vector3d approachAxis;
-            double tipOffset;              ///< the target is this far ahead of the tip link's origin
-            Eigen::Vector3d sceneOffset;   ///< added to every scene position
-            std::string baseJoint;         ///< a joint outside the group drawn per problem ("" none)
+            double tipOffset;            ///< the target is this far ahead of the tip link's origin
+            Eigen::Vector3d sceneOffset; ///< added to every scene position
+            std::string baseJoint;       ///< a joint outside the group drawn per problem ("" none)
             double baseLow{0.0}, baseHigh{0.0};
         };
 
@@ -138,18 +138,21 @@ namespace ompl_portfolio
         {
             SceneDraft s;
             const double top = 0.7, x0 = 0.45, x1 = 1.65;
-            s.obstacles.push_back(box("table_top", Eigen::Vector3d(1.2, 2.0, 0.04), Eigen::Vector3d(1.05, 0, top)));
+            s.obstacles.push_back(
+                box("table_top", Eigen::Vector3d(1.2, 2.0, 0.04), Eigen::Vector3d(1.05, 0, top)));
             int leg = 0;
             for (double x : {x0 + 0.05, x1 - 0.05})
                 for (double y : {-0.95, 0.95})
-                    s.obstacles.push_back(box("table_leg" + std::to_string(leg++), Eigen::Vector3d(0.05, 0.05, 0.68),
+                    s.obstacles.push_back(box("table_leg" + std::to_string(leg++),
+                                              Eigen::Vector3d(0.05, 0.05, 0.68),
                                               Eigen::Vector3d(x, y, 0.34)));
             const int clutter = rng.integer(1, 6);
             for (int i = 0; i < clutter; ++i)
                 s.obstacles.push_back(clutterObject(rng, "clutter" + std::to_string(i), rng.uniform(0.6, 1.1),
                                                     rng.uniform(-0.7, 0.7), top + 0.02));
             s.targets.push_back({"table_top", region(0.55, 0.85, -0.45, 0.45, top + 0.2, top + 0.4), kDown});
-            s.targets.push_back({"table_top", region(0.5, 0.7, -0.45, 0.45, top + 0.12, top + 0.3), kForward});
+            s.targets.push_back(
+                {"table_top", region(0.5, 0.7, -0.45, 0.45, top + 0.12, top + 0.3), kForward});
             return s;
         }
 
@@ -163,18 +166,21 @@ namespace ompl_portfolio
                 s.obstacles.push_back(box("shelf" + std::to_string(i), Eigen::Vector3d(depth, width, board),
                                           Eigen::Vector3d(centreX, 0, levels[i])));
             for (int side = 0; side < 2; ++side)
-                s.obstacles.push_back(box(side ? "shelf_side_left" : "shelf_side_right",
-                                          Eigen::Vector3d(depth + 0.1, board, height),
-                                          Eigen::Vector3d(centreX, side ? width / 2 : -width / 2, height / 2)));
+                s.obstacles.push_back(
+                    box(side ? "shelf_side_left" : "shelf_side_right",
+                        Eigen::Vector3d(depth + 0.1, board, height),
+                        Eigen::Vector3d(centreX, side ? width / 2 : -width / 2, height / 2)));
             const double front = centreX - depth / 2;
             const int cans = rng.integer(1, maxCans);
             for (int i = 0; i < cans; ++i)
             {
-                const auto level = static_cast<std::size_t>(rng.integer(0, static_cast<int>(levels.size()) - 2));
-                s.obstacles.push_back(cylinder("can" + std::to_string(i), 0.03, 0.12,
-                                               Eigen::Vector3d(rng.uniform(front + 0.05, front + std::min(0.5, depth - 0.05)),
-                                                               rng.uniform(-width / 2 + 0.1, width / 2 - 0.1),
-                                                               levels[level] + board / 2 + 0.06)));
+                const auto level =
+                    static_cast<std::size_t>(rng.integer(0, static_cast<int>(levels.size()) - 2));
+                s.obstacles.push_back(
+                    cylinder("can" + std::to_string(i), 0.03, 0.12,
+                             Eigen::Vector3d(rng.uniform(front + 0.05, front + std::min(0.5, depth - 0.05)),
+                                             rng.uniform(-width / 2 + 0.1, width / 2 - 0.1),
+                                             levels[level] + board / 2 + 0.06)));
             }
             for (std::size_t i = 0; i + 1 < levels.size(); ++i)
             {
@@ -182,8 +188,8 @@ namespace ompl_portfolio
                 const double z0 = levels[i] + board / 2 + std::min(0.08, gap * 0.35);
                 const double z1 = levels[i] + board / 2 + std::max(gap * 0.65, std::min(0.08, gap * 0.35));
                 s.targets.push_back({"shelf" + std::to_string(i),
-                                     region(front + 0.05, front + std::min(0.25, depth - 0.05), -width / 2 + 0.15,
-                                            width / 2 - 0.15, z0, z1),
+                                     region(front + 0.05, front + std::min(0.25, depth - 0.05),
+                                            -width / 2 + 0.15, width / 2 - 0.15, z0, z1),
                                      kForward});
             }
             return s;
@@ -194,23 +200,33 @@ namespace ompl_portfolio
         {
             SceneDraft s;
             const double cx = 0.8, base = 0.44, half = 0.35, wall = 0.04, h = 0.3;
-            s.obstacles.push_back(box("box_stand", Eigen::Vector3d(0.5, 0.5, base - 0.02), Eigen::Vector3d(cx, 0, (base - 0.02) / 2)));
-            s.obstacles.push_back(box("box_base", Eigen::Vector3d(0.7, 0.7, wall), Eigen::Vector3d(cx, 0, base)));
+            s.obstacles.push_back(box("box_stand", Eigen::Vector3d(0.5, 0.5, base - 0.02),
+                                      Eigen::Vector3d(cx, 0, (base - 0.02) / 2)));
+            s.obstacles.push_back(
+                box("box_base", Eigen::Vector3d(0.7, 0.7, wall), Eigen::Vector3d(cx, 0, base)));
             const double wz = base + wall / 2 + h / 2;
-            s.obstacles.push_back(box("box_front", Eigen::Vector3d(wall, 0.7, h), Eigen::Vector3d(cx - half + wall / 2, 0, wz)));
-            s.obstacles.push_back(box("box_back", Eigen::Vector3d(wall, 0.7, h), Eigen::Vector3d(cx + half - wall / 2, 0, wz)));
-            s.obstacles.push_back(box("box_left", Eigen::Vector3d(0.7, wall, h), Eigen::Vector3d(cx, half - wall / 2, wz)));
-            s.obstacles.push_back(box("box_right", Eigen::Vector3d(0.7, wall, h), Eigen::Vector3d(cx, -half + wall / 2, wz)));
+            s.obstacles.push_back(box("box_front", Eigen::Vector3d(wall, 0.7, h),
+                                      Eigen::Vector3d(cx - half + wall / 2, 0, wz)));
+            s.obstacles.push_back(
+                box("box_back", Eigen::Vector3d(wall, 0.7, h), Eigen::Vector3d(cx + half - wall / 2, 0, wz)));
+            s.obstacles.push_back(
+                box("box_left", Eigen::Vector3d(0.7, wall, h), Eigen::Vector3d(cx, half - wall / 2, wz)));
+            s.obstacles.push_back(
+                box("box_right", Eigen::Vector3d(0.7, wall, h), Eigen::Vector3d(cx, -half + wall / 2, wz)));
             // The lid hinges on the back wall's top edge and opens 45 degrees toward the robot.
             const double hingeX = cx + half, hingeZ = base + wall / 2 + h, a = M_PI / 4;
-            s.obstacles.push_back(box("box_lid", Eigen::Vector3d(0.7, 0.7, 0.02),
-                                      placed(Eigen::Vector3d(hingeX - half * std::cos(a), 0, hingeZ + half * std::sin(a)), 0.0, a)));
+            s.obstacles.push_back(
+                box("box_lid", Eigen::Vector3d(0.7, 0.7, 0.02),
+                    placed(Eigen::Vector3d(hingeX - half * std::cos(a), 0, hingeZ + half * std::sin(a)), 0.0,
+                           a)));
             const int cans = rng.integer(0, 2);
             for (int i = 0; i < cans; ++i)
-                s.obstacles.push_back(cylinder("can" + std::to_string(i), 0.03, 0.12,
-                                               Eigen::Vector3d(cx + rng.uniform(-0.25, 0.25), rng.uniform(-0.25, 0.25),
-                                                               base + wall / 2 + 0.06)));
-            s.targets.push_back({"box_base", region(cx - 0.15, cx + 0.1, -0.2, 0.2, base + 0.2, base + 0.32), kDown});
+                s.obstacles.push_back(
+                    cylinder("can" + std::to_string(i), 0.03, 0.12,
+                             Eigen::Vector3d(cx + rng.uniform(-0.25, 0.25), rng.uniform(-0.25, 0.25),
+                                             base + wall / 2 + 0.06)));
+            s.targets.push_back(
+                {"box_base", region(cx - 0.15, cx + 0.1, -0.2, 0.2, base + 0.2, base + 0.32), kDown});
             return s;
         }
 
@@ -218,18 +234,27 @@ namespace ompl_portfolio
         {
             SceneDraft s;
             const double cx = 0.8, base = 0.44, half = 0.3, wall = 0.04, h = 0.4;
-            s.obstacles.push_back(box("cage_stand", Eigen::Vector3d(0.5, 0.5, base - 0.02), Eigen::Vector3d(cx, 0, (base - 0.02) / 2)));
-            s.obstacles.push_back(box("cage_base", Eigen::Vector3d(0.6, 0.6, wall), Eigen::Vector3d(cx, 0, base)));
+            s.obstacles.push_back(box("cage_stand", Eigen::Vector3d(0.5, 0.5, base - 0.02),
+                                      Eigen::Vector3d(cx, 0, (base - 0.02) / 2)));
+            s.obstacles.push_back(
+                box("cage_base", Eigen::Vector3d(0.6, 0.6, wall), Eigen::Vector3d(cx, 0, base)));
             const double wz = base + wall / 2 + h / 2;
-            s.obstacles.push_back(box("cage_back", Eigen::Vector3d(wall, 0.6, h), Eigen::Vector3d(cx + half - wall / 2, 0, wz)));
-            s.obstacles.push_back(box("cage_left", Eigen::Vector3d(0.6, wall, h), Eigen::Vector3d(cx, half - wall / 2, wz)));
-            s.obstacles.push_back(box("cage_right", Eigen::Vector3d(0.6, wall, h), Eigen::Vector3d(cx, -half + wall / 2, wz)));
-            s.obstacles.push_back(box("cage_lid", Eigen::Vector3d(0.6, 0.6, wall), Eigen::Vector3d(cx, 0, base + wall + h)));
+            s.obstacles.push_back(box("cage_back", Eigen::Vector3d(wall, 0.6, h),
+                                      Eigen::Vector3d(cx + half - wall / 2, 0, wz)));
+            s.obstacles.push_back(
+                box("cage_left", Eigen::Vector3d(0.6, wall, h), Eigen::Vector3d(cx, half - wall / 2, wz)));
+            s.obstacles.push_back(
+                box("cage_right", Eigen::Vector3d(0.6, wall, h), Eigen::Vector3d(cx, -half + wall / 2, wz)));
+            s.obstacles.push_back(
+                box("cage_lid", Eigen::Vector3d(0.6, 0.6, wall), Eigen::Vector3d(cx, 0, base + wall + h)));
             for (int bar = 0; bar < 2; ++bar)
-                s.obstacles.push_back(box(bar ? "cage_bar_left" : "cage_bar_right", Eigen::Vector3d(0.03, 0.03, h),
-                                          Eigen::Vector3d(cx - half + 0.015, (bar ? 1 : -1) * rng.uniform(0.1, 0.14), wz)));
-            const Eigen::Vector3d cube(cx + rng.uniform(-0.05, 0.15), rng.uniform(-0.12, 0.12), base + wall / 2 + 0.035);
-            s.obstacles.push_back(box("cube", Eigen::Vector3d::Constant(0.07), placed(cube, rng.uniform(-0.5, 0.5))));
+                s.obstacles.push_back(
+                    box(bar ? "cage_bar_left" : "cage_bar_right", Eigen::Vector3d(0.03, 0.03, h),
+                        Eigen::Vector3d(cx - half + 0.015, (bar ? 1 : -1) * rng.uniform(0.1, 0.14), wz)));
+            const Eigen::Vector3d cube(cx + rng.uniform(-0.05, 0.15), rng.uniform(-0.12, 0.12),
+                                       base + wall / 2 + 0.035);
+            s.obstacles.push_back(
+                box("cube", Eigen::Vector3d::Constant(0.07), placed(cube, rng.uniform(-0.5, 0.5))));
             s.targets.push_back({"cube",
                                  region(cube.x() - 0.14, cube.x() - 0.09, cube.y() - 0.02, cube.y() + 0.02,
                                         cube.z() + 0.02, cube.z() + 0.08),
@@ -244,16 +269,23 @@ namespace ompl_portfolio
             s.shiftXLow = 0.0; // the counter's front is 0.35 m from the base's centre: no closer
             s.shiftXHigh = 0.1;
             const double counterTop = 0.88;
-            s.obstacles.push_back(box("counter", Eigen::Vector3d(0.83, 2.46, counterTop), Eigen::Vector3d(0.765, 0.09, counterTop / 2)));
+            s.obstacles.push_back(box("counter", Eigen::Vector3d(0.83, 2.46, counterTop),
+                                      Eigen::Vector3d(0.765, 0.09, counterTop / 2)));
             // Wall cupboard x 0.45..1.17, y -1.15..0.55, z 1.32..2.05, open at the front.
             const double x0 = 0.45, x1 = 1.17, y0 = -1.15, y1 = 0.55, z0 = 1.32, z1 = 2.05, t = 0.02;
             const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2, cz = (z0 + z1) / 2;
-            s.obstacles.push_back(box("cupboard_bottom", Eigen::Vector3d(x1 - x0, y1 - y0, t), Eigen::Vector3d(cx, cy, z0 + t / 2)));
-            s.obstacles.push_back(box("cupboard_top", Eigen::Vector3d(x1 - x0, y1 - y0, t), Eigen::Vector3d(cx, cy, z1 - t / 2)));
-            s.obstacles.push_back(box("cupboard_shelf", Eigen::Vector3d(x1 - x0, y1 - y0, t), Eigen::Vector3d(cx, cy, 1.68)));
-            s.obstacles.push_back(box("cupboard_back", Eigen::Vector3d(t, y1 - y0, z1 - z0), Eigen::Vector3d(x1 - t / 2, cy, cz)));
-            s.obstacles.push_back(box("cupboard_left", Eigen::Vector3d(x1 - x0, t, z1 - z0), Eigen::Vector3d(cx, y1 - t / 2, cz)));
-            s.obstacles.push_back(box("cupboard_right", Eigen::Vector3d(x1 - x0, t, z1 - z0), Eigen::Vector3d(cx, y0 + t / 2, cz)));
+            s.obstacles.push_back(box("cupboard_bottom", Eigen::Vector3d(x1 - x0, y1 - y0, t),
+                                      Eigen::Vector3d(cx, cy, z0 + t / 2)));
+            s.obstacles.push_back(box("cupboard_top", Eigen::Vector3d(x1 - x0, y1 - y0, t),
+                                      Eigen::Vector3d(cx, cy, z1 - t / 2)));
+            s.obstacles.push_back(
+                box("cupboard_shelf", Eigen::Vector3d(x1 - x0, y1 - y0, t), Eigen::Vector3d(cx, cy, 1.68)));
+            s.obstacles.push_back(box("cupboard_back", Eigen::Vector3d(t, y1 - y0, z1 - z0),
+                                      Eigen::Vector3d(x1 - t / 2, cy, cz)));
+            s.obstacles.push_back(box("cupboard_left", Eigen::Vector3d(x1 - x0, t, z1 - z0),
+                                      Eigen::Vector3d(cx, y1 - t / 2, cz)));
+            s.obstacles.push_back(box("cupboard_right", Eigen::Vector3d(x1 - x0, t, z1 - z0),
+                                      Eigen::Vector3d(cx, y0 + t / 2, cz)));
             // Two cupboard doors hinged at the outer front edges, open between 0 and 90 degrees.
             const double doorWidth = (y1 - y0) / 2;
             for (int door = 0; door < 2; ++door)
@@ -262,22 +294,28 @@ namespace ompl_portfolio
                 const double sign = door ? -1.0 : 1.0; // left door hinges at y1 and closes toward -y
                 const double hingeY = door ? y1 : y0;
                 const Eigen::Vector3d centre(x0 - 0.01 - doorWidth / 2 * std::sin(angle),
-                                             hingeY + (door ? -1.0 : 1.0) * doorWidth / 2 * std::cos(angle), cz);
+                                             hingeY + (door ? -1.0 : 1.0) * doorWidth / 2 * std::cos(angle),
+                                             cz);
                 s.obstacles.push_back(box(door ? "cupboard_door_left" : "cupboard_door_right",
-                                          Eigen::Vector3d(0.02, doorWidth, z1 - z0), placed(centre, sign * angle)));
+                                          Eigen::Vector3d(0.02, doorWidth, z1 - z0),
+                                          placed(centre, sign * angle)));
             }
             // The dishwasher door hinges at the counter's front bottom edge and opens toward the robot.
-            const double dishY = rng.uniform(0.55, 0.95), open = rng.uniform(0.0, M_PI / 2), doorHeight = 0.75;
+            const double dishY = rng.uniform(0.55, 0.95), open = rng.uniform(0.0, M_PI / 2),
+                         doorHeight = 0.75;
             s.obstacles.push_back(box("dishwasher_door", Eigen::Vector3d(0.03, 0.6, doorHeight),
-                                      placed(Eigen::Vector3d(0.35 - 0.015 - doorHeight / 2 * std::sin(open), dishY,
-                                                             0.05 + doorHeight / 2 * std::cos(open)),
+                                      placed(Eigen::Vector3d(0.35 - 0.015 - doorHeight / 2 * std::sin(open),
+                                                             dishY, 0.05 + doorHeight / 2 * std::cos(open)),
                                              0.0, -open)));
             const int cans = rng.integer(0, 3);
             for (int i = 0; i < cans; ++i)
-                s.obstacles.push_back(clutterObject(rng, "counter_clutter" + std::to_string(i), rng.uniform(0.55, 1.0),
-                                                    rng.uniform(-0.6, 0.6), counterTop));
-            s.targets.push_back({"counter", region(0.45, 0.75, -0.5, 0.5, counterTop + 0.12, counterTop + 0.3), kDown});
-            s.targets.push_back({"cupboard_bottom", region(0.5, 0.65, -0.8, 0.3, z0 + 0.1, z0 + 0.22), kForward});
+                s.obstacles.push_back(clutterObject(rng, "counter_clutter" + std::to_string(i),
+                                                    rng.uniform(0.55, 1.0), rng.uniform(-0.6, 0.6),
+                                                    counterTop));
+            s.targets.push_back(
+                {"counter", region(0.45, 0.75, -0.5, 0.5, counterTop + 0.12, counterTop + 0.3), kDown});
+            s.targets.push_back(
+                {"cupboard_bottom", region(0.5, 0.65, -0.8, 0.3, z0 + 0.1, z0 + 0.22), kForward});
             return s;
         }
 
@@ -292,8 +330,10 @@ namespace ompl_portfolio
                 const char *name;
                 Eigen::Vector3d size; // width (across), depth (toward the robot), height
             };
-            static const Furniture kinds[] = {{"cabinet", {0.8, 0.45, 0.9}},   {"dishwasher", {0.6, 0.6, 0.85}},
-                                              {"oven", {0.6, 0.65, 0.9}},      {"fridge", {0.75, 0.7, 1.8}},
+            static const Furniture kinds[] = {{"cabinet", {0.8, 0.45, 0.9}},
+                                              {"dishwasher", {0.6, 0.6, 0.85}},
+                                              {"oven", {0.6, 0.65, 0.9}},
+                                              {"fridge", {0.75, 0.7, 1.8}},
                                               {"microwave", {0.5, 0.4, 0.3}}};
             struct Placed
             {
@@ -316,12 +356,14 @@ namespace ompl_portfolio
                             low.push_back(&p);
                     if (!low.empty())
                     {
-                        const Placed &support = *low[static_cast<std::size_t>(rng.integer(0, static_cast<int>(low.size()) - 1))];
+                        const Placed &support =
+                            *low[static_cast<std::size_t>(rng.integer(0, static_cast<int>(low.size()) - 1))];
                         const double yaw = std::atan2(support.centre.y(), support.centre.x());
-                        s.obstacles.push_back(box(name, size,
-                                                  placed(Eigen::Vector3d(support.centre.x(), support.centre.y(),
-                                                                         support.top + size.z() / 2),
-                                                         yaw + rng.uniform(-0.2, 0.2))));
+                        s.obstacles.push_back(
+                            box(name, size,
+                                placed(Eigen::Vector3d(support.centre.x(), support.centre.y(),
+                                                       support.top + size.z() / 2),
+                                       yaw + rng.uniform(-0.2, 0.2))));
                         continue;
                     }
                 }
@@ -329,7 +371,8 @@ namespace ompl_portfolio
                 {
                     const double direction = rng.angle();
                     const double distance = rng.uniform(0.55, 1.3) + size.x() / 2;
-                    const Eigen::Vector2d centre(distance * std::cos(direction), distance * std::sin(direction));
+                    const Eigen::Vector2d centre(distance * std::cos(direction),
+                                                 distance * std::sin(direction));
                     const double radius = 0.5 * std::hypot(size.x(), size.y());
                     bool free = centre.norm() - radius > 0.42; // clear of the robot's base
                     for (const Placed &p : placedPieces)
@@ -337,9 +380,10 @@ namespace ompl_portfolio
                     if (!free)
                         continue;
                     const double height = std::string(kind.name) == "microwave" ? 0.9 : 0.0;
-                    s.obstacles.push_back(box(name, size,
-                                              placed(Eigen::Vector3d(centre.x(), centre.y(), height + size.z() / 2),
-                                                     direction + rng.uniform(-0.15, 0.15))));
+                    s.obstacles.push_back(
+                        box(name, size,
+                            placed(Eigen::Vector3d(centre.x(), centre.y(), height + size.z() / 2),
+                                   direction + rng.uniform(-0.15, 0.15))));
                     placedPieces.push_back({centre, radius, height + size.z()});
                     break;
                 }
@@ -365,7 +409,8 @@ namespace ompl_portfolio
                 return kitchen(rng);
             if (family == "house")
                 return house(rng);
-            throw Error("unknown arm scene family '" + family + "' (known: " + joined(armSceneFamilies()) + ")");
+            throw Error("unknown arm scene family '" + family + "' (known: " + joined(armSceneFamilies()) +
+                        ")");
         }
 
         /// A tip pose whose approach axis points along `approach`, rolled by `roll` about it.
@@ -391,8 +436,9 @@ namespace ompl_portfolio
 
     const std::vector<std::string> &armSceneFamilies()
     {
-        static const std::vector<std::string> names{"table_pick", "bookshelf_tall", "bookshelf_small",
-                                                    "bookshelf_thin", "box", "cage", "kitchen", "house"};
+        static const std::vector<std::string> names{
+            "table_pick", "bookshelf_tall", "bookshelf_small", "bookshelf_thin",
+            "box",        "cage",           "kitchen",         "house"};
         return names;
     }
 
@@ -440,7 +486,8 @@ namespace ompl_portfolio
                 }
             }
             else
-                throw Error("unknown arm generator option '" + key + "' (known: robots, scenes, ik_fraction)");
+                throw Error("unknown arm generator option '" + key +
+                            "' (known: robots, scenes, ik_fraction)");
         }
         return p;
     }
@@ -453,8 +500,10 @@ namespace ompl_portfolio
         for (const std::string &r : p.robots)
             robotSpec(r);
         for (const std::string &s : p.scenes)
-            if (std::find(armSceneFamilies().begin(), armSceneFamilies().end(), s) == armSceneFamilies().end())
-                throw Error("unknown arm scene family '" + s + "' (known: " + joined(armSceneFamilies()) + ")");
+            if (std::find(armSceneFamilies().begin(), armSceneFamilies().end(), s) ==
+                armSceneFamilies().end())
+                throw Error("unknown arm scene family '" + s + "' (known: " + joined(armSceneFamilies()) +
+                            ")");
         if (!(p.ikFraction >= 0.0 && p.ikFraction <= 1.0))
             throw Error("arm generator: ik_fraction must be in [0, 1]");
         if (p.configurationDraws < 1 || p.sceneAttempts < 1)
@@ -488,10 +537,11 @@ namespace ompl_portfolio
             // MotionBenchMaker's variation: the whole scene turned about the robot's vertical axis
             // and shifted, then moved into the robot's reach.
             const double yaw = rng.uniform(-draft.yawRange, draft.yawRange);
-            const Eigen::Vector3d shift(rng.uniform(draft.shiftXLow, draft.shiftXHigh), rng.uniform(-0.1, 0.1), 0.0);
-            const Eigen::Isometry3d variation =
-                Eigen::Translation3d(shift) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                Eigen::Translation3d(spec.sceneOffset);
+            const Eigen::Vector3d shift(rng.uniform(draft.shiftXLow, draft.shiftXHigh),
+                                        rng.uniform(-0.1, 0.1), 0.0);
+            const Eigen::Isometry3d variation = Eigen::Translation3d(shift) *
+                                                Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                                Eigen::Translation3d(spec.sceneOffset);
             obstacles.clear();
             for (ArmObstacle &o : draft.obstacles)
             {
@@ -499,7 +549,8 @@ namespace ompl_portfolio
                 obstacles.push_back(std::move(o));
             }
             if (spec.name == "panda")
-                obstacles.push_back(box("pedestal", Eigen::Vector3d(0.3, 0.3, 0.49), Eigen::Vector3d(0, 0, -0.255)));
+                obstacles.push_back(
+                    box("pedestal", Eigen::Vector3d(0.3, 0.3, 0.49), Eigen::Vector3d(0, 0, -0.255)));
 
             std::vector<double> full = model.defaultConfiguration();
             for (const auto &[name, value] : baseValues)
@@ -520,7 +571,8 @@ namespace ompl_portfolio
             // least 0.5 rad (joint-space norm) from the start.
             auto drawEnd = [&](std::vector<double> &q, std::string &kind, const std::vector<double> *other)
             {
-                auto farEnough = [&](const std::vector<double> &c) { return !other || groupDistance(c, *other) > 0.5; };
+                auto farEnough = [&](const std::vector<double> &c)
+                { return !other || groupDistance(c, *other) > 0.5; };
                 if (!draft.targets.empty() && rng.unit() < p.ikFraction)
                     for (int draw = 0; draw < 10; ++draw)
                     {
@@ -530,9 +582,9 @@ namespace ompl_portfolio
                         const Eigen::Vector3d local(rng.uniform(box.min().x(), box.max().x()),
                                                     rng.uniform(box.min().y(), box.max().y()),
                                                     rng.uniform(box.min().z(), box.max().z()));
-                        const Eigen::Isometry3d pose = targetPose(spec, variation * local,
-                                                                  variation.linear() * target.approach,
-                                                                  rng.uniform(-M_PI / 6, M_PI / 6));
+                        const Eigen::Isometry3d pose =
+                            targetPose(spec, variation * local, variation.linear() * target.approach,
+                                       rng.uniform(-M_PI / 6, M_PI / 6));
                         robot::IkOptions options;
                         options.restarts = 10;
                         const auto solution =
@@ -566,9 +618,10 @@ namespace ompl_portfolio
         char id[80];
         std::snprintf(id, sizeof id, "arm-%s-%s-s%llu-%06llu", spec.name.c_str(), family.c_str(),
                       static_cast<unsigned long long>(seed), static_cast<unsigned long long>(index));
-        const nlohmann::ordered_json generator = {{"name", "arm-scenes"}, {"seed", seed}, {"index", index},
-                                                  {"robot", spec.name},   {"scene", family}, {"start", startKind}, {"goal", goalKind}};
-        return ArmFamilyProblem(id, robot, spec.group, std::move(baseValues), std::move(obstacles), std::move(start),
-                                std::move(goal), std::nullopt, generator.dump());
+        const nlohmann::ordered_json generator = {
+            {"name", "arm-scenes"}, {"seed", seed},       {"index", index},  {"robot", spec.name},
+            {"scene", family},      {"start", startKind}, {"goal", goalKind}};
+        return ArmFamilyProblem(id, robot, spec.group, std::move(baseValues), std::move(obstacles),
+                                std::move(start), std::move(goal), std::nullopt, generator.dump());
     }
 } // namespace ompl_portfolio

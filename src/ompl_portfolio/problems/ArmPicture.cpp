@@ -75,7 +75,8 @@ namespace ompl_portfolio
             std::vector<Point2> corners;
             for (int corner = 0; corner < 8; ++corner)
             {
-                const Eigen::Vector3d local((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                const Eigen::Vector3d local((corner & 1 ? 1 : -1) * half.x(),
+                                            (corner & 2 ? 1 : -1) * half.y(),
                                             (corner & 4 ? 1 : -1) * half.z());
                 const Eigen::Vector3d w = s.origin * local;
                 corners.push_back({w[panel.a], w[panel.b]});
@@ -86,8 +87,8 @@ namespace ompl_portfolio
             svg.polygon(polygon, d.style);
         }
 
-        void addRobot(std::vector<Drawn> &out, const ArmFamilyProblem &problem, const std::vector<double> &groupValues,
-                      const SvgStyle &style)
+        void addRobot(std::vector<Drawn> &out, const ArmFamilyProblem &problem,
+                      const std::vector<double> &groupValues, const SvgStyle &style)
         {
             const robot::RobotModel &model = problem.robot().model;
             const auto poses = model.forwardKinematics(problem.fullConfiguration(groupValues));
@@ -125,16 +126,29 @@ namespace ompl_portfolio
         const double margin = 20.0, panelSize = 360.0, header = 34.0;
         const Eigen::Vector3d size = extent.sizes();
         const double scale = panelSize / std::max({size.x(), size.y(), size.z()});
-        const Panel top{0, 1, margin, header, size.x() * scale, size.y() * scale, extent.min().x(), extent.min().y(), scale};
-        const Panel side{0, 2, 2 * margin + top.width, header, size.x() * scale, size.z() * scale,
-                         extent.min().x(), extent.min().z(), scale};
-        SvgWriter svg(3 * margin + top.width + side.width, header + std::max(top.height, side.height) + 2 * margin);
-        svg.text(margin, 16, problem.id(), SvgTextStyle{12.0, TextAnchor::Start, "#000000", true, 0.0, false});
+        const Panel top{
+            0,    1, margin, header, size.x() * scale, size.y() * scale, extent.min().x(), extent.min().y(),
+            scale};
+        const Panel side{0,
+                         2,
+                         2 * margin + top.width,
+                         header,
+                         size.x() * scale,
+                         size.z() * scale,
+                         extent.min().x(),
+                         extent.min().z(),
+                         scale};
+        SvgWriter svg(3 * margin + top.width + side.width,
+                      header + std::max(top.height, side.height) + 2 * margin);
+        svg.text(margin, 16, problem.id(),
+                 SvgTextStyle{12.0, TextAnchor::Start, "#000000", true, 0.0, false});
         svg.text(margin, 30, "top (x right, y up)", SvgTextStyle{10.0});
-        svg.text(side.left, 30, "side (x right, z up); grey obstacles, green start, purple goal", SvgTextStyle{10.0});
+        svg.text(side.left, 30, "side (x right, z up); grey obstacles, green start, purple goal",
+                 SvgTextStyle{10.0});
         for (const Panel *panel : {&top, &side})
         {
-            svg.rect(panel->left, panel->top, panel->width, panel->height, SvgStyle{"none", "#cccccc", 0.5, 1.0, "3 2"});
+            svg.rect(panel->left, panel->top, panel->width, panel->height,
+                     SvgStyle{"none", "#cccccc", 0.5, 1.0, "3 2"});
             svg.beginClippedGroup(panel->left, panel->top, panel->width, panel->height);
             for (const Drawn &d : shapes)
                 draw(svg, *panel, d);

@@ -45,8 +45,8 @@ namespace ompl_portfolio::json_fields
     inline std::vector<double> numbers(const ordered_json &v, std::size_t n, const std::string &path)
     {
         if (!v.is_array() || (n ? v.size() != n : v.empty()))
-            throw Error("field '" + path + "' must be an array of " + (n ? std::to_string(n) : "one or more") +
-                        " numbers");
+            throw Error("field '" + path + "' must be an array of " +
+                        (n ? std::to_string(n) : "one or more") + " numbers");
         std::vector<double> out;
         for (const auto &x : v)
         {

@@ -20,7 +20,8 @@ namespace ompl_portfolio::robot
         }
 
         /// Position error (3) and rotation error as an angle-axis vector (3), root frame.
-        Eigen::Matrix<double, 6, 1> poseError(const Eigen::Isometry3d &target, const Eigen::Isometry3d &current)
+        Eigen::Matrix<double, 6, 1> poseError(const Eigen::Isometry3d &target,
+                                              const Eigen::Isometry3d &current)
         {
             Eigen::Matrix<double, 6, 1> e;
             e.head<3>() = target.translation() - current.translation();
@@ -142,8 +143,8 @@ namespace ompl_portfolio::robot
     }
 
     std::optional<std::vector<double>>
-    InverseKinematics::solve(const Eigen::Isometry3d &target, const std::vector<double> &full, SplitMix64 &rng,
-                             const IkOptions &options, const std::vector<double> *seed,
+    InverseKinematics::solve(const Eigen::Isometry3d &target, const std::vector<double> &full,
+                             SplitMix64 &rng, const IkOptions &options, const std::vector<double> *seed,
                              const std::function<bool(const std::vector<double> &)> &accept) const
     {
         if (full.size() != model_.joints().size())

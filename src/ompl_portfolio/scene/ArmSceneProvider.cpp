@@ -18,7 +18,8 @@ namespace ompl_portfolio
             Eigen::AlignedBox3d box;
             for (int corner = 0; corner < 8; ++corner)
             {
-                const Eigen::Vector3d local((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                const Eigen::Vector3d local((corner & 1 ? 1 : -1) * half.x(),
+                                            (corner & 2 ? 1 : -1) * half.y(),
                                             (corner & 4 ? 1 : -1) * half.z());
                 box.extend(shape.origin * local);
             }
@@ -105,8 +106,8 @@ namespace ompl_portfolio
     {
         if (base_.size() != model_.joints().size())
             throw Error("arm scene provider: base configuration has " + std::to_string(base_.size()) +
-                        " values, robot '" + model_.name() + "' has " + std::to_string(model_.joints().size()) +
-                        " joints");
+                        " values, robot '" + model_.name() + "' has " +
+                        std::to_string(model_.joints().size()) + " joints");
     }
 
     Scene ArmSceneProvider::sceneFor(const ompl::base::ProblemDefinition &pdef) const
