@@ -116,6 +116,8 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/robot/GroupStateSpace.cpp
   src/ompl_portfolio/robot/MoveItYaml.cpp
   src/ompl_portfolio/robot/DisabledCollisionSampling.cpp
+  src/ompl_portfolio/robot/InverseKinematics.cpp
+  src/ompl_portfolio/robot/ArmSceneProvider.cpp
   src/ompl_portfolio/graph/WorkspaceGraph.cpp
   src/ompl_portfolio/graph/ProblemFeatures.cpp
   src/ompl_portfolio/nn/GnnNetwork.cpp
@@ -155,6 +157,9 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/problems/RigidBodyFamily.cpp
   src/ompl_portfolio/problems/ProblemFile.cpp
   src/ompl_portfolio/problems/MeshExport.cpp
+  src/ompl_portfolio/problems/ArmFamily.cpp
+  src/ompl_portfolio/problems/ArmGenerator.cpp
+  src/ompl_portfolio/problems/ArmPicture.cpp
   src/ompl_portfolio/dataset/LabelDatabase.cpp
   src/ompl_portfolio/dataset/DatasetSummary.cpp
   src/ompl_portfolio/dataset/RuntimeDataset.cpp
@@ -162,6 +167,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/label/RuntimeLabeller.cpp
   src/ompl_portfolio/label/WorkerPool.cpp
   src/ompl_portfolio/label/ShardCompleteness.cpp
+  src/ompl_portfolio/label/ProblemProbe.cpp
   src/ompl_portfolio/nn/train/TrainingLoop.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
   src/ompl_portfolio/nn/train/FcTrainer.cpp
@@ -182,6 +188,10 @@ add_library(ompl_portfolio_tools SHARED
 )
 add_library(ompl_portfolio::ompl_portfolio_tools ALIAS ompl_portfolio_tools)
 target_compile_options(ompl_portfolio_tools PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+# Relative robot files of arm problem lines are found in the shipped robot folder, after the
+# current directory and $OMPL_PORTFOLIO_ROBOT_PATH (problems/ArmFamily.h: resolveRobotFile).
+target_compile_definitions(ompl_portfolio_tools PRIVATE
+  OMPL_PORTFOLIO_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/robots")
 target_link_libraries(ompl_portfolio_tools
   PUBLIC ompl_portfolio
   PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads xgboost_c_api)
@@ -198,6 +208,7 @@ add_executable(ompl_portfolio_cli
   src/cli/PredictCommand.cpp
   src/cli/BenchmarkCommand.cpp
   src/cli/ExportMeshesCommand.cpp
+  src/cli/PictureCommand.cpp
   src/cli/EvaluateCommand.cpp
   src/cli/ExplainCommand.cpp
   src/cli/EnsembleCommand.cpp
