@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/label/ShardCompleteness.h"
+#include "ompl_portfolio/planning/PlannerRegistry.h"
 
 #include <cstdio>
 
@@ -13,7 +14,7 @@ namespace ompl_portfolio::cli
         struct Options
         {
             std::string problems, db, shard{"1/1"}, progress;
-            std::vector<std::string> planners{"RRT", "RRTConnect", "TRRT", "LazyRRT"};
+            std::vector<std::string> planners = defaultPortfolio();
             LabelOptions label;
             bool json{false};
         };
@@ -43,7 +44,7 @@ namespace ompl_portfolio::cli
             [o]
             {
                 LabelOptions options = o->label;
-                options.planners = o->planners;
+                options.planners = expandPortfolioNames(o->planners);
                 parseShardOption(o->shard, options);
                 options.jobs = 0;
                 validate(options); // a bad option is named before a missing file
