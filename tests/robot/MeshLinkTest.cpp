@@ -5,6 +5,7 @@
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/robot/RobotCollisionChecker.h"
+#include "support/ErrorOf.h"
 
 #include <gtest/gtest.h>
 
@@ -19,18 +20,7 @@ namespace
     const std::string kData = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/tests/data";
     const std::string kPackages = kData + "/packages";
 
-    std::string messageOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const Error &e)
-        {
-            return e.what();
-        }
-        return "(no error)";
-    }
+    using test::errorOf;
 
     CollisionShape box(Eigen::Vector3d size, Eigen::Vector3d centre, double yaw = 0.0)
     {
@@ -120,7 +110,7 @@ TEST(MeshLinks, ReadsRelativeAndPackageMeshesWithScale)
 TEST(MeshLinks, PackageRootsComeFromTheEnvironmentToo)
 {
     const std::string path = kData + "/robots/boxbot_mesh.urdf";
-    const std::string missing = messageOf([&] { RobotModel::fromUrdfFile(path); });
+    const std::string missing = errorOf([&] { RobotModel::fromUrdfFile(path); });
     EXPECT_EQ(missing.rfind(path + ": link 'link1': mesh 'package://test_meshes/unit_cube.stl': package "
                                    "'test_meshes' not found in the package roots (none given)",
                             0),
@@ -145,7 +135,7 @@ TEST(MeshLinks, BadMeshReferencesAreOneLineErrors)
     };
     const std::string source = kData + "/robots/inline.urdf";
     const auto error = [&](const std::string &mesh)
-    { return messageOf([&] { RobotModel::fromUrdfString(urdf(mesh), source, {kPackages}); }); };
+    { return errorOf([&] { RobotModel::fromUrdfString(urdf(mesh), source, {kPackages}); }); };
 
     const std::string noFile = error("<mesh filename='no_such.stl'/>");
     EXPECT_EQ(noFile.rfind(source + ": link 'hand': mesh 'no_such.stl': no such file", 0), 0u) << noFile;

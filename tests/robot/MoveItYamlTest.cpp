@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/robot/MoveItYaml.h"
 #include "ompl_portfolio/robot/RobotCollisionChecker.h"
+#include "support/ErrorOf.h"
 
 #include <gtest/gtest.h>
 
@@ -17,18 +18,7 @@ namespace
 {
     const std::string kData = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/tests/data/moveit/";
 
-    std::string messageOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const Error &e)
-        {
-            return e.what();
-        }
-        return "(no error)";
-    }
+    using test::errorOf;
 
     bool hasWarning(const std::vector<std::string> &warnings, const std::string &text)
     {
@@ -60,12 +50,12 @@ namespace
 
     std::string sceneError(const std::string &yaml)
     {
-        return messageOf([&] { planningSceneFromYaml(yaml, "scene.yaml"); });
+        return errorOf([&] { planningSceneFromYaml(yaml, "scene.yaml"); });
     }
 
     std::string requestError(const std::string &yaml)
     {
-        return messageOf([&] { motionPlanRequestFromYaml(yaml, "request.yaml"); });
+        return errorOf([&] { motionPlanRequestFromYaml(yaml, "request.yaml"); });
     }
 
     const char *kObjects = "world:\n  collision_objects:\n";
@@ -218,7 +208,7 @@ TEST(MoveItYaml, MalformedScenesNameFileAndFieldPath)
 
     // An empty file is an empty scene, not an error.
     EXPECT_TRUE(planningSceneFromYaml("", "empty.yaml").objects.empty());
-    EXPECT_NE(messageOf([] { readPlanningSceneYaml("/nonexistent/scene.yaml"); }).find("/nonexistent/scene.yaml"),
+    EXPECT_NE(errorOf([] { readPlanningSceneYaml("/nonexistent/scene.yaml"); }).find("/nonexistent/scene.yaml"),
               std::string::npos);
 }
 

@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/robot/PlanningGroup.h"
 #include "ompl_portfolio/robot/RobotModel.h"
+#include "support/ErrorOf.h"
 
 #include <gtest/gtest.h>
 
@@ -22,18 +23,7 @@ namespace
             << "actual " << actual.transpose() << " expected " << expected.transpose();
     }
 
-    std::string messageOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const Error &e)
-        {
-            return e.what();
-        }
-        return "(no error)";
-    }
+    using test::errorOf;
 
     const char *kTwoLinkUrdf = R"(<robot name="two">
   <link name="a"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
@@ -87,15 +77,15 @@ TEST(RobotModel, ForwardKinematicsComposesOriginsAndMotions)
 
 TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
 {
-    const std::string missing = messageOf([] { RobotModel::fromUrdfFile("/nonexistent/robot.urdf"); });
+    const std::string missing = errorOf([] { RobotModel::fromUrdfFile("/nonexistent/robot.urdf"); });
     EXPECT_NE(missing.find("/nonexistent/robot.urdf"), std::string::npos) << missing;
 
     const std::string notXml =
-        messageOf([] { RobotModel::fromUrdfString("<robot name='x'><link", "bad.urdf"); });
+        errorOf([] { RobotModel::fromUrdfString("<robot name='x'><link", "bad.urdf"); });
     EXPECT_EQ(notXml.rfind("bad.urdf:1: malformed URDF: not well-formed XML", 0), 0u) << notXml;
     EXPECT_EQ(notXml.find('\n'), std::string::npos);
 
-    const std::string noLimit = messageOf(
+    const std::string noLimit = errorOf(
         []
         {
             RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/><link name="b"/>
@@ -105,7 +95,7 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
     EXPECT_EQ(noLimit.rfind("nolimit.urdf: ", 0), 0u) << noLimit;
     EXPECT_NE(noLimit.find("limit"), std::string::npos) << noLimit;
 
-    const std::string mesh = messageOf(
+    const std::string mesh = errorOf(
         []
         {
             RobotModel::fromUrdfString(R"(<robot name="r"><link name="hand"><collision><geometry>
@@ -117,7 +107,7 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
     EXPECT_NE(mesh.find("hand.stl"), std::string::npos) << mesh;
     EXPECT_NE(mesh.find("package 'x' not found"), std::string::npos) << mesh;
 
-    const std::string badLimits = messageOf(
+    const std::string badLimits = errorOf(
         []
         {
             RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/><link name="b"/>
@@ -127,7 +117,7 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
         });
     EXPECT_NE(badLimits.find("joint 'j'"), std::string::npos) << badLimits;
 
-    const std::string shortBox = messageOf(
+    const std::string shortBox = errorOf(
         []
         {
             RobotModel::fromUrdfString(
@@ -139,7 +129,7 @@ TEST(RobotModel, MalformedFilesAreOneLineErrorsNamingFileAndElement)
                    <cylinder radius="0.1" length="0"/></geometry></collision></link></robot>)",
                                             "cyl.urdf"),
                  Error);
-    const std::string brokenTree = messageOf(
+    const std::string brokenTree = errorOf(
         []
         {
             RobotModel::fromUrdfString(R"(<robot name="r"><link name="a"/>

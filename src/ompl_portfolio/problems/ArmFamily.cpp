@@ -347,23 +347,8 @@ namespace ompl_portfolio
 
     std::shared_ptr<const ArmFamilyProblem> ArmFamilyProblem::fromJsonLine(const std::string &line)
     {
-        requireJsonNesting(line);
-        ordered_json j;
-        try
-        {
-            j = ordered_json::parse(line);
-        }
-        catch (const nlohmann::json::exception &e)
-        {
-            throw Error(std::string("not valid JSON (") + e.what() + ")");
-        }
-        if (!j.is_object())
-            throw Error("a problem line must be a JSON object");
-        if (text(j, "format", "") != kProblemFormat)
-            throw Error("field 'format' must be \"" + std::string(kProblemFormat) + "\"");
+        const ordered_json j = parseFamilyLine(line, kFamily);
         const std::string id = text(j, "id", "");
-        if (text(j, "family", "") != kFamily)
-            throw Error("field 'family' must be \"" + std::string(kFamily) + "\"");
         const ordered_json &robotField = field(j, "robot", "");
         const std::string urdf = text(robotField, "urdf", "robot.");
         const std::string srdf = text(robotField, "srdf", "robot.");

@@ -4,7 +4,9 @@
 // Field readers of the problem-line parsers (private to src/ompl_portfolio/problems/): each
 // throws ompl_portfolio::Error naming the field by its path ("robot.urdf", "obstacles[2].size").
 
+#include "../core/JsonNesting.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/problems/Nav2dProblem.h"
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +34,30 @@ namespace ompl_portfolio::json_fields
         if (!v.is_string() || v.get<std::string>().empty())
             throw Error("field '" + path + key + "' must be a non-empty string");
         return v.get<std::string>();
+    }
+
+    /// A problem line of `family` parsed and checked up to its family: a JSON object (nesting
+    /// limited first) whose `format` is kProblemFormat, with an `id` and `family` = `family`.
+    inline ordered_json parseFamilyLine(const std::string &line, const char *family)
+    {
+        requireJsonNesting(line);
+        ordered_json j;
+        try
+        {
+            j = ordered_json::parse(line);
+        }
+        catch (const nlohmann::json::exception &e)
+        {
+            throw Error(std::string("not valid JSON (") + e.what() + ")");
+        }
+        if (!j.is_object())
+            throw Error("a problem line must be a JSON object");
+        if (text(j, "format", "") != kProblemFormat)
+            throw Error("field 'format' must be \"" + std::string(kProblemFormat) + "\"");
+        text(j, "id", "");
+        if (text(j, "family", "") != family)
+            throw Error("field 'family' must be \"" + std::string(family) + "\"");
+        return j;
     }
 
     inline double number(const ordered_json &v, const std::string &path)
