@@ -265,6 +265,41 @@ problem.sampler = obstacle_based
         EXPECT_EQ(ids.problem.problems->idsLine, 4u);
     }
 
+    TEST(BenchmarkConfig, ReadsAMoveItArmProblem)
+    {
+        const test::TempDirectory dir;
+        test::writeBytes(dir.file("my.urdf"), "<robot name='x'/>");
+        const std::string text = "[problem]\n"
+                                 "name = panda at a table\n"
+                                 "urdf = my.urdf\n"                   // 3: exists beside the config
+                                 "srdf = panda/panda_arm.srdf\n"      // 4: left for resolveRobotFile
+                                 "moveit.scene = moveit/scene.yaml\n" // 5
+                                 "moveit.request = /abs/request.yaml\n"
+                                 "[planner]\n"
+                                 "portfolio =\n";
+        const BenchmarkConfig c = parseBenchmarkConfig(text, dir.file("bench.cfg"));
+        ASSERT_TRUE(c.problem.moveit.has_value());
+        EXPECT_EQ(c.problem.name, "panda at a table");
+        EXPECT_EQ(c.problem.moveit->urdf, dir.file("my.urdf"));
+        EXPECT_EQ(c.problem.moveit->srdf, "panda/panda_arm.srdf");
+        EXPECT_EQ(c.problem.moveit->scene, dir.file("moveit/scene.yaml"));
+        EXPECT_EQ(c.problem.moveit->request, "/abs/request.yaml");
+        EXPECT_EQ(c.problem.moveit->line, 3u);
+        EXPECT_FALSE(c.problem.problems.has_value());
+        EXPECT_TRUE(c.problem.robot.empty());
+
+        const std::string arm = "[problem]\nname = a\nurdf = u.urdf\nsrdf = s.srdf\n"
+                                "moveit.scene = s.yaml\nmoveit.request = r.yaml\n"; // lines 1-6
+        expectError(arm + "world = w.dae\n[planner]\nrrt=\n", 7,
+                    "'world' cannot be combined with 'urdf' (line 3)");
+        expectError(arm + "problems = p.jsonl\n[planner]\nrrt=\n", 7, "'problems' cannot be combined");
+        expectError(arm + "octomap = m.bt\n[planner]\nrrt=\n", 7, "'octomap' cannot be combined");
+        expectError(
+            "[problem]\nname = a\nurdf = u.urdf\nsrdf = s.srdf\nmoveit.scene = s.yaml\n[planner]\nrrt=\n", 1,
+            "missing key 'moveit.request'");
+        expectError(arm + "moveit.scne = x\n[planner]\nrrt=\n", 7, "did you mean 'moveit.scene'");
+    }
+
     TEST(BenchmarkConfig, SkipsCommentsAndWhitespace)
     {
         const std::string text = "\n"

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <sstream>
+
 using namespace ompl_portfolio;
 using test::describe;
 using test::runCli;
@@ -54,6 +57,60 @@ namespace
         const std::string picture = test::readBytes(svg);
         EXPECT_NE(picture.find("<polygon"), std::string::npos);
         EXPECT_NE(picture.find(id), std::string::npos);
+    }
+
+    /// Solved runs of `planner` (e.g. "geometric_Portfolio") in an ompl::tools::Benchmark log, or
+    /// -1 when the log has no such planner.
+    int solvedRuns(const std::string &log, const std::string &planner)
+    {
+        std::istringstream in(log);
+        std::string line;
+        while (std::getline(in, line) && line != planner)
+        {
+        }
+        if (line != planner)
+            return -1;
+        while (std::getline(in, line) && line.find(" properties for each run") == std::string::npos)
+        {
+        }
+        const int properties = std::stoi(line);
+        int solvedColumn = -1;
+        for (int i = 0; i < properties && std::getline(in, line); ++i)
+            if (line.rfind("solved ", 0) == 0)
+                solvedColumn = i;
+        std::getline(in, line);
+        const int runs = std::stoi(line);
+        int solved = 0;
+        for (int r = 0; r < runs && std::getline(in, line); ++r)
+        {
+            std::istringstream fields(line);
+            std::string field;
+            for (int i = 0; std::getline(fields, field, ';'); ++i)
+                if (i == solvedColumn && field.find('1') != std::string::npos)
+                    ++solved;
+        }
+        return solved;
+    }
+
+    // Issue 13: a MoveIt scene + request pair (the shipped one) runs through `benchmark`.
+    TEST(ArmCommands, ShippedMoveItConfigRunsThroughBenchmark)
+    {
+        const test::TempDirectory dir;
+        const std::string cfg =
+            std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/benchmark_configs/arm/moveit_panda_table.cfg";
+        const test::ProcessResult bench = runCli({"benchmark", cfg, "--run-count", "1", "--time-limit", "1",
+                                                  "--out", dir.file("out"), "--seed", "3"});
+        expectSuccess(bench);
+        std::string logPath;
+        for (const auto &entry : std::filesystem::directory_iterator(dir.file("out")))
+            if (entry.path().extension() == ".log")
+                logPath = entry.path().string();
+        ASSERT_FALSE(logPath.empty()) << describe(bench);
+        const std::string log = test::readBytes(logPath);
+        EXPECT_NE(log.find("moveit_panda_table"), std::string::npos);
+        EXPECT_NE(log.find("panda_table_scene.yaml"), std::string::npos); // the experiment's property
+        EXPECT_GE(solvedRuns(log, "geometric_Portfolio"), 1) << log;
+        EXPECT_GE(solvedRuns(log, "geometric_RRTConnect"), 1) << log;
     }
 
     TEST(ArmCommands, BadGeneratorOptionsAndPlannerListsAreOneLineErrors)

@@ -61,11 +61,23 @@ namespace ompl_portfolio
         std::size_t idsLine = 0;          ///< line of `problems.ids` (0 if absent)
     };
 
+    /// Project extension: one arm problem from MoveIt files (`urdf`, `srdf`, `moveit.scene`,
+    /// `moveit.request`; docs/formats.md). The YAML paths are resolved against the config's
+    /// directory; `urdf`/`srdf` too when that file exists, else they are kept as written for
+    /// resolveRobotFile (current directory, $OMPL_PORTFOLIO_ROBOT_PATH, the shipped robots).
+    /// The files are read by the runner, which reports problems at `line`.
+    struct CfgMoveItProblem
+    {
+        std::string urdf, srdf, scene, request;
+        std::size_t line = 0; ///< line of the first of the four keys
+    };
+
     /// The `[problem]` section.
     struct CfgProblem
     {
         std::string name;
-        /// Mesh problems (`world`/`robot`) and problem files are exclusive: exactly one is set.
+        /// Mesh problems (`world`/`robot`), problem files and MoveIt problems are exclusive:
+        /// exactly one is set.
         /// `world` may be empty (an empty workspace, as upstream); `robot` is required.
         std::string world;              ///< resolved mesh path, or empty
         std::string robot;              ///< resolved mesh path, or empty for a problems file
@@ -82,6 +94,9 @@ namespace ompl_portfolio
         std::optional<std::string> objective;
         std::optional<double> objectiveThreshold; ///< `objective.threshold`
         std::optional<CfgProblemsFile> problems;
+        /// `urdf` + `srdf` + `moveit.scene` + `moveit.request`: one arm problem named `name`;
+        /// exclusive with the mesh keys and `problems`.
+        std::optional<CfgMoveItProblem> moveit;
         /// Every other key, in file order: parameters of the space information / context
         /// (e.g. `longest_valid_segment_fraction`, `sampler`), validated by the runner.
         std::vector<CfgSetting> contextParameters;

@@ -12,7 +12,8 @@ namespace ompl_portfolio
     BenchmarkExperiment problemExperiment(const Problem &problem);
 
     /// The experiments a configuration describes: each selected problem of its problem file,
-    /// or its mesh problem; with its goal threshold, objective and context parameters applied.
+    /// its MoveIt arm problem (armProblemFromMoveIt, as a problem of a problem file), or its mesh
+    /// problem; with its goal threshold, objective and context parameters applied.
     /// Throws Error "config:LINE: ..." for an unknown context parameter or value, a selection
     /// outside the problem file, an unknown problem id.
     std::vector<BenchmarkExperiment> experimentsOf(const BenchmarkConfig &config);

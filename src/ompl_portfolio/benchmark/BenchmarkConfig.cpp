@@ -100,12 +100,14 @@ namespace ompl_portfolio
                                                    "objective",      "objective.threshold",
                                                    "problems",       "problems.first",
                                                    "problems.count", "problems.ids",
-                                                   "octomap"};
+                                                   "octomap",        "urdf",
+                                                   "srdf",           "moveit.scene",
+                                                   "moveit.request"};
 
         /// A key starting with one of these is one of ours: if it is not in problemKeys it is a
         /// typo, never a context parameter.
-        const std::vector<std::string> reservedPrefixes{"start.", "goal.", "volume.", "objective.",
-                                                        "problems."};
+        const std::vector<std::string> reservedPrefixes{"start.",     "goal.",     "volume.",
+                                                        "objective.", "problems.", "moveit."};
 
         const std::vector<std::string> benchmarkKeys{"time_limit", "mem_limit",  "run_count",
                                                      "output",     "save_paths", "simplify"};
@@ -581,6 +583,30 @@ namespace ompl_portfolio
                     }
                 }
 
+                const Entry *firstArmKey = nullptr;
+                std::string firstArmName;
+                for (const char *key : {"urdf", "srdf", "moveit.scene", "moveit.request"})
+                    if (const Entry *e = find(problem_, key))
+                        if (firstArmKey == nullptr || e->line < firstArmKey->line)
+                        {
+                            firstArmKey = e;
+                            firstArmName = key;
+                        }
+                if (firstArmKey != nullptr)
+                {
+                    const std::string why = "' (line " + std::to_string(firstArmKey->line) +
+                                            "): a MoveIt problem brings its own robot, scene, start and goal";
+                    if (firstMeshKey != nullptr)
+                        throw at(firstMeshKey->line,
+                                 "'" + firstMeshName + "' cannot be combined with '" + firstArmName + why);
+                    for (const char *key : {"problems", "problems.first", "problems.count", "problems.ids"})
+                        if (const Entry *e = find(problem_, key))
+                            throw at(e->line, "'" + std::string(key) + "' cannot be combined with '" +
+                                                  firstArmName + why);
+                    finishMoveItProblem(*firstArmKey);
+                    return;
+                }
+
                 if (const Entry *file = find(problem_, "problems"))
                 {
                     if (firstMeshKey != nullptr)
@@ -595,6 +621,36 @@ namespace ompl_portfolio
                     if (const Entry *e = find(problem_, key))
                         throw at(e->line, "'" + std::string(key) + "' without 'problems = FILE.jsonl'");
                 finishMeshProblem(missing);
+            }
+
+            void finishMoveItProblem(const Entry &first)
+            {
+                auto required = [&](const char *key) -> const Entry &
+                {
+                    const Entry *e = find(problem_, key);
+                    if (e == nullptr)
+                        throw at(sectionLine("problem"),
+                                 "missing key '" + std::string(key) +
+                                     "' in [problem] (a MoveIt arm problem needs urdf, srdf, moveit.scene "
+                                     "and moveit.request)");
+                    return *e;
+                };
+                // A robot file relative to this config if it is there, else as written: the runner
+                // resolves it as a problem line's (the current directory, the robot path, the
+                // shipped robots).
+                auto robotFile = [&](const char *key)
+                {
+                    const Entry &e = required(key);
+                    const std::string local = path(e, key);
+                    return fs::path(e.value).is_absolute() || fs::exists(local) ? local : e.value;
+                };
+                CfgMoveItProblem moveit;
+                moveit.urdf = robotFile("urdf");
+                moveit.srdf = robotFile("srdf");
+                moveit.scene = path(required("moveit.scene"), "moveit.scene");
+                moveit.request = path(required("moveit.request"), "moveit.request");
+                moveit.line = first.line;
+                config_.problem.moveit = std::move(moveit);
             }
 
             void finishProblemsFile(const Entry &file)
@@ -652,7 +708,9 @@ namespace ompl_portfolio
                 CfgProblem &p = config_.problem;
                 const Entry *robot = find(problem_, "robot");
                 if (robot == nullptr)
-                    throw missing("robot", " (or 'problems = FILE.jsonl' for a problems file)");
+                    throw missing("robot",
+                                  " (or 'problems = FILE.jsonl' for a problems file, or 'urdf', 'srdf', "
+                                  "'moveit.scene' and 'moveit.request' for a MoveIt arm problem)");
                 p.robot = path(*robot, "robot");
                 const Entry *world = find(problem_, "world");
                 if (world != nullptr)

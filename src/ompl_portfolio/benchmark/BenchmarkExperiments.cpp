@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Strings.h"
+#include "ompl_portfolio/problems/ArmMoveIt.h"
 #include "ompl_portfolio/problems/RigidBodySetup.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
@@ -25,6 +26,7 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Console.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -390,6 +392,34 @@ namespace ompl_portfolio
         return experiment;
     }
 
+    namespace
+    {
+        /// The config's MoveIt files as one arm problem, run exactly as an arm problem line of a
+        /// problems file is.
+        BenchmarkExperiment moveItExperiment(const BenchmarkConfig &config, const CfgMoveItProblem &files)
+        {
+            std::vector<std::string> warnings;
+            std::shared_ptr<const ArmFamilyProblem> problem;
+            try
+            {
+                problem = armProblemFromMoveIt(config.problem.name, files.urdf, files.srdf, files.scene,
+                                               files.request, &warnings);
+            }
+            catch (const Error &e)
+            {
+                throw Error(at(config, files.line) + e.what());
+            }
+            for (const std::string &warning : warnings)
+                OMPL_WARN("%s", warning.c_str());
+            BenchmarkExperiment experiment = problemExperiment(*problem);
+            experiment.where = config.origin + " (" + files.scene + ", " + files.request + ")";
+            experiment.properties["moveit_scene"] = std::filesystem::path(files.scene).filename().string();
+            experiment.properties["moveit_request"] =
+                std::filesystem::path(files.request).filename().string();
+            return experiment;
+        }
+    } // namespace
+
     std::vector<BenchmarkExperiment> experimentsOf(const BenchmarkConfig &config)
     {
         std::vector<BenchmarkExperiment> experiments;
@@ -401,6 +431,8 @@ namespace ompl_portfolio
                 experiments.back().where = config.origin + " (" + config.problem.problems->path + ")";
             }
         }
+        else if (config.problem.moveit)
+            experiments.push_back(moveItExperiment(config, *config.problem.moveit));
         else
             experiments.push_back(meshExperiment(config));
         for (BenchmarkExperiment &experiment : experiments)
