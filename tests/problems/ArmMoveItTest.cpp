@@ -7,6 +7,7 @@
 #include "support/TempDirectory.h"
 
 #include <gtest/gtest.h>
+#include <ompl/base/goals/GoalState.h>
 
 #include <cmath>
 #include <map>
@@ -65,9 +66,14 @@ namespace
                     1e-7);
         EXPECT_TRUE(byName["box_right"]->size.isApprox(Eigen::Vector3d(0.15, 0.1, 0.12)));
 
-        // It plans like any arm problem: the start and goal are valid states.
+        // It plans like any arm problem: start and goal are valid, the straight line between them
+        // is not (the boxes are in the way, as the request's comment says).
         const PlanningContext context = problem->planningContext();
-        EXPECT_TRUE(context.si->isValid(context.pdef->getStartState(0)));
+        const ompl::base::State *start = context.pdef->getStartState(0);
+        const ompl::base::State *goal = context.pdef->getGoal()->as<ompl::base::GoalState>()->getState();
+        EXPECT_TRUE(context.si->isValid(start));
+        EXPECT_TRUE(context.si->isValid(goal));
+        EXPECT_FALSE(context.si->checkMotion(start, goal));
     }
 
     TEST(ArmMoveIt, MissingStartJointsComeFromTheSceneAndUnknownJointsAreWarnings)
