@@ -84,6 +84,15 @@ namespace ompl_portfolio::cli
                             "SBS/oracle %.3f\n",
                             s.unsolvedProblems, solved, s.sbs.c_str(), s.sbsTotalSeconds, s.oracleTotalSeconds,
                             s.oracleTotalSeconds > 0 ? s.sbsTotalSeconds / s.oracleTotalSeconds : 0.0);
+                for (const auto &[scene, f] : s.sceneFamilies)
+                {
+                    std::string winners;
+                    for (const auto &[name, count] : f.winners)
+                        winners += (winners.empty() ? "" : ", ") + name + " " + std::to_string(count);
+                    std::printf("scene family %-16s %4zu compared, %zu unsolved, SBS %s (SBS/oracle %.3f); wins: %s\n",
+                                scene.c_str(), f.comparedProblems, f.unsolvedProblems,
+                                f.sbs().empty() ? "-" : f.sbs().c_str(), f.sbsOracleRatio(), winners.c_str());
+                }
                 // What a user gets without choosing a planner, per family (one problem each).
                 std::vector<std::string> families;
                 for (const ProblemRecord &record : db.problems())

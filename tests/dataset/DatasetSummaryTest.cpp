@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/dataset/DatasetSummary.h"
 
+#include "ompl_portfolio/problems/ArmGenerator.h"
 #include "support/Problems.h"
 #include "support/TempDirectory.h"
 
@@ -120,5 +121,54 @@ namespace
         EXPECT_EQ(s.minRunsPerProblemPlanner, 0);
         EXPECT_EQ(s.sbs, "");
         EXPECT_EQ(s.oracleTotalSeconds, 0.0);
+    }
+
+    // Arm problems name their scene family (generator.scene): info counts winners per family.
+    TEST(DatasetSummary, WinnersPerSceneFamily)
+    {
+        const test::TempDirectory dir;
+        LabelDatabase db(dir.file("labels.db"), LabelDatabase::Mode::Create);
+        db.setMeta("timeout_s", std::to_string(1.0));
+        std::vector<ProblemRecord> records;
+        std::vector<std::string> scenes;
+        for (std::uint64_t index : {0U, 2U, 16U}) // scene families 0, 1, 0 of the generator
+        {
+            const auto problem = std::make_shared<ArmFamilyProblem>(ArmGenerator().generate(5, index));
+            records.push_back(ProblemRecord{problem, problem->toJsonLine()});
+            scenes.push_back(nlohmann::json::parse(records.back().line)["generator"]["scene"].get<std::string>());
+        }
+        ASSERT_EQ(scenes[0], scenes[2]);
+        ASSERT_NE(scenes[0], scenes[1]);
+        db.addProblems(records);
+        db.begin();
+        const std::string id0 = records[0].problem->id(), id1 = records[1].problem->id(), id2 = records[2].problem->id();
+        db.insertRun(runOf(id0, "A", 0, RunStatus::Exact, 0.25));
+        db.insertRun(runOf(id0, "B", 0, RunStatus::Exact, 0.5));
+        db.insertRun(runOf(id1, "A", 0, RunStatus::Exact, 0.5));
+        db.insertRun(runOf(id1, "B", 0, RunStatus::Exact, 0.125));
+        db.insertRun(runOf(id2, "A", 0, RunStatus::Timeout, 1.0));
+        db.insertRun(runOf(id2, "B", 0, RunStatus::Timeout, 1.0));
+        db.commit();
+
+        const DatasetSummary s = summarize(db);
+        ASSERT_EQ(s.sceneFamilies.size(), 2U);
+        const SceneFamilySummary &first = s.sceneFamilies.at(scenes[0]);
+        EXPECT_EQ(first.comparedProblems, 2U);
+        EXPECT_EQ(first.unsolvedProblems, 1U);
+        EXPECT_EQ(first.winners, (std::map<std::string, std::size_t>{{"A", 1}}));
+        EXPECT_EQ(first.sbs(), "A");
+        EXPECT_DOUBLE_EQ(first.sbsOracleRatio(), 1.0);
+        const SceneFamilySummary &second = s.sceneFamilies.at(scenes[1]);
+        EXPECT_EQ(second.winners, (std::map<std::string, std::size_t>{{"B", 1}}));
+        EXPECT_EQ(second.sbs(), "B");
+        const auto j = nlohmann::json::parse(toJson(s));
+        EXPECT_EQ(j["scene_families"][scenes[1]]["sbs"], "B");
+
+        // Lines without a scene family (nav2d) give none.
+        const test::TempDirectory other;
+        LabelDatabase plain(other.file("labels.db"), LabelDatabase::Mode::Create);
+        fillDatabase(plain);
+        EXPECT_TRUE(summarize(plain).sceneFamilies.empty());
+        EXPECT_FALSE(nlohmann::json::parse(toJson(summarize(plain))).contains("scene_families"));
     }
 } // namespace

@@ -13,6 +13,20 @@ namespace ompl_portfolio
     /// A problem's time for a planner is its mean over runs with unsolved runs counted as the
     /// timeout. SBS and oracle totals are over the solved problems (at least one exact solution
     /// by some planner); unsolved problems are counted apart, as in algorithm-selection practice.
+    /// Winners and totals of the problems of one scene family (field `generator.scene` of their
+    /// problem lines, e.g. the arm family's "bookshelf_tall"), counted as DatasetSummary counts.
+    struct SceneFamilySummary
+    {
+        std::size_t comparedProblems{0};
+        std::size_t unsolvedProblems{0};
+        std::map<std::string, std::size_t> winners;
+        std::map<std::string, double> totalSeconds; ///< per planner, over the solved problems
+        double oracleTotalSeconds{0.0};
+        /// Planner with the lowest total, and its total over the oracle's ("" / 0 if none solved).
+        std::string sbs() const;
+        double sbsOracleRatio() const;
+    };
+
     struct DatasetSummary
     {
         std::size_t problems{0};
@@ -29,6 +43,8 @@ namespace ompl_portfolio
         std::map<std::string, double> totalSeconds;      ///< per planner, over the solved problems
         std::map<std::string, double> solvedRunFraction; ///< per planner, over all its runs
         double timeoutSeconds{0.0};
+        /// Per scene family, for problem lines that name one (empty otherwise).
+        std::map<std::string, SceneFamilySummary> sceneFamilies;
     };
 
     /// Summarise a database. Only problems with runs of every planner that appears in the

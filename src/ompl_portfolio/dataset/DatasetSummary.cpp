@@ -9,6 +9,34 @@
 
 namespace ompl_portfolio
 {
+    namespace
+    {
+        /// Field `generator.scene` of a problem line, "" when it has none.
+        std::string sceneFamilyOf(const std::string &line)
+        {
+            const auto j = nlohmann::json::parse(line, nullptr, false);
+            if (!j.is_object() || !j.contains("generator") || !j["generator"].is_object())
+                return "";
+            const auto &g = j["generator"];
+            return g.contains("scene") && g["scene"].is_string() ? g["scene"].get<std::string>() : "";
+        }
+    } // namespace
+
+    std::string SceneFamilySummary::sbs() const
+    {
+        if (oracleTotalSeconds <= 0.0 || totalSeconds.empty())
+            return "";
+        return std::min_element(totalSeconds.begin(), totalSeconds.end(),
+                                [](const auto &a, const auto &b) { return a.second < b.second; })
+            ->first;
+    }
+
+    double SceneFamilySummary::sbsOracleRatio() const
+    {
+        const std::string best = sbs();
+        return best.empty() ? 0.0 : totalSeconds.at(best) / oracleTotalSeconds;
+    }
+
     DatasetSummary summarize(const LabelDatabase &db)
     {
         DatasetSummary s;
@@ -38,6 +66,11 @@ namespace ompl_portfolio
             s.solvedRunFraction[name] = runs ? static_cast<double>(solved) / static_cast<double>(runs) : 0.0;
         }
 
+        std::map<std::string, std::string> sceneOf; // problem id -> scene family
+        for (const ProblemRecord &record : db.problems())
+            if (std::string scene = sceneFamilyOf(record.line); !scene.empty())
+                sceneOf[record.problem->id()] = std::move(scene);
+
         int minRuns = std::numeric_limits<int>::max();
         for (const auto &[problem, perPlanner] : byProblem)
         {
@@ -49,12 +82,18 @@ namespace ompl_portfolio
             if (perPlanner.size() != s.planners.size())
                 continue;
             ++s.comparedProblems;
+            const auto scene = sceneOf.find(problem);
+            SceneFamilySummary *family = scene == sceneOf.end() ? nullptr : &s.sceneFamilies[scene->second];
+            if (family)
+                ++family->comparedProblems;
             bool anySolved = false;
             for (const auto &[name, stats] : perPlanner)
                 anySolved = anySolved || stats.solved > 0;
             if (!anySolved)
             {
                 ++s.unsolvedProblems;
+                if (family)
+                    ++family->unsolvedProblems;
                 continue;
             }
             // Ties go to the planner listed first (alphabetical), deterministically.
@@ -65,6 +104,13 @@ namespace ompl_portfolio
             s.oracleTotalSeconds += best->second.meanSeconds;
             for (const auto &[name, stats] : perPlanner)
                 s.totalSeconds[name] += stats.meanSeconds;
+            if (family)
+            {
+                ++family->winners[best->first];
+                family->oracleTotalSeconds += best->second.meanSeconds;
+                for (const auto &[name, stats] : perPlanner)
+                    family->totalSeconds[name] += stats.meanSeconds;
+            }
         }
         s.minRunsPerProblemPlanner = byProblem.empty() ? 0 : minRuns;
         if (!s.planners.empty())
@@ -96,6 +142,17 @@ namespace ompl_portfolio
         j["total_s"] = s.totalSeconds;
         j["solved_run_fraction"] = s.solvedRunFraction;
         j["timeout_s"] = s.timeoutSeconds;
+        if (!s.sceneFamilies.empty())
+        {
+            nlohmann::ordered_json families = nlohmann::ordered_json::object();
+            for (const auto &[name, f] : s.sceneFamilies)
+                families[name] = {{"compared_problems", f.comparedProblems},
+                                  {"unsolved_problems", f.unsolvedProblems},
+                                  {"winners", f.winners},
+                                  {"sbs", f.sbs()},
+                                  {"sbs_oracle_ratio", f.sbsOracleRatio()}};
+            j["scene_families"] = families;
+        }
         return j.dump();
     }
 } // namespace ompl_portfolio
