@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/scene/MeshWriter.h"
 #include "ompl_portfolio/scene/TriangleMesh.h"
+#include "support/Scenes.h"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <gtest/gtest.h>
@@ -16,12 +17,7 @@ namespace
 
     WorkspaceObject box(const Eigen::Vector3d &centre, const Eigen::Vector3d &extents, double yaw = 0.0)
     {
-        WorkspaceObject object;
-        object.name = "box";
-        object.pose.position = centre;
-        object.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-        object.extents = extents;
-        return object;
+        return test::boxObject(centre, extents, yaw);
     }
 
     /// The same box as a triangle mesh object (geometry in the object's frame).

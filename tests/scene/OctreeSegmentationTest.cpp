@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/scene/Octree.h"
 #include "ompl_portfolio/scene/SensedScene.h"
+#include "support/Scenes.h"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
@@ -20,12 +21,7 @@ namespace
 
     WorkspaceObject box(const Eigen::Vector3d &centre, const Eigen::Vector3d &extents, double yaw = 0.0)
     {
-        WorkspaceObject object;
-        object.name = "box";
-        object.pose.position = centre;
-        object.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-        object.extents = extents;
-        return object;
+        return test::boxObject(centre, extents, yaw);
     }
 
     Scene sceneOf(std::vector<WorkspaceObject> objects, int dimension = 3)
