@@ -130,6 +130,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/nn/RuntimePredictor.cpp
   src/ompl_portfolio/nn/Applicability.cpp
   src/ompl_portfolio/nn/DefaultModel.cpp
+  src/ompl_portfolio/nn/ModelRegistry.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
   src/ompl_portfolio/planning/PlannerRegistry.cpp
   src/ompl_portfolio/planning/PortfolioPlanner.cpp

@@ -163,6 +163,7 @@ set_tests_properties(RepositoryHygiene PROPERTIES SKIP_RETURN_CODE 77)
 # Arm problems (issue 13): inverse kinematics, the arm family and its generator.
 ompl_portfolio_add_test(test_arm
   SOURCES robot/InverseKinematicsTest.cpp problems/ArmFamilyTest.cpp problems/ArmMoveItTest.cpp
+          problems/ArmPredictionInputsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json fcl Threads::Threads)
 target_compile_definitions(test_arm PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/dataset/LabelDatabase.h"
 #include "ompl_portfolio/nn/train/Calibration.h"
 
@@ -13,7 +14,7 @@ namespace ompl_portfolio::cli
     {
         struct Options
         {
-            std::string model, db, out, stateSpace{"SE2"};
+            std::string model, db, out, stateSpace;
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -22,9 +23,9 @@ namespace ompl_portfolio::cli
         cmd->add_option("model", o->model, "Model file (any kind)")->required();
         cmd->add_option("--db", o->db, "The label database the model was trained on")->required();
         cmd->add_option("--out", o->out, "Model file to write (default: MODEL itself)");
-        cmd->add_option("--state-space", o->stateSpace, "State space type the labels were made in")
-            ->capture_default_str()
-            ->check(CLI::IsMember({"SE2", "SE3"}));
+        cmd->add_option("--state-space", o->stateSpace,
+                        "State space the labels were made in (default: the training problems' own)")
+            ->check(CLI::IsMember({"SE2", "SE3", "JointGroup"}));
         cmd->callback(
             [o]
             {
@@ -36,10 +37,10 @@ namespace ompl_portfolio::cli
                 std::printf(
                     "wrote %s: %s %s scenes, %zu hand-made features (train %zu, validation %zu problems), "
                     "Mahalanobis threshold %.4g, labels %.4g .. %.4g s; %zu of %zu test problems outside\n",
-                    out.c_str(), c.record.sceneDimension == 2 ? "planar" : "spatial",
-                    c.record.stateSpace.c_str(), c.record.featureNames.size(), c.record.trainProblems,
-                    c.record.validationProblems, c.record.distanceThreshold, c.record.labelMinSeconds,
-                    c.record.labelMaxSeconds, c.testOutside, c.testProblems);
+                    out.c_str(), joined(c.record.sceneKinds, "+").c_str(), c.record.stateSpace.c_str(),
+                    c.record.featureNames.size(), c.record.trainProblems, c.record.validationProblems,
+                    c.record.distanceThreshold, c.record.labelMinSeconds, c.record.labelMaxSeconds,
+                    c.testOutside, c.testProblems);
             });
     }
 } // namespace ompl_portfolio::cli

@@ -18,7 +18,11 @@ namespace ompl_portfolio::cli
         /// Error naming the option, never a silently dropped layer.
         std::vector<std::vector<int>> parseLayers(const std::string &text, const char *option)
         {
-            const auto bad = [&] { return Error(std::string(option) + " must be widths like 64,64/32,32 (each in [1, 65536]), got '" + text + "'"); };
+            const auto bad = [&]
+            {
+                return Error(std::string(option) +
+                             " must be widths like 64,64/32,32 (each in [1, 65536]), got '" + text + "'");
+            };
             std::vector<std::vector<int>> layers;
             std::stringstream layerStream(text);
             std::string layer;
@@ -51,7 +55,8 @@ namespace ompl_portfolio::cli
                 for (std::size_t i = 0; i < layers[l].size(); ++i)
                     canonical += (i == 0 ? (l == 0 ? "" : "/") : ",") + std::to_string(layers[l][i]);
             if (layers.empty() || canonical != text ||
-                std::any_of(layers.begin(), layers.end(), [](const std::vector<int> &l) { return l.empty(); }))
+                std::any_of(layers.begin(), layers.end(),
+                            [](const std::vector<int> &l) { return l.empty(); }))
                 throw bad();
             return layers;
         }
@@ -62,7 +67,8 @@ namespace ompl_portfolio::cli
         struct Options
         {
             std::string db, out, model{"gnn"}, task{"regress"}, edgeConv{"64,64/32,32"}, head{"64"},
-                aggregation{"mean"}, readout{"mean"}, globalFeatures{"none"}, globalBranch{"32"};
+                aggregation{"mean"}, readout{"mean"}, globalFeatures{"auto"}, globalBranch{"32"},
+                schema{"auto"};
             std::vector<std::string> planners;
             TrainOptions train;
             FcTrainOptions fc; ///< only its grid settings are read from the command line
@@ -96,9 +102,15 @@ namespace ompl_portfolio::cli
             ->check(CLI::IsMember({"sum", "mean", "sqrt"}))
             ->capture_default_str();
         cmd->add_option("--global-features", o->globalFeatures,
-                        "gnn: per-problem inputs beside the graph: none, or hand-made (the tree "
-                        "baseline's features, through a fully-connected branch)")
-            ->check(CLI::IsMember({"none", "hand-made"}))
+                        "gnn: per-problem inputs beside the graph, through a fully-connected branch: none, "
+                        "hand-made (the planar tree baseline's features), joints (an arm's start and goal "
+                        "joint values, the paper's joint branch); auto: joints for arm data, else none")
+            ->check(CLI::IsMember({"auto", "none", "hand-made", "joints"}))
+            ->capture_default_str();
+        cmd->add_option("--schema", o->schema,
+                        "gnn: node features, planar8 or spatial13 (the paper's 2D and 3D graphs); auto: "
+                        "spatial13 with k = 4 (unless --k is given) for 3D scenes, else planar8")
+            ->check(CLI::IsMember({"auto", "planar8", "spatial13"}))
             ->capture_default_str();
         cmd->add_option("--global-branch", o->globalBranch, "gnn: widths of the global features' branch")
             ->capture_default_str();
@@ -119,7 +131,7 @@ namespace ompl_portfolio::cli
         cmd->add_option("--split-seed", o->train.splitSeed, "Train/validation/test split seed")
             ->capture_default_str();
         cmd->callback(
-            [o]
+            [o, cmd]
             {
                 TrainOptions options = o->train;
                 options.task = predictionTaskFromString(o->task);
@@ -130,7 +142,7 @@ namespace ompl_portfolio::cli
                 options.head = head[0];
                 options.aggregation = aggregationFromString(o->aggregation);
                 options.readout = readoutFromString(o->readout);
-                options.globalFeatures = globalFeaturesFromString(o->globalFeatures);
+                const bool kGiven = cmd->count("--k") > 0;
                 const auto branch = parseLayers(o->globalBranch, "--global-branch");
                 if (branch.size() != 1)
                     throw Error("--global-branch must be one list of widths, e.g. 32 or 64,32");
@@ -145,6 +157,17 @@ namespace ompl_portfolio::cli
                 };
                 const LabelDatabase db(o->db, LabelDatabase::Mode::ReadOnly);
                 const RuntimeDataset dataset = loadDataset(db, o->planners);
+                if (dataset.problems.empty())
+                    throw Error("label database '" + o->db + "' has no labelled problems for these planners");
+                const Scene first = dataset.problems.front().problem->scene();
+                options.globalFeatures = o->globalFeatures == "auto"
+                                             ? (first.robot ? GlobalFeatures::Joints : GlobalFeatures::None)
+                                             : globalFeaturesFromString(o->globalFeatures);
+                const bool spatial =
+                    o->schema == "spatial13" || (o->schema == "auto" && first.dimension == 3);
+                options.graph.schema = spatial ? FeatureSchema::Spatial13 : FeatureSchema::Planar8;
+                if (spatial && o->schema == "auto" && !kGiven)
+                    options.graph.k = 4; // the paper's 3D graphs
                 if (o->model == "trees")
                 {
                     if (options.task != PredictionTask::Regress)

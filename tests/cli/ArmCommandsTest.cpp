@@ -49,7 +49,7 @@ namespace
         const test::ProcessResult bench =
             runCli({"benchmark", cfg, "--out", dir.file("bench"), "--seed", "1"});
         expectSuccess(bench);
-        EXPECT_NE((bench.out + bench.err).find("this one is spatial"), std::string::npos) << describe(bench);
+        EXPECT_NE((bench.out + bench.err).find("no registered model fits arm:"), std::string::npos) << describe(bench);
 
         const std::string svg = dir.file("arm.svg");
         const std::string id = readProblemFile(problems)[0].problem->id();

@@ -72,9 +72,9 @@ TEST(Applicability, RecordsTheTrainingSplitAndAcceptsEveryValidationProblem)
 {
     const Calibrated &c = shared();
     const Applicability &a = c.record;
-    EXPECT_EQ(a.sceneDimension, 2);
+    EXPECT_EQ(a.sceneKinds, std::vector<std::string>{"planar"});
     EXPECT_EQ(a.stateSpace, "SE2");
-    EXPECT_EQ(a.featureNames, handMadeFeatureNames());
+    EXPECT_EQ(a.featureNames, handMadeFeatureNames(FeatureSet::Planar));
     EXPECT_EQ(a.trainProblems, 40u);
     EXPECT_EQ(a.validationProblems, 10u);
     EXPECT_EQ(a.dataFingerprint, "0123456789abcdef");
@@ -101,7 +101,7 @@ TEST(Applicability, SaysWhyAProblemIsOutside)
 
     Scene spatial = inside.scene();
     spatial.dimension = 3;
-    EXPECT_NE(a.outsideReason(spatial, "SE2").find("trained on planar scenes, this one is spatial"),
+    EXPECT_NE(a.outsideReason(spatial, "SE2").find("trained on planar scenes, this problem's scene is spatial"),
               std::string::npos);
     EXPECT_NE(
         a.outsideReason(inside.scene(), "SE3").find("trained in SE2 state spaces, this problem's is SE3"),
@@ -229,7 +229,7 @@ TEST(Applicability, TheShippedModelsCarryARecordOfTheirTrainingData)
         EXPECT_EQ(record.dataFingerprint, document["training"]["data_fingerprint"].get<std::string>())
             << name;
         EXPECT_EQ(record.labelMaxSeconds, 1.0) << name; // data/nav2d's labelling limit
-        EXPECT_EQ(record.sceneDimension, 2) << name;
+        EXPECT_EQ(record.sceneKinds, std::vector<std::string>{"planar"}) << name;
         EXPECT_EQ(record.stateSpace, "SE2") << name;
     }
 }

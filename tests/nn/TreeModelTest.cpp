@@ -62,7 +62,7 @@ TEST(ProblemFeatures, RecoverBarriersAndGapsFromTheScene)
     // One barrier outside [start x, goal x], with a wide gap.
     p.obstacles.push_back({{0.85, 0.2, 0.0}, 0.02, 0.4});
     const auto f = handMadeFeatures(p.scene());
-    ASSERT_EQ(f.size(), handMadeFeatureNames().size());
+    ASSERT_EQ(f.size(), handMadeFeatureNames(FeatureSet::Planar).size());
     EXPECT_FLOAT_EQ(f[0], 3);      // obstacles
     EXPECT_FLOAT_EQ(f[1], 2);      // barriers
     EXPECT_FLOAT_EQ(f[2], 1);      // crossed
@@ -130,7 +130,8 @@ TEST(TreeModel, CorruptedFilesAreClearErrors)
 namespace
 {
     /// A trees model text with booster 0's JSON edited by `edit`, checksum recomputed.
-    std::string withBooster(const std::string &text, const std::function<void(nlohmann::ordered_json &)> &edit)
+    std::string withBooster(const std::string &text,
+                            const std::function<void(nlohmann::ordered_json &)> &edit)
     {
         nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
         nlohmann::ordered_json booster = nlohmann::ordered_json::parse(j["boosters"][0].get<std::string>());
@@ -167,37 +168,47 @@ TEST(TreeModel, BoosterIsValidatedBeforeXGBoostSeesIt)
     const std::string tree0 = "learner.gradient_booster.model.trees[0].";
     EXPECT_EQ(treeLoadError(withBooster(text, [](auto &) {})), "no error");
     // Was a SIGSEGV inside XGBoost.
-    EXPECT_EQ(treeLoadError(withBooster(text,
-                                        [](auto &b)
-                                        { b["learner"]["gradient_booster"]["model"]["trees"][0]["split_indices"][0] = 1000000000; })),
-              "model 't.json': field 'boosters': booster 0: field '" + tree0 +
-                  "split_indices[0]' must be a feature index in [0, 10), found 1000000000");
-    EXPECT_EQ(treeLoadError(withBooster(text,
-                                        [](auto &b)
-                                        { b["learner"]["gradient_booster"]["model"]["trees"][0]["left_children"][0] = 7777; })),
-              "model 't.json': field 'boosters': booster 0: field '" + tree0 +
-                  "left_children[0]' must be -1 for a leaf or an unused node id in (0, " +
-                  [&] {
-                      const auto b = nlohmann::json::parse(nlohmann::json::parse(text)["boosters"][0].get<std::string>());
-                      return std::to_string(b["learner"]["gradient_booster"]["model"]["trees"][0]["left_children"].size());
-                  }() + "), found 7777");
-    const std::string shortened = treeLoadError(withBooster(
-        text, [](auto &b) { b["learner"]["gradient_booster"]["model"]["trees"][0]["split_conditions"].erase(0); }));
-    EXPECT_NE(shortened.find("field '" + tree0 + "split_conditions' must be an array of "), std::string::npos) << shortened;
-    const std::string trees = treeLoadError(withBooster(
-        text, [](auto &b) { b["learner"]["gradient_booster"]["model"]["gbtree_model_param"]["num_trees"] = "3"; }));
+    EXPECT_EQ(
+        treeLoadError(withBooster(
+            text, [](auto &b)
+            { b["learner"]["gradient_booster"]["model"]["trees"][0]["split_indices"][0] = 1000000000; })),
+        "model 't.json': field 'boosters': booster 0: field '" + tree0 +
+            "split_indices[0]' must be a feature index in [0, 10), found 1000000000");
+    EXPECT_EQ(
+        treeLoadError(withBooster(
+            text, [](auto &b)
+            { b["learner"]["gradient_booster"]["model"]["trees"][0]["left_children"][0] = 7777; })),
+        "model 't.json': field 'boosters': booster 0: field '" + tree0 +
+            "left_children[0]' must be -1 for a leaf or an unused node id in (0, " +
+            [&]
+            {
+                const auto b =
+                    nlohmann::json::parse(nlohmann::json::parse(text)["boosters"][0].get<std::string>());
+                return std::to_string(
+                    b["learner"]["gradient_booster"]["model"]["trees"][0]["left_children"].size());
+            }() +
+            "), found 7777");
+    const std::string shortened = treeLoadError(
+        withBooster(text, [](auto &b)
+                    { b["learner"]["gradient_booster"]["model"]["trees"][0]["split_conditions"].erase(0); }));
+    EXPECT_NE(shortened.find("field '" + tree0 + "split_conditions' must be an array of "), std::string::npos)
+        << shortened;
+    const std::string trees = treeLoadError(
+        withBooster(text, [](auto &b)
+                    { b["learner"]["gradient_booster"]["model"]["gbtree_model_param"]["num_trees"] = "3"; }));
     EXPECT_NE(trees.find("num_trees' must be"), std::string::npos) << trees;
     const std::string features = treeLoadError(
         withBooster(text, [](auto &b) { b["learner"]["learner_model_param"]["num_feature"] = "11"; }));
-    EXPECT_NE(features.find("learner.learner_model_param.num_feature' must be \"10\""), std::string::npos) << features;
+    EXPECT_NE(features.find("learner.learner_model_param.num_feature' must be \"10\""), std::string::npos)
+        << features;
 }
 
 TEST(TreeModel, MutatedBoostersNeverCrashAndErrorsAreOneLine)
 {
     const std::string &text = trainedTreesText();
     SplitMix64 rng(99);
-    const char *arrays[] = {"left_children", "right_children", "parents", "split_indices", "split_type",
-                            "default_left"};
+    const char *arrays[] = {"left_children", "right_children", "parents",
+                            "split_indices", "split_type",     "default_left"};
     for (int trial = 0; trial < 60; ++trial)
     {
         const char *key = arrays[rng.next() % 6];
@@ -205,13 +216,14 @@ TEST(TreeModel, MutatedBoostersNeverCrashAndErrorsAreOneLine)
         const std::int64_t values[] = {-2, -1, 0, 1, 5, 9, 10, 2147483647, 1000000000};
         const std::int64_t value = values[rng.next() % 9];
         const std::uint64_t node = rng.next();
-        const std::string message = treeLoadError(withBooster(
-            text,
-            [&](auto &b)
-            {
-                auto &list = b["learner"]["gradient_booster"]["model"]["trees"][tree][key];
-                list[node % list.size()] = value;
-            }));
+        const std::string message =
+            treeLoadError(withBooster(text,
+                                      [&](auto &b)
+                                      {
+                                          auto &list =
+                                              b["learner"]["gradient_booster"]["model"]["trees"][tree][key];
+                                          list[node % list.size()] = value;
+                                      }));
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }
 }

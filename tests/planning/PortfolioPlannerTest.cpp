@@ -168,7 +168,8 @@ TEST_F(PortfolioPlannerTest, ParametersAreDeclaredTheOmplWay)
     EXPECT_EQ(planner.getScheduleFactor(), 2.0);
     takeRefusedParameterReason();
     EXPECT_FALSE(planner.params().setParam("children", "Nope"));
-    EXPECT_EQ(takeRefusedParameterReason().rfind("unknown planner 'Nope' (known: ", 0), 0u); // for the .cfg runner
+    EXPECT_EQ(takeRefusedParameterReason().rfind("unknown planner 'Nope' (known: ", 0),
+              0u); // for the .cfg runner
     EXPECT_EQ(takeRefusedParameterReason(), "");
     EXPECT_EQ(planner.getChildren(), "RRTConnect,RRT");
     EXPECT_FALSE(planner.params().setParam("fallback", "Nope"));
@@ -539,7 +540,7 @@ TEST_F(PortfolioPlannerTest, TheShippedModelKnowsWhatItWasTrainedOn)
     PortfolioPlanner planner(context.si);
     planner.setup();
     ASSERT_NE(planner.applicability(), nullptr) << "the compiled-in model has no applicability section";
-    EXPECT_EQ(planner.applicability()->sceneDimension, 2);
+    EXPECT_EQ(planner.applicability()->sceneKinds, std::vector<std::string>{"planar"});
     EXPECT_EQ(planner.applicability()->stateSpace, "SE2");
 
     // Ten barriers: more than the training data ever had.

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <ompl/base/StateSpace.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,11 +25,13 @@ namespace ompl_portfolio
     {
         static constexpr const char *kFormat = "ompl_portfolio.applicability/1";
 
-        /// 2 (planar scenes) or 3 (spatial).
-        int sceneDimension{2};
-        /// The state space type the labels were made in: "SE2", "SE3" (stateSpaceTypeName()).
+        /// The scene kinds (sceneKind()) of the training split: {"planar"}, {"spatial"}, or one
+        /// "arm:ROBOT" per robot. A scene of another kind is outside.
+        std::vector<std::string> sceneKinds{"planar"};
+        /// The state space the labels were made in: "SE2", "SE3", "JointGroup" (stateSpaceName()).
         std::string stateSpace{"SE2"};
-        /// handMadeFeatureNames() when the record was made; a reader checks they still agree.
+        /// handMadeFeatureNames() of the scenes' feature set when the record was made; a reader
+        /// checks they are still this program's.
         std::vector<std::string> featureNames;
         /// Per feature, the smallest and largest value on the training split.
         std::vector<double> featureMin, featureMax;
@@ -74,6 +78,9 @@ namespace ompl_portfolio
 
     /// "SE2", "SE3", "RealVector", ... for an OMPL state space type (ompl::base::StateSpaceType).
     std::string stateSpaceTypeName(int type);
+    /// stateSpaceTypeName() of the space's type, or "JointGroup" for an arm's joint space
+    /// (robot::GroupStateSpace, a compound space of type unknown to OMPL).
+    std::string stateSpaceName(const ompl::base::StateSpace &space);
 
     /// The model document `modelText` with `record` as its `applicability` section (replacing
     /// one already there) and its checksum recomputed; every other byte of meaning unchanged.

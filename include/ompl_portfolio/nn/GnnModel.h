@@ -19,16 +19,18 @@ namespace ompl_portfolio
     /// tree baseline's hand-made features (graph/ProblemFeatures.h) - scalars a graph of
     /// boxes only implies (the narrowest gap on the way, how many barriers lie between start and
     /// goal) and that decide how far apart easy problems' times are.
+    /// Joints: an arm's start then goal joint values (Scene::robot), the paper's joint branch.
     enum class GlobalFeatures
     {
         None,
-        HandMade
+        HandMade,
+        Joints
     };
     std::string toString(GlobalFeatures features);
     /// Throws Error listing the accepted names.
     GlobalFeatures globalFeaturesFromString(const std::string &text);
-    /// How many inputs `features` gives the global branch.
-    int globalFeatureCount(GlobalFeatures features);
+    /// How many inputs `features` gives the global branch (Joints: for a group of `groupJoints`).
+    int globalFeatureCount(GlobalFeatures features, int groupJoints = 0);
 
     /// A trained EdgeConv runtime predictor: network, graph construction, feature and output
     /// normalisation, planner names, and how it was trained. Saved as one self-describing,
@@ -37,7 +39,8 @@ namespace ompl_portfolio
     {
     public:
         /// Throws Error unless the architecture's sizes fit the schema, the planners and
-        /// `global` (architecture.globalInputs == globalFeatureCount(global)).
+        /// `global` (architecture.globalInputs == globalFeatureCount(global); for Joints any
+        /// positive even count).
         GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
                  std::vector<std::string> planners, GlobalFeatures global = GlobalFeatures::None);
 
@@ -60,8 +63,10 @@ namespace ompl_portfolio
         /// Raw outputs for an already-built graph (normalises features itself). `globalInputs`
         /// (globalFeatureCount() values, not normalised) is required if the model has global
         /// features and ignored otherwise.
-        void predictGraph(const WorkspaceGraph &graph, double *scores, const float *globalInputs = nullptr) const;
-        /// The un-normalised global inputs of `scene` (empty for GlobalFeatures::None).
+        void predictGraph(const WorkspaceGraph &graph, double *scores,
+                          const float *globalInputs = nullptr) const;
+        /// The un-normalised global inputs of `scene` (empty for GlobalFeatures::None). Throws
+        /// Error if the scene does not have them (no robot, another joint count).
         std::vector<float> globalInputsOf(const Scene &scene) const;
 
         GnnNetwork &network() { return network_; }

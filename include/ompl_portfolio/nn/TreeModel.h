@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "ompl_portfolio/graph/ProblemFeatures.h"
+
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <cstdint>
@@ -55,6 +57,8 @@ namespace ompl_portfolio
         friend TreeModel trainTrees(const RuntimeDataset &dataset, const TreeOptions &options);
 
         std::vector<std::string> planners_;
+        /// The hand-made features the trees read (a planar model cannot read an arm scene).
+        FeatureSet featureSet_{FeatureSet::Planar};
         std::vector<Booster> boosters_;        ///< one per planner
         std::vector<std::string> boosterJson_; ///< each booster as XGBoost's JSON model
         /// XGBoost's DMatrix-based prediction is not documented as thread-safe: serialise it.

@@ -23,7 +23,9 @@ namespace ompl_portfolio
 
     /// A meta-planner: predicts which child planner will solve the problem fastest and lets it
     /// solve. The workspace scene comes from a scene provider (see sceneProviders()), the
-    /// prediction from a RuntimePredictor (by default the model compiled into the library).
+    /// prediction from a RuntimePredictor: by default the registered model (nn/ModelRegistry.h:
+    /// the compiled-in one and installed files) that fits the problem's state space and scene
+    /// kind - a planar model for SE(2) problems, an arm model for its robots.
     ///
     /// The children solve the portfolio's own problem definition with the caller's termination
     /// condition, so the selection time counts inside the caller's budget and each solution
@@ -48,7 +50,7 @@ namespace ompl_portfolio
     class PortfolioPlanner : public ompl::base::Planner
     {
     public:
-        /// Uses the compiled-in default model unless the `model` parameter names a file.
+        /// Uses the registered models (ModelRegistry) unless the `model` parameter names a file.
         explicit PortfolioPlanner(const ompl::base::SpaceInformationPtr &si);
         /// Uses `predictor` (for instance one model shared by many planners).
         PortfolioPlanner(const ompl::base::SpaceInformationPtr &si,
@@ -67,7 +69,7 @@ namespace ompl_portfolio
         /// so every ompl::tools::Benchmark run records the decision.
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        /// Parameter `model`: model file; empty (default) for the compiled-in model. Loaded at
+        /// Parameter `model`: model file; empty (default) for the registered models. Loaded at
         /// once: throws Error (naming the file) if it does not load, and then keeps the model it had.
         void setModel(const std::string &path);
         const std::string &getModel() const { return modelPath_; }

@@ -40,9 +40,17 @@ namespace ompl_portfolio
     /// z from -0.6) grown to hold every object.
     Eigen::AlignedBox3d armSceneBounds(const std::vector<WorkspaceObject> &objects);
 
-    /// The scene of an arm planning problem (dimension 3): the obstacles and the robot's links
-    /// at the problem's first start state, as armWorkspaceObjects. The state space must be the
-    /// robot::GroupStateSpace of `group`; the joints outside the group keep `base`.
+    /// The scene of an arm problem (dimension 3): armWorkspaceObjects at `start` (group values over
+    /// `base`), bounds by armSceneBounds, and Scene::robot with both joint vectors and the
+    /// end-effector points. `goal` may be empty (a goal that is not one state): the scene then
+    /// has no goal joints and goalTip equals startTip.
+    Scene armScene(const robot::RobotModel &model, const robot::PlanningGroup &group,
+                   const std::vector<double> &base, const std::vector<ArmObstacle> &obstacles,
+                   const std::vector<double> &start, const std::vector<double> &goal);
+    /// The scene of an arm planning problem: armScene() at the problem's first start state and,
+    /// when the goal is a state (ompl::base::GoalState, or the first of ompl::base::GoalStates), that goal.
+    /// The state space must be the robot::GroupStateSpace of `group`; the joints outside the group keep
+    /// `base`.
     class ArmSceneProvider : public SceneProvider
     {
     public:

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,18 @@ namespace ompl_portfolio
         std::shared_ptr<const fcl::CollisionGeometry<double>> geometry;
     };
 
+    /// The robot of an arm problem and where its planning group starts and ends. The workspace
+    /// objects show the links at the start only (the paper's graph); the joint vectors feed the
+    /// network's joint branch and the end-effector points the hand-made arm features.
+    struct RobotQuery
+    {
+        std::string robot; ///< the URDF's robot name: models are registered per robot
+        std::string group;
+        std::vector<double> start, goal; ///< group joint values, in group order
+        /// Origin of the group's last moving link at start and goal, in the workspace frame.
+        Eigen::Vector3d startTip{Eigen::Vector3d::Zero()}, goalTip{Eigen::Vector3d::Zero()};
+    };
+
     /// A set of workspace objects inside axis-aligned workspace bounds.
     struct Scene
     {
@@ -74,12 +87,19 @@ namespace ompl_portfolio
         int dimension{2};
         Eigen::AlignedBox3d bounds;
         std::vector<WorkspaceObject> objects;
+        /// Set for arm problems (a scene of a robot's links and obstacles), empty otherwise.
+        std::optional<RobotQuery> robot;
 
         std::size_t count(ObjectKind kind) const;
     };
 
+    /// What kind of scene a model must have been trained on to fit this one: "planar",
+    /// "spatial" (a rigid body in 3D) or "arm:ROBOT" (the robot's name).
+    std::string sceneKind(const Scene &scene);
+
     /// Content fingerprint of a scene (FNV-1a over the dimension, bounds and every object's
-    /// kind, pose, extents and shape kind, in order; names and FCL geometry are not hashed).
+    /// kind, pose, extents and shape kind, in order, then an arm's robot, group, joint vectors
+    /// and end-effector points; names and FCL geometry are not hashed).
     /// Equal scenes hash equally on every platform; it identifies a problem to label-keyed
     /// predictors such as the oracle.
     std::uint64_t sceneFingerprint(const Scene &scene);

@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/graph/ProblemFeatures.h"
+#include "ompl_portfolio/robot/GroupStateSpace.h"
 #include "ModelDocument.h"
 
 #include <ompl/base/StateSpaceTypes.h>
@@ -28,9 +29,20 @@ namespace ompl_portfolio
             return out.str();
         }
 
-        const char *sceneKindName(int dimension)
+        /// "planar scenes", "arm scenes of robot 'fetch'", ... for messages.
+        std::string describeKind(const std::string &kind)
         {
-            return dimension == 2 ? "planar" : "spatial";
+            if (kind.rfind("arm:", 0) == 0)
+                return "arm scenes of robot '" + kind.substr(4) + "'";
+            return kind + " scenes";
+        }
+
+        std::string describeKinds(const std::vector<std::string> &kinds)
+        {
+            std::string text;
+            for (const std::string &kind : kinds)
+                text += (text.empty() ? "" : " and ") + describeKind(kind);
+            return text;
         }
 
         /// Tolerance around [lo, hi]: a fraction of the span, never below a relative epsilon
@@ -104,6 +116,13 @@ namespace ompl_portfolio
         };
     } // namespace
 
+    std::string stateSpaceName(const ompl::base::StateSpace &space)
+    {
+        if (dynamic_cast<const robot::GroupStateSpace *>(&space))
+            return "JointGroup";
+        return stateSpaceTypeName(space.getType());
+    }
+
     std::string stateSpaceTypeName(int type)
     {
         switch (type)
@@ -141,9 +160,12 @@ namespace ompl_portfolio
 
     std::string Applicability::outsideReason(const Scene &scene, const std::string &space) const
     {
-        if (scene.dimension != sceneDimension)
-            return std::string("the model was trained on ") + sceneKindName(sceneDimension) +
-                   " scenes, this one is " + sceneKindName(scene.dimension);
+        const std::string kind = sceneKind(scene);
+        if (std::find(sceneKinds.begin(), sceneKinds.end(), kind) == sceneKinds.end())
+            return "the model was trained on " + describeKinds(sceneKinds) + ", this problem's scene is " +
+                   (kind.rfind("arm:", 0) == 0
+                        ? "of robot '" + kind.substr(4) + "', which no training problem had"
+                        : kind);
         if (space != stateSpace)
             return "the model was trained in " + stateSpace + " state spaces, this problem's is " + space;
         std::vector<float> features;
@@ -195,7 +217,15 @@ namespace ompl_portfolio
     {
         ordered_json j;
         j["format"] = kFormat;
-        j["scene"] = sceneKindName(sceneDimension);
+        const bool arm = !sceneKinds.empty() && sceneKinds.front().rfind("arm:", 0) == 0;
+        j["scene"] = arm ? std::string("arm") : sceneKinds.front();
+        if (arm)
+        {
+            std::vector<std::string> robots;
+            for (const std::string &kind : sceneKinds)
+                robots.push_back(kind.substr(4));
+            j["robots"] = robots;
+        }
         j["state_space"] = stateSpace;
         j["data_fingerprint"] = dataFingerprint;
         j["train_problems"] = trainProblems;
@@ -231,9 +261,25 @@ namespace ompl_portfolio
         if (format != kFormat)
             r.fail("format", "is '" + format + "', this program reads '" + std::string(kFormat) + "'");
         const std::string scene = r.text(j, "", "scene");
-        if (scene != "planar" && scene != "spatial")
-            r.fail("scene", "must be \"planar\" or \"spatial\"");
-        a.sceneDimension = scene == "planar" ? 2 : 3;
+        if (scene != "planar" && scene != "spatial" && scene != "arm")
+            r.fail("scene", "must be \"planar\", \"spatial\" or \"arm\"");
+        a.sceneKinds.clear();
+        if (scene == "arm")
+        {
+            const ordered_json &robots = r.at(j, "", "robots");
+            if (!robots.is_array() || robots.empty())
+                r.fail("robots", "must be a non-empty array of robot names");
+            for (const ordered_json &robot : robots)
+            {
+                if (!robot.is_string() || robot.get<std::string>().empty())
+                    r.fail("robots", "must hold robot names (non-empty strings)");
+                a.sceneKinds.push_back("arm:" + robot.get<std::string>());
+            }
+        }
+        else
+            a.sceneKinds.push_back(scene);
+        const FeatureSet set = scene == "arm" ? FeatureSet::Arm : FeatureSet::Planar;
+        const std::vector<std::string> &expected = handMadeFeatureNames(set);
         a.stateSpace = r.text(j, "", "state_space");
         a.dataFingerprint = r.text(j, "", "data_fingerprint");
         a.trainProblems = r.count(j, "", "train_problems");
@@ -243,15 +289,15 @@ namespace ompl_portfolio
         if (r.text(f, "features.", "source") != "hand-made")
             r.fail("features.source", "must be \"hand-made\"");
         const ordered_json &names = r.at(f, "features.", "names");
-        if (!names.is_array() || names.size() != handMadeFeatureNames().size())
-            r.fail("features.names",
-                   "must list the " + std::to_string(handMadeFeatureNames().size()) + " hand-made features");
+        if (!names.is_array() || names.size() != expected.size())
+            r.fail("features.names", "must list the " + std::to_string(expected.size()) + " " +
+                                         toString(set) + " hand-made features");
         for (std::size_t i = 0; i < names.size(); ++i)
         {
-            if (!names[i].is_string() || names[i].get<std::string>() != handMadeFeatureNames()[i])
-                r.fail("features.names", "must be the hand-made features of this program, in order (" +
-                                             std::to_string(i) + ": expected '" + handMadeFeatureNames()[i] +
-                                             "')");
+            if (!names[i].is_string() || names[i].get<std::string>() != expected[i])
+                r.fail("features.names", std::string("must be the ") + toString(set) +
+                                             " hand-made features of this program, in order (" +
+                                             std::to_string(i) + ": expected '" + expected[i] + "')");
             a.featureNames.push_back(names[i].get<std::string>());
         }
         const std::size_t n = a.featureNames.size();

@@ -21,7 +21,15 @@ namespace ompl_portfolio
 
     std::string toString(GlobalFeatures features)
     {
-        return features == GlobalFeatures::HandMade ? "hand-made" : "none";
+        switch (features)
+        {
+        case GlobalFeatures::HandMade:
+            return "hand-made";
+        case GlobalFeatures::Joints:
+            return "joints";
+        default:
+            return "none";
+        }
     }
 
     GlobalFeatures globalFeaturesFromString(const std::string &text)
@@ -30,12 +38,22 @@ namespace ompl_portfolio
             return GlobalFeatures::None;
         if (text == "hand-made")
             return GlobalFeatures::HandMade;
-        throw Error("unknown global features '" + text + "' (expected none or hand-made)");
+        if (text == "joints")
+            return GlobalFeatures::Joints;
+        throw Error("unknown global features '" + text + "' (expected none, hand-made or joints)");
     }
 
-    int globalFeatureCount(GlobalFeatures features)
+    int globalFeatureCount(GlobalFeatures features, int groupJoints)
     {
-        return features == GlobalFeatures::HandMade ? static_cast<int>(handMadeFeatureNames().size()) : 0;
+        switch (features)
+        {
+        case GlobalFeatures::HandMade:
+            return static_cast<int>(handMadeFeatureNames(FeatureSet::Planar).size());
+        case GlobalFeatures::Joints:
+            return 2 * groupJoints;
+        default:
+            return 0;
+        }
     }
 
     GnnModel::GnnModel(GnnArchitecture architecture, GraphOptions graph, PredictionTask task,
@@ -44,9 +62,17 @@ namespace ompl_portfolio
           global_(global)
     {
         const GnnArchitecture &a = network_.architecture();
-        if (a.globalInputs != globalFeatureCount(global_))
-            throw Error("the network takes " + std::to_string(a.globalInputs) + " global inputs but global features " +
-                        toString(global_) + " are " + std::to_string(globalFeatureCount(global_)));
+        if (global_ == GlobalFeatures::Joints)
+        {
+            if (a.globalInputs <= 0 || a.globalInputs % 2 != 0)
+                throw Error(
+                    "the network takes " + std::to_string(a.globalInputs) +
+                    " global inputs but joint features are start and goal values (a positive even count)");
+        }
+        else if (a.globalInputs != globalFeatureCount(global_))
+            throw Error("the network takes " + std::to_string(a.globalInputs) +
+                        " global inputs but global features " + toString(global_) + " are " +
+                        std::to_string(globalFeatureCount(global_)));
         if (a.nodeFeatures != featureCount(graph_.schema))
             throw Error("the network takes " + std::to_string(a.nodeFeatures) + " node features but schema " +
                         toString(graph_.schema) + " has " + std::to_string(featureCount(graph_.schema)));
@@ -63,7 +89,29 @@ namespace ompl_portfolio
 
     std::vector<float> GnnModel::globalInputsOf(const Scene &scene) const
     {
-        return global_ == GlobalFeatures::HandMade ? handMadeFeatures(scene) : std::vector<float>{};
+        const int expected = network_.architecture().globalInputs;
+        std::vector<float> values;
+        if (global_ == GlobalFeatures::Joints)
+        {
+            const std::size_t joints = static_cast<std::size_t>(expected / 2);
+            if (!scene.robot)
+                throw Error("the model reads start and goal joint values; this scene has no robot");
+            const RobotQuery &r = *scene.robot;
+            if (r.start.size() != joints || r.goal.size() != joints)
+                throw Error("the model reads " + std::to_string(joints) +
+                            " start and goal joint values; group '" + r.group + "' of robot '" + r.robot +
+                            "' has " + std::to_string(r.start.size()) + " start and " +
+                            std::to_string(r.goal.size()) + " goal values");
+            values.assign(r.start.begin(), r.start.end());
+            values.insert(values.end(), r.goal.begin(), r.goal.end());
+        }
+        else if (global_ == GlobalFeatures::HandMade)
+        {
+            if (featureSetOf(scene) != FeatureSet::Planar)
+                throw Error("the model reads planar hand-made features; this is an arm scene");
+            values = handMadeFeatures(scene);
+        }
+        return values;
     }
 
     void GnnModel::predictGraph(const WorkspaceGraph &graph, double *scores, const float *globalInputs) const

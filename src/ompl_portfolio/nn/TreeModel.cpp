@@ -34,7 +34,9 @@ namespace ompl_portfolio
         class BoosterChecker
         {
         public:
-            BoosterChecker(std::size_t booster, std::size_t features) : booster_(booster), features_(features) {}
+            BoosterChecker(std::size_t booster, std::size_t features) : booster_(booster), features_(features)
+            {
+            }
 
             void check(const std::string &text) const
             {
@@ -54,16 +56,18 @@ namespace ompl_portfolio
                 }
                 const ordered_json &version = at(j, "version", "");
                 if (!version.is_array() || version.size() != 3 ||
-                    !std::all_of(version.begin(), version.end(), [](const ordered_json &v) { return v.is_number_unsigned(); }))
+                    !std::all_of(version.begin(), version.end(),
+                                 [](const ordered_json &v) { return v.is_number_unsigned(); }))
                     fail("version", "must be an array of 3 non-negative integers");
                 const ordered_json &learner = object(j, "learner", "");
                 for (const char *names : {"feature_names", "feature_types"})
                 {
                     const ordered_json &list = at(learner, names, "learner.");
                     if (!list.is_array() || !(list.empty() || list.size() == features_) ||
-                        !std::all_of(list.begin(), list.end(), [](const ordered_json &v) { return v.is_string(); }))
-                        fail(std::string("learner.") + names, "must be an array of " + std::to_string(features_) +
-                                                                  " names or empty");
+                        !std::all_of(list.begin(), list.end(),
+                                     [](const ordered_json &v) { return v.is_string(); }))
+                        fail(std::string("learner.") + names,
+                             "must be an array of " + std::to_string(features_) + " names or empty");
                 }
                 const ordered_json &param = object(learner, "learner_model_param", "learner.");
                 requireNumberText(param, "num_feature", "learner.learner_model_param.", features_);
@@ -72,7 +76,8 @@ namespace ompl_portfolio
                     requireNumberText(param, "num_target", "learner.learner_model_param.", 1);
                 const std::string baseScore = string(param, "base_score", "learner.learner_model_param.");
                 if (!finiteNumberText(baseScore))
-                    fail("learner.learner_model_param.base_score", "must be a finite number, found '" + baseScore + "'");
+                    fail("learner.learner_model_param.base_score",
+                         "must be a finite number, found '" + baseScore + "'");
                 const ordered_json &objective = object(learner, "objective", "learner.");
                 if (string(objective, "name", "learner.objective.") != "reg:squarederror")
                     fail("learner.objective.name", "must be \"reg:squarederror\"");
@@ -84,7 +89,8 @@ namespace ompl_portfolio
                 const ordered_json &model = object(gradient, "model", "learner.gradient_booster.");
                 const ordered_json &trees = at(model, "trees", modelPath);
                 if (!trees.is_array() || trees.size() > kMaxTrees)
-                    fail(modelPath + "trees", "must be an array of at most " + std::to_string(kMaxTrees) + " trees");
+                    fail(modelPath + "trees",
+                         "must be an array of at most " + std::to_string(kMaxTrees) + " trees");
                 const ordered_json &gbtreeParam = object(model, "gbtree_model_param", modelPath);
                 requireNumberText(gbtreeParam, "num_trees", modelPath + "gbtree_model_param.", trees.size());
                 requireNumberText(gbtreeParam, "num_parallel_tree", modelPath + "gbtree_model_param.", 1);
@@ -92,7 +98,8 @@ namespace ompl_portfolio
                     requireNumberText(gbtreeParam, "size_leaf_vector", modelPath + "gbtree_model_param.", 0);
                 const ordered_json &treeInfo = at(model, "tree_info", modelPath);
                 if (!treeInfo.is_array() || treeInfo.size() != trees.size() ||
-                    !std::all_of(treeInfo.begin(), treeInfo.end(), [](const ordered_json &v) { return v == 0; }))
+                    !std::all_of(treeInfo.begin(), treeInfo.end(),
+                                 [](const ordered_json &v) { return v == 0; }))
                     fail(modelPath + "tree_info", "must hold one 0 per tree (one output group)");
                 for (std::size_t t = 0; t < trees.size(); ++t)
                     checkTree(trees[t], t, modelPath + "trees[" + std::to_string(t) + "].");
@@ -126,42 +133,48 @@ namespace ompl_portfolio
                 const auto defaultLeft = integers(tree, "default_left", nodes, path);
                 for (const char *key : {"split_conditions", "base_weights", "loss_changes", "sum_hessian"})
                     finiteNumbers(tree, key, nodes, path);
-                for (const char *key : {"categories", "categories_nodes", "categories_segments", "categories_sizes"})
+                for (const char *key :
+                     {"categories", "categories_nodes", "categories_segments", "categories_sizes"})
                 {
                     const ordered_json &list = at(tree, key, path);
                     if (!list.is_array() || !list.empty())
                         fail(path + key, "must be empty (categorical splits are not used)");
                 }
                 if (parents[0] != kNoParent)
-                    fail(path + "parents[0]", "must be " + std::to_string(kNoParent) + " (the root has no parent)");
+                    fail(path + "parents[0]",
+                         "must be " + std::to_string(kNoParent) + " (the root has no parent)");
                 std::vector<bool> reached(nodes, false);
                 reached[0] = true;
                 for (std::size_t i = 0; i < nodes; ++i)
                 {
                     const std::string node = "[" + std::to_string(i) + "]";
                     if (!reached[i])
-                        fail(path + "parents" + node, "node " + std::to_string(i) + " is not a child of an earlier node");
+                        fail(path + "parents" + node,
+                             "node " + std::to_string(i) + " is not a child of an earlier node");
                     if (splitIndices[i] < 0 || static_cast<std::size_t>(splitIndices[i]) >= features_)
-                        fail(path + "split_indices" + node,
-                             "must be a feature index in [0, " + std::to_string(features_) + "), found " +
-                                 std::to_string(splitIndices[i]));
+                        fail(path + "split_indices" + node, "must be a feature index in [0, " +
+                                                                std::to_string(features_) + "), found " +
+                                                                std::to_string(splitIndices[i]));
                     if (splitType[i] != 0)
                         fail(path + "split_type" + node, "must be 0 (numerical split)");
                     if (defaultLeft[i] != 0 && defaultLeft[i] != 1)
                         fail(path + "default_left" + node, "must be 0 or 1");
                     if (left[i] == -1 && right[i] == -1)
                         continue; // a leaf
-                    for (const auto &[key, child] : {std::pair<const char *, std::int64_t>{"left_children", left[i]},
-                                                     {"right_children", right[i]}})
+                    for (const auto &[key, child] :
+                         {std::pair<const char *, std::int64_t>{"left_children", left[i]},
+                          {"right_children", right[i]}})
                     {
                         // Children come after their parent (XGBoost allocates them so), once each.
-                        if (child <= static_cast<std::int64_t>(i) || child >= static_cast<std::int64_t>(nodes) ||
+                        if (child <= static_cast<std::int64_t>(i) ||
+                            child >= static_cast<std::int64_t>(nodes) ||
                             reached[static_cast<std::size_t>(child)])
                             fail(path + key + node, "must be -1 for a leaf or an unused node id in (" +
-                                                        std::to_string(i) + ", " + std::to_string(nodes) + "), found " +
-                                                        std::to_string(child));
+                                                        std::to_string(i) + ", " + std::to_string(nodes) +
+                                                        "), found " + std::to_string(child));
                         if (parents[static_cast<std::size_t>(child)] != static_cast<std::int64_t>(i))
-                            fail(path + "parents[" + std::to_string(child) + "]", "must be " + std::to_string(i));
+                            fail(path + "parents[" + std::to_string(child) + "]",
+                                 "must be " + std::to_string(i));
                         reached[static_cast<std::size_t>(child)] = true;
                     }
                 }
@@ -169,8 +182,9 @@ namespace ompl_portfolio
 
             [[noreturn]] void fail(const std::string &field, const std::string &what) const
             {
-                throw Error("booster " + std::to_string(booster_) + (field.empty() ? "" : ": field '" + field + "'") +
-                            (field.empty() ? ": " : " ") + what);
+                throw Error("booster " + std::to_string(booster_) +
+                            (field.empty() ? "" : ": field '" + field + "'") + (field.empty() ? ": " : " ") +
+                            what);
             }
 
             const ordered_json &at(const ordered_json &j, const char *key, const std::string &path) const
@@ -201,14 +215,16 @@ namespace ompl_portfolio
                 char *end = nullptr;
                 errno = 0;
                 const double value = std::strtod(text.c_str(), &end);
-                return !text.empty() && end == text.c_str() + text.size() && errno == 0 && std::isfinite(value);
+                return !text.empty() && end == text.c_str() + text.size() && errno == 0 &&
+                       std::isfinite(value);
             }
 
             /// XGBoost writes its parameters as decimal strings ("10").
             std::size_t numberText(const ordered_json &j, const char *key, const std::string &path) const
             {
                 const std::string text = string(j, key, path);
-                if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
+                if (text.empty() || text.size() > 9 ||
+                    text.find_first_not_of("0123456789") != std::string::npos)
                     fail(path + key, "must be a decimal count, found '" + text + "'");
                 return static_cast<std::size_t>(std::stoul(text));
             }
@@ -225,19 +241,22 @@ namespace ompl_portfolio
             {
                 const ordered_json &list = at(j, key, path);
                 if (!list.is_array() || list.size() != count)
-                    fail(path + key, "must be an array of " + std::to_string(count) + " integers (num_nodes)");
+                    fail(path + key,
+                         "must be an array of " + std::to_string(count) + " integers (num_nodes)");
                 std::vector<std::int64_t> values;
                 values.reserve(count);
                 for (const ordered_json &v : list)
                 {
-                    if (!v.is_number_integer() || v.get<std::int64_t>() < -1 || v.get<std::int64_t>() > kNoParent)
+                    if (!v.is_number_integer() || v.get<std::int64_t>() < -1 ||
+                        v.get<std::int64_t>() > kNoParent)
                         fail(path + key, "must hold integers in [-1, " + std::to_string(kNoParent) + "]");
                     values.push_back(v.get<std::int64_t>());
                 }
                 return values;
             }
 
-            void finiteNumbers(const ordered_json &j, const char *key, std::size_t count, const std::string &path) const
+            void finiteNumbers(const ordered_json &j, const char *key, std::size_t count,
+                               const std::string &path) const
             {
                 const ordered_json &list = at(j, key, path);
                 if (!list.is_array() || list.size() != count)
@@ -265,6 +284,10 @@ namespace ompl_portfolio
 
     std::vector<double> TreeModel::predict(const Scene &scene) const
     {
+        if (featureSetOf(scene) != featureSet_)
+            throw Error(std::string("the model reads ") + toString(featureSet_) +
+                        " hand-made features; this is " +
+                        (featureSet_ == FeatureSet::Planar ? "an arm scene" : "not an arm scene"));
         const std::vector<float> features = handMadeFeatures(scene);
         std::lock_guard<std::mutex> lock(*mutex_);
         const Matrix row(features, features.size());
@@ -288,7 +311,7 @@ namespace ompl_portfolio
         j["kind"] = "trees";
         j["task"] = "regress";
         j["planners"] = planners_;
-        j["features"] = handMadeFeatureNames();
+        j["features"] = handMadeFeatureNames(featureSet_);
         j["training"] = ordered_json::parse(trainingJson);
         j["metrics"] = ordered_json::parse(metricsJson);
         j["boosters"] = boosterJson_;
@@ -307,7 +330,10 @@ namespace ompl_portfolio
         { return Error("model '" + origin + "': " + what); };
         const ordered_json &j = document.json;
         ModelReader(origin).requireKind(j, "trees");
-        if (!j.contains("features") || j["features"] != ordered_json(handMadeFeatureNames()))
+        const bool planar =
+            j.contains("features") && j["features"] == ordered_json(handMadeFeatureNames(FeatureSet::Planar));
+        if (!planar &&
+            !(j.contains("features") && j["features"] == ordered_json(handMadeFeatureNames(FeatureSet::Arm))))
             throw fail("the model was trained on other features than this program computes");
         if (!j.contains("planners") || !j["planners"].is_array() || j["planners"].empty() ||
             !j.contains("boosters") || !j["boosters"].is_array() ||
@@ -317,6 +343,7 @@ namespace ompl_portfolio
             !j["metrics"].is_object())
             throw fail("fields 'training' and 'metrics' must be objects");
         TreeModel model;
+        model.featureSet_ = planar ? FeatureSet::Planar : FeatureSet::Arm;
         for (const auto &name : j["planners"])
         {
             if (!name.is_string() || name.get<std::string>().empty())
@@ -334,7 +361,7 @@ namespace ompl_portfolio
             const std::string bytes = booster.get<std::string>();
             try
             {
-                BoosterChecker(b, handMadeFeatureNames().size()).check(bytes);
+                BoosterChecker(b, handMadeFeatureNames(model.featureSet_).size()).check(bytes);
             }
             catch (const Error &e)
             {
@@ -344,8 +371,8 @@ namespace ompl_portfolio
             check(XGBoosterCreate(nullptr, 0, &handle), "create");
             Booster owned(handle);
             if (XGBoosterLoadModelFromBuffer(handle, bytes.data(), bytes.size()) != 0)
-                throw fail("field 'boosters': booster " + std::to_string(b) + " does not load: " +
-                           xgboost::lastError());
+                throw fail("field 'boosters': booster " + std::to_string(b) +
+                           " does not load: " + xgboost::lastError());
             // One thread per prediction, like the GNN: XGBoost's default OpenMP team costs tens of
             // milliseconds per call on a loaded machine, which is more than the selection saves.
             check(XGBoosterSetParam(handle, "nthread", "1"), "parameter");

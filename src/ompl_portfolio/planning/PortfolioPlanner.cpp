@@ -4,7 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/core/Strings.h"
-#include "ompl_portfolio/nn/DefaultModel.h"
+#include "ompl_portfolio/nn/ModelRegistry.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "CheckedParam.h"
 
@@ -63,18 +63,6 @@ namespace ompl_portfolio
 
         constexpr std::size_t kCacheCapacity = 4096;
 
-        /// The compiled-in model's applicability section, read once per process.
-        std::shared_ptr<const Applicability> defaultApplicability()
-        {
-            static const std::shared_ptr<const Applicability> record = []
-            {
-                auto parsed = std::make_shared<Applicability>();
-                return applicabilityOfModel(defaultModelText(), "the compiled-in default model", *parsed)
-                           ? std::shared_ptr<const Applicability>(std::move(parsed))
-                           : nullptr;
-            }();
-            return record;
-        }
     } // namespace
 
     PortfolioPlanner::PortfolioPlanner(const ompl::base::SpaceInformationPtr &si)
@@ -130,8 +118,11 @@ namespace ompl_portfolio
         std::shared_ptr<const Applicability> record;
         if (path.empty())
         {
-            predictor = defaultPredictor();
-            record = defaultApplicability();
+            // The registered model for this space; select() may switch to another that fits
+            // the scene's kind (another robot).
+            const auto model = ModelRegistry::instance().forSpace(stateSpaceName(*si_->getStateSpace()));
+            predictor = model->predictor;
+            record = model->applicability;
         }
         else
         {
@@ -196,7 +187,10 @@ namespace ompl_portfolio
         // added as a child, but it is the `fallback` parameter's, not this one's).
         if (const auto &model = predictor_ ? predictor_ : explicitPredictor_)
             return joinPlannerNames(model->planners());
-        return joinPlannerNames(modelPath_.empty() ? defaultPredictor()->planners() : defaultPortfolio());
+        return joinPlannerNames(modelPath_.empty() ? ModelRegistry::instance()
+                                                         .forSpace(stateSpaceName(*si_->getStateSpace()))
+                                                         ->predictor->planners()
+                                                   : defaultPortfolio());
     }
 
     void PortfolioPlanner::setFallback(const std::string &name)
@@ -373,18 +367,35 @@ namespace ompl_portfolio
                 selection.selectionSeconds = ompl::time::seconds(ompl::time::now() - start);
                 return selection;
             }
-            if (applicability_)
+            std::shared_ptr<const RuntimePredictor> predictor = predictor_;
+            std::shared_ptr<const Applicability> applicability = applicability_;
+            const std::string space = stateSpaceName(*si_->getStateSpace());
+            if (!explicitPredictor_ && modelPath_.empty() && !explicitApplicability_)
             {
-                const std::string outside =
-                    applicability_->outsideReason(scene, stateSpaceTypeName(si_->getStateSpace()->getType()));
+                // Registered models: the one that fits this scene's kind (planar, arm of robot R).
+                const std::string kind = sceneKind(scene);
+                const auto &kinds = applicability ? applicability->sceneKinds : std::vector<std::string>{};
+                if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end())
+                {
+                    const auto model = ModelRegistry::instance().find(kind, space);
+                    if (!model)
+                        throw Error("no registered model fits " + kind + " scenes in " + space +
+                                    " spaces (models: " + ModelRegistry::instance().describe() + ")");
+                    predictor = model->predictor;
+                    applicability = model->applicability;
+                }
+            }
+            if (applicability)
+            {
+                const std::string outside = applicability->outsideReason(scene, space);
                 if (!outside.empty())
                     throw Error(outside);
             }
-            std::vector<double> scores = predictor_->predict(scene);
-            const std::vector<std::string> &modelPlanners = predictor_->planners();
-            if (predictor_->predictsTime() && applicability_)
+            std::vector<double> scores = predictor->predict(scene);
+            const std::vector<std::string> &modelPlanners = predictor->planners();
+            if (predictor->predictsTime() && applicability)
             {
-                const std::string absurd = applicability_->clampLogSeconds(scores, modelPlanners);
+                const std::string absurd = applicability->clampLogSeconds(scores, modelPlanners);
                 if (!absurd.empty())
                     throw Error(absurd);
             }
@@ -399,7 +410,7 @@ namespace ompl_portfolio
                         throw Error("the model predicted a non-finite score for " + childNames[i]);
                     // Without a record of the label range, times beyond a nanosecond .. a
                     // thousand hours are absurd, not a choice.
-                    if (predictor_->predictsTime() && !applicability_ && std::abs(scores[m]) > std::log(1e9))
+                    if (predictor->predictsTime() && !applicability && std::abs(scores[m]) > std::log(1e9))
                         throw Error("the model predicted an absurd time " +
                                     ompl::toString(std::exp(scores[m])) + " s for " + childNames[i]);
                     childScores[i] = scores[m];
@@ -412,8 +423,8 @@ namespace ompl_portfolio
             {
                 selection.ranking.push_back(childNames[i]);
                 selection.predictedSeconds.push_back(
-                    predictor_->predictsTime() && std::isfinite(childScores[i]) ? std::exp(childScores[i])
-                                                                                : unknown);
+                    predictor->predictsTime() && std::isfinite(childScores[i]) ? std::exp(childScores[i])
+                                                                               : unknown);
             }
         }
         catch (const std::exception &e)

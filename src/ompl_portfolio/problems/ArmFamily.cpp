@@ -314,11 +314,7 @@ namespace ompl_portfolio
 
     Scene ArmFamilyProblem::scene() const
     {
-        Scene scene;
-        scene.dimension = 3;
-        scene.objects = armWorkspaceObjects(robot_->model, group_, fullConfiguration(start_), obstacles_);
-        scene.bounds = armSceneBounds(scene.objects);
-        return scene;
+        return armScene(robot_->model, group_, base_, obstacles_, start_, goal_);
     }
 
     std::string ArmFamilyProblem::toJsonLine() const

@@ -6,6 +6,8 @@
 #include "ompl_portfolio/robot/RobotCollisionChecker.h"
 
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 
 namespace ompl_portfolio
 {
@@ -105,6 +107,39 @@ namespace ompl_portfolio
                         std::to_string(model_.joints().size()) + " joints");
     }
 
+    Scene armScene(const robot::RobotModel &model, const robot::PlanningGroup &group,
+                   const std::vector<double> &base, const std::vector<ArmObstacle> &obstacles,
+                   const std::vector<double> &start, const std::vector<double> &goal)
+    {
+        if (start.size() != group.size() || (!goal.empty() && goal.size() != group.size()))
+            throw Error("arm scene: group '" + group.name() + "' has " + std::to_string(group.size()) +
+                        " joints, the start has " + std::to_string(start.size()) + " values and the goal " +
+                        std::to_string(goal.size()));
+        // The end effector: the link the group's last joint moves.
+        const int tipLink = model.joints()[group.jointIndices().back()].childLink;
+        auto tipAt = [&](const std::vector<double> &values)
+        {
+            std::vector<double> full = base;
+            group.scatter(values.data(), full.data());
+            return model.forwardKinematics(full)[static_cast<std::size_t>(tipLink)].translation().eval();
+        };
+        std::vector<double> full = base;
+        group.scatter(start.data(), full.data());
+        Scene scene;
+        scene.dimension = 3;
+        scene.objects = armWorkspaceObjects(model, group, full, obstacles);
+        scene.bounds = armSceneBounds(scene.objects);
+        RobotQuery query;
+        query.robot = model.name();
+        query.group = group.name();
+        query.start = start;
+        query.goal = goal;
+        query.startTip = tipAt(start);
+        query.goalTip = goal.empty() ? query.startTip : tipAt(goal);
+        scene.robot = std::move(query);
+        return scene;
+    }
+
     Scene ArmSceneProvider::sceneFor(const ompl::base::ProblemDefinition &pdef) const
     {
         const auto *space =
@@ -114,13 +149,19 @@ namespace ompl_portfolio
                         group_.name() + "'");
         if (pdef.getStartStateCount() == 0)
             throw Error("arm scene provider: the problem has no start state");
-        std::vector<double> values(group_.size()), full = base_;
-        space->copyToGroupValues(pdef.getStartState(0), values.data());
-        group_.scatter(values.data(), full.data());
-        Scene scene;
-        scene.dimension = 3;
-        scene.objects = armWorkspaceObjects(model_, group_, full, obstacles_);
-        scene.bounds = armSceneBounds(scene.objects);
-        return scene;
+        std::vector<double> start(group_.size()), goal;
+        space->copyToGroupValues(pdef.getStartState(0), start.data());
+        const ompl::base::State *goalState = nullptr;
+        if (const auto *one = dynamic_cast<const ompl::base::GoalState *>(pdef.getGoal().get()))
+            goalState = one->getState();
+        else if (const auto *many = dynamic_cast<const ompl::base::GoalStates *>(pdef.getGoal().get());
+                 many && many->getStateCount() > 0)
+            goalState = many->getState(0);
+        if (goalState)
+        {
+            goal.resize(group_.size());
+            space->copyToGroupValues(goalState, goal.data());
+        }
+        return armScene(model_, group_, base_, obstacles_, start, goal);
     }
 } // namespace ompl_portfolio

@@ -67,6 +67,13 @@ namespace ompl_portfolio
             objects.begin(), objects.end(), [kind](const WorkspaceObject &o) { return o.kind == kind; }));
     }
 
+    std::string sceneKind(const Scene &scene)
+    {
+        if (scene.robot)
+            return "arm:" + scene.robot->robot;
+        return scene.dimension == 2 ? "planar" : "spatial";
+    }
+
     std::uint64_t sceneFingerprint(const Scene &scene)
     {
         std::uint64_t h = fnv1a64("ompl_portfolio.scene");
@@ -96,6 +103,23 @@ namespace ompl_portfolio
             for (double q : {o.pose.orientation.w(), o.pose.orientation.x(), o.pose.orientation.y(),
                              o.pose.orientation.z()})
                 add(q);
+        }
+        if (scene.robot)
+        {
+            // Arm problems in one scene differ by their goal, which no object shows.
+            const RobotQuery &r = *scene.robot;
+            h = fnv1a64(r.robot + '\n' + r.group + '\n', h);
+            add(static_cast<double>(r.start.size()));
+            for (double v : r.start)
+                add(v);
+            add(static_cast<double>(r.goal.size()));
+            for (double v : r.goal)
+                add(v);
+            for (int i = 0; i < 3; ++i)
+            {
+                add(r.startTip[i]);
+                add(r.goalTip[i]);
+            }
         }
         return h;
     }

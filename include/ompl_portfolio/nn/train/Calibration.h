@@ -33,7 +33,8 @@ namespace ompl_portfolio
     /// Adds an applicability record to a trained model (any kind) without touching its weights:
     /// reloads the model's training data from `db` (its planners; the data fingerprint must match
     /// the model's training record), re-makes the model's split (its seed and fractions) and
-    /// calibrates on it. Throws Error naming the model or the database.
+    /// calibrates on it. An empty `stateSpace` is the training problems' own (stateSpaceName()).
+    /// Throws Error naming the model or the database.
     Calibration calibrateModel(const std::string &modelText, const std::string &origin,
-                               const LabelDatabase &db, const std::string &stateSpace = "SE2");
+                               const LabelDatabase &db, const std::string &stateSpace = "");
 } // namespace ompl_portfolio

@@ -6,6 +6,7 @@
 #include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/graph/ProblemFeatures.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
+#include "ompl_portfolio/problems/Problem.h"
 #include "../ModelDocument.h"
 
 #include <nlohmann/json.hpp>
@@ -39,28 +40,33 @@ namespace ompl_portfolio
             throw Error("the label database records no timeout_s; the label range is unknown");
         Applicability a;
         a.stateSpace = stateSpace;
-        a.featureNames = handMadeFeatureNames();
+        const FeatureSet set = featureSetOf(dataset.problems[split.train.front()].problem->scene());
+        a.featureNames = handMadeFeatureNames(set);
         a.dataFingerprint = dataset.fingerprint;
         a.trainProblems = split.train.size();
         a.validationProblems = split.validation.size();
         const std::size_t n = a.featureNames.size();
 
         std::vector<std::vector<double>> train;
-        int dimension = 0;
+        a.sceneKinds.clear();
         a.labelMinSeconds = dataset.timeoutSeconds;
         for (std::size_t index : split.train)
         {
             const LabelledProblem &p = dataset.problems[index];
             const Scene scene = p.problem->scene();
-            if (dimension != 0 && scene.dimension != dimension)
-                throw Error("the training split mixes planar and spatial scenes");
-            dimension = scene.dimension;
+            const std::string kind = sceneKind(scene);
+            if (featureSetOf(scene) != set ||
+                (set == FeatureSet::Planar && !a.sceneKinds.empty() && a.sceneKinds.front() != kind))
+                throw Error("the training split mixes " + kind + " scenes with " + a.sceneKinds.front() +
+                            " ones");
+            if (std::find(a.sceneKinds.begin(), a.sceneKinds.end(), kind) == a.sceneKinds.end())
+                a.sceneKinds.push_back(kind);
             train.push_back(featuresOf(scene));
             for (double t : p.meanSeconds)
                 if (t > 0.0)
                     a.labelMinSeconds = std::min(a.labelMinSeconds, t);
         }
-        a.sceneDimension = dimension;
+        std::sort(a.sceneKinds.begin(), a.sceneKinds.end());
         a.labelMaxSeconds = dataset.timeoutSeconds;
 
         a.featureMin.assign(n, std::numeric_limits<double>::infinity());
@@ -149,14 +155,19 @@ namespace ompl_portfolio
             splitByProblem(dataset, seed.get<std::uint64_t>(), testFraction, validationFraction);
 
         Calibration result;
-        result.record = calibrateApplicability(dataset, split, stateSpace);
+        const std::string space =
+            !stateSpace.empty() || split.train.empty()
+                ? stateSpace
+                : stateSpaceName(
+                      *dataset.problems[split.train.front()].problem->planningContext().si->getStateSpace());
+        result.record = calibrateApplicability(dataset, split, space);
         result.modelText = withApplicability(modelText, result.record, origin);
         predictorFromText(result.modelText, origin); // the written document must load as the same model
         result.testProblems = split.test.size();
         for (std::size_t index : split.test)
         {
             const Scene scene = dataset.problems[index].problem->scene();
-            if (!result.record.outsideReason(scene, stateSpace).empty())
+            if (!result.record.outsideReason(scene, space).empty())
                 ++result.testOutside;
         }
         return result;

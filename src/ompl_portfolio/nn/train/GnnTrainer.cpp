@@ -26,19 +26,24 @@ namespace ompl_portfolio
         architecture.aggregation = options.aggregation;
         architecture.readout = options.readout;
         architecture.outputs = planners;
-        architecture.globalInputs = globalFeatureCount(options.globalFeatures);
+        const Scene first = dataset.problems.front().problem->scene();
+        architecture.globalInputs = globalFeatureCount(
+            options.globalFeatures, first.robot ? static_cast<int>(first.robot->start.size()) : 0);
+        if (options.globalFeatures == GlobalFeatures::Joints && !first.robot)
+            throw Error("joint features need arm problems; problem '" +
+                        dataset.problems.front().problem->id() + "' has no robot");
         if (architecture.globalInputs > 0)
         {
             if (options.globalBranch.empty())
                 throw Error("global features need a global branch of at least one layer");
             architecture.globalBranch = options.globalBranch;
         }
-        TrainResult result{GnnModel(architecture, options.graph, options.task, dataset.planners,
-                                    options.globalFeatures),
-                           {},
-                           {},
-                           0.0,
-                           0.0};
+        TrainResult result{
+            GnnModel(architecture, options.graph, options.task, dataset.planners, options.globalFeatures),
+            {},
+            {},
+            0.0,
+            0.0};
         GnnModel &model = result.model;
         result.split =
             splitByProblem(dataset, options.splitSeed, options.testFraction, options.validationFraction);
@@ -114,8 +119,8 @@ namespace ompl_portfolio
 
         GnnNetwork &network = model.network();
         network.initialize(options.seed);
-        auto batchOf = [&graphs, &globals](const std::vector<std::size_t> &indices, std::size_t begin,
-                                           std::size_t end)
+        auto batchOf =
+            [&graphs, &globals](const std::vector<std::size_t> &indices, std::size_t begin, std::size_t end)
         {
             GraphBatch batch;
             for (std::size_t i = begin; i < end; ++i)

@@ -27,17 +27,25 @@ namespace ompl_portfolio
                 "tree options: rounds, depth and learning rate must be positive, subsample in (0, 1]");
         const DatasetSplit split =
             splitByProblem(dataset, options.splitSeed, options.testFraction, options.validationFraction);
-        const std::size_t columns = handMadeFeatureNames().size();
+        if (split.train.empty())
+            throw Error("too few problems for a training split");
+        const FeatureSet set = featureSetOf(dataset.problems[split.train.front()].problem->scene());
+        const std::size_t columns = handMadeFeatureNames(set).size();
         std::vector<float> rows;
         for (std::size_t i : split.train)
         {
-            const auto f = handMadeFeatures(dataset.problems[i].problem->scene());
+            const Scene scene = dataset.problems[i].problem->scene();
+            if (featureSetOf(scene) != set)
+                throw Error("problem '" + dataset.problems[i].problem->id() + "': the training split mixes " +
+                            toString(set) + " and " + toString(featureSetOf(scene)) + " scenes");
+            const auto f = handMadeFeatures(scene);
             rows.insert(rows.end(), f.begin(), f.end());
         }
         const Matrix train(rows, columns);
 
         TreeModel model;
         model.planners_ = dataset.planners;
+        model.featureSet_ = set;
         for (std::size_t p = 0; p < dataset.planners.size(); ++p)
         {
             std::vector<float> labels;
