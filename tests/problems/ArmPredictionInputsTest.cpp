@@ -11,6 +11,7 @@
 #include "ompl_portfolio/problems/ProblemFamily.h"
 #include "ompl_portfolio/robot/ArmSceneProvider.h"
 #include "support/ErrorOf.h"
+#include "support/TempDirectory.h"
 
 #include <ompl/base/goals/GoalSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
@@ -175,23 +176,40 @@ namespace
         EXPECT_TRUE(registry.find("planar", "SE2") != nullptr);
         EXPECT_TRUE(registry.find("arm:nobody", "JointGroup") == nullptr);
     }
-    TEST(ArmPredictionInputs, ApplicabilityRecordsTheRobotsAndRefusesOtherScenes)
+    /// 24 generated arm problems (both robots) with made-up labels, split 16 / 8.
+    struct ArmData
     {
         RuntimeDataset dataset;
-        dataset.planners = {"RRTConnect", "RRT"};
-        dataset.timeoutSeconds = 10.0;
-        dataset.fingerprint = "00000000000000aa";
         DatasetSplit split;
-        for (std::uint64_t i = 0; i < 24; ++i)
+    };
+
+    const ArmData &armData()
+    {
+        static const ArmData data = []
         {
-            LabelledProblem p;
-            p.problem = problemFamilies().get("arm").generate(11, i);
-            p.meanSeconds = {0.01 * static_cast<double>(i + 1), 1.0};
-            p.solvedRuns = {1, 1};
-            p.runs = {1, 1};
-            dataset.problems.push_back(p);
-            (i < 16 ? split.train : split.validation).push_back(i);
-        }
+            ArmData d;
+            d.dataset.planners = {"RRTConnect", "RRT"};
+            d.dataset.timeoutSeconds = 10.0;
+            d.dataset.fingerprint = "00000000000000aa";
+            for (std::uint64_t i = 0; i < 24; ++i)
+            {
+                LabelledProblem p;
+                p.problem = problemFamilies().get("arm").generate(11, i);
+                p.meanSeconds = {0.01 * static_cast<double>(i + 1), 1.0};
+                p.solvedRuns = {1, 1};
+                p.runs = {1, 1};
+                d.dataset.problems.push_back(p);
+                (i < 16 ? d.split.train : d.split.validation).push_back(i);
+            }
+            return d;
+        }();
+        return data;
+    }
+
+    TEST(ArmPredictionInputs, ApplicabilityRecordsTheRobotsAndRefusesOtherScenes)
+    {
+        const RuntimeDataset &dataset = armData().dataset;
+        const DatasetSplit &split = armData().split;
         const Applicability record = calibrateApplicability(dataset, split, "JointGroup");
         EXPECT_EQ(record.sceneKinds, (std::vector<std::string>{"arm:fetch_arm", "arm:panda_arm"}));
         EXPECT_EQ(record.featureNames, handMadeFeatureNames(FeatureSet::Arm));
@@ -218,5 +236,48 @@ namespace
         EXPECT_NE(
             errorOf([&] { Applicability::fromJsonText(text, "arm.json"); }).find("'applicability.robots'"),
             std::string::npos);
+    }
+    TEST(ModelRegistry, ArmAndPlanarProblemsEachGetTheirModelInOneProcess)
+    {
+        // An installed arm model: a small joint-branch network with a record calibrated on arm data.
+        GnnArchitecture a;
+        a.nodeFeatures = featureCount(FeatureSchema::Spatial13);
+        a.edgeConv = {{8}};
+        a.globalInputs = 14;
+        a.globalBranch = {8};
+        a.head = {8};
+        a.outputs = 2;
+        GnnModel model(a, GraphOptions{FeatureSchema::Spatial13, 4}, PredictionTask::Regress,
+                       {"SBL", "BiEST"}, GlobalFeatures::Joints);
+        model.network().initialize(3);
+        const Applicability record = calibrateApplicability(armData().dataset, armData().split, "JointGroup");
+        const test::TempDirectory dir;
+        test::writeBytes(dir.file("arm.json"), withApplicability(model.toText(), record, "arm test model"));
+        ModelRegistry::instance().add(dir.file("arm.json"));
+        EXPECT_EQ(ModelRegistry::instance().forSpace("JointGroup")->origin, dir.file("arm.json"));
+
+        // An arm problem the record fits (a validation problem) runs the arm model's choice.
+        const ProblemPtr &armProblem = armData().dataset.problems[armData().split.validation.front()].problem;
+        const PlanningContext arm = armProblem->planningContext();
+        PortfolioPlanner armPlanner(arm.si);
+        armPlanner.setSceneProvider(armProblem->sceneProvider());
+        armPlanner.setProblemDefinition(arm.pdef);
+        armPlanner.setup();
+        EXPECT_EQ(armPlanner.getChildren(), "SBL,BiEST");
+        armPlanner.solve(ompl::base::IterationTerminationCondition(50));
+        EXPECT_EQ(armPlanner.lastSelection().fallbackReason, "");
+        EXPECT_EQ(armPlanner.lastSelection().ranking.size(), 2u);
+
+        // A nav2d problem in the same process still gets the compiled-in planar model.
+        const ProblemPtr planarProblem = problemFamilies().get("nav2d").generate(7, 0);
+        const PlanningContext planar = planarProblem->planningContext();
+        PortfolioPlanner planarPlanner(planar.si);
+        planarPlanner.setSceneProvider(planarProblem->sceneProvider());
+        planarPlanner.setProblemDefinition(planar.pdef);
+        planarPlanner.setup();
+        EXPECT_NE(planarPlanner.getChildren(), "SBL,BiEST");
+        planarPlanner.solve(ompl::base::IterationTerminationCondition(50));
+        EXPECT_EQ(planarPlanner.lastSelection().fallbackReason, "");
+        EXPECT_EQ(ModelRegistry::instance().forSpace("SE2")->origin, "the compiled-in default model");
     }
 } // namespace
