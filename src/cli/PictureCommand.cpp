@@ -42,7 +42,7 @@ namespace ompl_portfolio::cli
                             throw Error("problem '" + o->id + "' of family '" + record.problem->family() +
                                         "' has no picture (a 3D scene of a family other than arm)");
                         SvgWriter writer(520, 520);
-                        drawPlanarScene(writer, scene, 10, 10, 500, 500);
+                        drawSceneFromAbove(writer, scene, 10, 10, 500, 500);
                         svg = writer.document();
                     }
                     writeFileAtomically(o->out, svg, "picture");

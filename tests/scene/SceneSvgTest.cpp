@@ -48,7 +48,7 @@ TEST(SceneSvg, DrawsEveryObjectWithYUp)
     SceneDrawing drawing;
     drawing.fills = {"", "#ff0000", "#0000ff", ""};
     drawing.labels = {"S", "0", "1", "G"};
-    drawPlanarScene(svg, scene, 0, 0, 400, 400, drawing);
+    drawSceneFromAbove(svg, scene, 0, 0, 400, 400, drawing);
     const std::string doc = svg.document();
     EXPECT_EQ(xmlProblem(doc), "") << doc;
     EXPECT_EQ(occurrences(doc, "<polygon"), 4U);
@@ -69,23 +69,53 @@ TEST(SceneSvg, DrawsEveryObjectWithYUp)
 TEST(SceneSvg, DefaultLabelsStartAndGoal)
 {
     SvgWriter svg(300, 300);
-    drawPlanarScene(svg, twoObstacles().scene(), 10, 10, 280, 280);
+    drawSceneFromAbove(svg, twoObstacles().scene(), 10, 10, 280, 280);
     const std::string doc = svg.document();
     EXPECT_EQ(occurrences(doc, ">start</text>"), 1U);
     EXPECT_EQ(occurrences(doc, ">goal</text>"), 1U);
     EXPECT_EQ(occurrences(doc, "stroke-dasharray=\"4 3\""), 1U) << "the bounds of the body's centre";
 }
 
-TEST(SceneSvg, RejectsNonPlanarScenesAndMismatchedStyles)
+TEST(SceneSvg, RejectsMismatchedStyles)
 {
     SvgWriter svg(100, 100);
     Scene scene = twoObstacles().scene();
     SceneDrawing wrong;
     wrong.fills = {"#000000"};
-    EXPECT_THROW(drawPlanarScene(svg, scene, 0, 0, 100, 100, wrong), Error);
+    EXPECT_THROW(drawSceneFromAbove(svg, scene, 0, 0, 100, 100, wrong), Error);
     wrong = SceneDrawing{};
     wrong.labels = {"a", "b"};
-    EXPECT_THROW(drawPlanarScene(svg, scene, 0, 0, 100, 100, wrong), Error);
+    EXPECT_THROW(drawSceneFromAbove(svg, scene, 0, 0, 100, 100, wrong), Error);
+}
+
+TEST(SceneSvg, ThreeDimensionalScenesAreSeenFromAboveHighestLast)
+{
+    // A 1 x 0.5 x 2 box turned 90 degrees about x lies on its side: from above it covers 1 x 2.
+    Scene scene;
     scene.dimension = 3;
-    EXPECT_THROW(drawPlanarScene(svg, scene, 0, 0, 100, 100), Error);
+    scene.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-2, -2, 0), Eigen::Vector3d(2, 2, 2));
+    WorkspaceObject lying;
+    lying.name = "lying";
+    lying.pose.position = Eigen::Vector3d(0, 0, 1.5);
+    lying.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+    lying.extents = Eigen::Vector3d(1.0, 0.5, 2.0);
+    WorkspaceObject floor = lying;
+    floor.name = "floor";
+    floor.pose = Pose();
+    floor.extents = Eigen::Vector3d(3.0, 3.0, 0.1);
+    floor.kind = ObjectKind::InactiveLink;
+    scene.objects = {lying, floor};
+    SvgWriter svg(400, 400);
+    SceneDrawing drawing;
+    drawing.labels = {"high", "low"};
+    drawSceneFromAbove(svg, scene, 0, 0, 400, 400, drawing);
+    const std::string doc = svg.document();
+    EXPECT_EQ(xmlProblem(doc), "") << doc;
+    EXPECT_EQ(occurrences(doc, "<polygon"), 2U);
+    EXPECT_EQ(occurrences(doc, "fill=\"#4e79a7\""), 1U) << "an inactive link";
+    EXPECT_LT(doc.find(">low</text>"), doc.find(">high</text>")) << "the floor is drawn first";
+    // The lying box's outline is a rectangle: 4 corners (coincident projected corners dropped).
+    const std::size_t polygon = doc.rfind("<polygon");
+    const std::string points = doc.substr(polygon, doc.find("/>", polygon) - polygon);
+    EXPECT_EQ(occurrences(points, ","), 4U) << points;
 }

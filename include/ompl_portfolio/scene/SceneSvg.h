@@ -20,12 +20,14 @@ namespace ompl_portfolio
         std::vector<std::string> labels;
     };
 
-    /// Draws a planar scene into the rectangle (left, top, width, height) of `svg`, workspace y
-    /// up, scaled uniformly and centred: every object as its rotated box, and the scene's bounds
-    /// (where the body's centre may go) as a dashed outline. The view covers the bounds and every
-    /// object. Throws Error for a scene that is not planar or fills/labels of the wrong size.
-    void drawPlanarScene(SvgWriter &svg, const Scene &scene, double left, double top, double width,
-                         double height, const SceneDrawing &drawing = {});
+    /// Draws a scene seen from above into the rectangle (left, top, width, height) of `svg`,
+    /// workspace x right and y up, scaled uniformly and centred: every object as its rotated box
+    /// (a 3D scene: the outline of its box projected onto the floor, lower objects first; arm
+    /// links green when active, blue otherwise), and the scene's bounds (where the body's centre
+    /// may go) as a dashed outline. The view covers the bounds and every object. Throws Error for
+    /// fills/labels of the wrong size.
+    void drawSceneFromAbove(SvgWriter &svg, const Scene &scene, double left, double top, double width,
+                            double height, const SceneDrawing &drawing = {});
 
     /// The four corners of an object's box in the workspace plane (x, y), counter-clockwise.
     std::vector<SvgPoint> planarCorners(const WorkspaceObject &object);

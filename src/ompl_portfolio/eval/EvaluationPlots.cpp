@@ -199,10 +199,11 @@ namespace ompl_portfolio
                 svg.text(
                     left + 14.0, top + 22.0,
                     // The figure's title names the method; a panel is only as wide as its scene.
-                    lp.problem->id() + ": " + (chosen[i].right ? "right" : "wrong") + " (picks " + planners[pick] + ")",
+                    lp.problem->id() + ": " + (chosen[i].right ? "right" : "wrong") + " (picks " +
+                        planners[pick] + ")",
                     SvgTextStyle{12.0, TextAnchor::Start, chosen[i].right ? "#1b7837" : "#b2182b", true});
-                drawPlanarScene(svg, lp.problem->scene(), left + 14.0, top + 32.0, panelWidth - 28.0,
-                                sceneHeight);
+                drawSceneFromAbove(svg, lp.problem->scene(), left + 14.0, top + 32.0, panelWidth - 28.0,
+                                   sceneHeight);
                 double y = top + 40.0 + sceneHeight + lineHeight;
                 std::string truth = "true mean time (s):";
                 const double best = bestTime(lp);

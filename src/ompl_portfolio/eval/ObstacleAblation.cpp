@@ -245,7 +245,7 @@ namespace ompl_portfolio
             drawing.fills[i] = divergingColour(e.scoreChange[a.chosen] / limit);
             drawing.labels[i] = std::to_string(e.obstacle);
         }
-        drawPlanarScene(svg, scene, 20.0, sceneTop, width - 40.0, sceneSize, drawing);
+        drawSceneFromAbove(svg, scene, 20.0, sceneTop, width - 40.0, sceneSize, drawing);
 
         std::vector<ColourBarTick> ticks;
         for (double t : {-1.0, -0.5, 0.0, 0.5, 1.0})

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace ompl_portfolio
 {
@@ -19,13 +20,57 @@ namespace ompl_portfolio
         return corners;
     }
 
-    void drawPlanarScene(SvgWriter &svg, const Scene &scene, double left, double top, double width,
-                         double height, const SceneDrawing &drawing)
+    namespace
+    {
+        /// The outline of an object seen from above: its rotated rectangle in a planar scene, the
+        /// convex hull of its box's projected corners (counter-clockwise) in a 3D one.
+        std::vector<SvgPoint> outlineFromAbove(const WorkspaceObject &object, int dimension)
+        {
+            if (dimension == 2)
+                return planarCorners(object);
+            std::vector<SvgPoint> points;
+            for (int corner = 0; corner < 8; ++corner)
+            {
+                const Eigen::Vector3d local(corner & 1 ? 0.5 : -0.5, corner & 2 ? 0.5 : -0.5,
+                                            corner & 4 ? 0.5 : -0.5);
+                const Eigen::Vector3d p =
+                    object.pose.position + object.pose.orientation * local.cwiseProduct(object.extents);
+                points.push_back({p.x(), p.y()});
+            }
+            std::sort(points.begin(), points.end(),
+                      [](const SvgPoint &a, const SvgPoint &b)
+                      { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+            // Andrew's monotone chain.
+            auto cross = [](const SvgPoint &o, const SvgPoint &a, const SvgPoint &b)
+            { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+            std::vector<SvgPoint> hull;
+            for (int pass = 0; pass < 2; ++pass)
+            {
+                const std::size_t base = hull.size();
+                for (const SvgPoint &p : points)
+                {
+                    while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0.0)
+                        hull.pop_back();
+                    hull.push_back(p);
+                }
+                hull.pop_back();
+                std::reverse(points.begin(), points.end());
+            }
+            return hull;
+        }
+
+        /// Height of an object's top face (its box's highest corner): what a view from above sees first.
+        double topOf(const WorkspaceObject &object)
+        {
+            const Eigen::Matrix3d r = object.pose.orientation.toRotationMatrix();
+            return object.pose.position.z() + 0.5 * (r.cwiseAbs() * object.extents).z();
+        }
+    } // namespace
+
+    void drawSceneFromAbove(SvgWriter &svg, const Scene &scene, double left, double top, double width,
+                            double height, const SceneDrawing &drawing)
     {
         const std::size_t n = scene.objects.size();
-        if (scene.dimension != 2)
-            throw Error("scene drawing: only planar scenes can be drawn, this one has dimension " +
-                        std::to_string(scene.dimension));
         if (!drawing.fills.empty() && drawing.fills.size() != n)
             throw Error("scene drawing: " + std::to_string(drawing.fills.size()) + " fills for " +
                         std::to_string(n) + " objects");
@@ -38,7 +83,7 @@ namespace ompl_portfolio
         std::vector<std::vector<SvgPoint>> corners;
         for (const WorkspaceObject &object : scene.objects)
         {
-            corners.push_back(planarCorners(object));
+            corners.push_back(outlineFromAbove(object, scene.dimension));
             for (const SvgPoint &p : corners.back())
             {
                 xMin = std::min(xMin, p.x);
@@ -67,13 +112,22 @@ namespace ompl_portfolio
         const SvgPoint high = toSvg({scene.bounds.max().x(), scene.bounds.min().y()});
         svg.rect(low.x, low.y, high.x - low.x, high.y - low.y, SvgStyle{"none", "#999999", 0.8, 1.0, "4 3"});
 
-        for (std::size_t i = 0; i < n; ++i)
+        // Lower objects first, so a higher one is drawn over what it covers (planar: in order).
+        std::vector<std::size_t> order(n);
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        if (scene.dimension == 3)
+            std::stable_sort(order.begin(), order.end(),
+                             [&](std::size_t a, std::size_t b)
+                             { return topOf(scene.objects[a]) < topOf(scene.objects[b]); });
+        for (std::size_t i : order)
         {
             const WorkspaceObject &object = scene.objects[i];
             const bool body = object.kind == ObjectKind::StartPose || object.kind == ObjectKind::GoalPose;
-            std::string fill = object.kind == ObjectKind::StartPose  ? "#59a14f"
-                               : object.kind == ObjectKind::GoalPose ? "#8e5ea2"
-                                                                     : "#a0a0a0";
+            std::string fill = object.kind == ObjectKind::StartPose || object.kind == ObjectKind::ActiveLink
+                                   ? "#59a14f"
+                               : object.kind == ObjectKind::GoalPose     ? "#8e5ea2"
+                               : object.kind == ObjectKind::InactiveLink ? "#4e79a7"
+                                                                         : "#a0a0a0";
             if (!drawing.fills.empty() && !drawing.fills[i].empty())
                 fill = drawing.fills[i];
             std::vector<SvgPoint> points;
@@ -81,8 +135,8 @@ namespace ompl_portfolio
             for (const SvgPoint &p : corners[i])
             {
                 points.push_back(toSvg(p));
-                centre.x += 0.25 * points.back().x;
-                centre.y += 0.25 * points.back().y;
+                centre.x += points.back().x / static_cast<double>(corners[i].size());
+                centre.y += points.back().y / static_cast<double>(corners[i].size());
             }
             svg.polygon(points, SvgStyle{fill, body ? "#222222" : "#444444", 0.8, body ? 0.85 : 1.0, ""});
 
