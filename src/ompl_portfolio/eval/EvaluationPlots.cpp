@@ -180,7 +180,10 @@ namespace ompl_portfolio
                 if (t.rows[r].kind != "oracle")
                     shownRows.push_back(r);
             const double panelWidth = 440.0, sceneHeight = 300.0, lineHeight = 14.0;
-            const double panelHeight = 40.0 + sceneHeight + lineHeight * (3.0 + shownRows.size()) + 16.0;
+            // The true times, a few planners per line so a large portfolio stays inside its panel.
+            const std::size_t perLine = 3, truthLines = (planners.size() + perLine - 1) / perLine;
+            const double panelHeight =
+                40.0 + sceneHeight + lineHeight * (2.0 + truthLines + shownRows.size()) + 16.0;
             const std::size_t columns = 2, panels = std::max<std::size_t>(chosen.size(), 1);
             const std::size_t panelRows = (panels + columns - 1) / columns;
             SvgWriter svg(panelWidth * columns, 36.0 + panelHeight * panelRows);
@@ -208,10 +211,16 @@ namespace ompl_portfolio
                 std::string truth = "true mean time (s):";
                 const double best = bestTime(lp);
                 for (std::size_t p = 0; p < planners.size(); ++p)
+                {
                     truth += " " + planners[p] + " " + seconds(lp.meanSeconds[p]) +
                              (lp.meanSeconds[p] == best ? "*" : "") + (p + 1 < planners.size() ? "," : "");
-                svg.text(left + 14.0, y, truth, SvgTextStyle{10.5});
-                y += lineHeight;
+                    if ((p + 1) % perLine == 0 || p + 1 == planners.size())
+                    {
+                        svg.text(left + 14.0, y, truth, SvgTextStyle{10.5});
+                        y += lineHeight;
+                        truth = "   ";
+                    }
+                }
                 svg.text(left + 14.0, y,
                          "picks (* = fastest):", SvgTextStyle{10.5, TextAnchor::Start, "#444444"});
                 for (std::size_t r : shownRows)
