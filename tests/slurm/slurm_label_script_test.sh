@@ -110,6 +110,14 @@ grep -q "$checkpoint_runs already present" "$tmp/task-1.txt" || fail "task 1 ran
 task 0
 grep -q "already published: shard 1/4 complete" "$tmp/task-0.txt" || fail "a finished task ran again"
 
+# A published shard that lost a run (damaged on the shared filesystem, or replaced by hand): the
+# merge names it as incomplete, with what check found missing.
+cp "$out/shards/shard-3-of-4.db" "$tmp/shard-3.db"
+sqlite3 "$out/shards/shard-3-of-4.db" "DELETE FROM runs WHERE run_index = 1 AND planner = 'RRT' AND problem_id = (SELECT min(problem_id) FROM runs)"
+expect_merge_refusal "refusing to merge: 1 of 4 shards are not complete" "incomplete shard 3/4 (task 2: shard 3/4 incomplete: 1 of 20 runs missing"
+grep -q "shard [124]/4" "$tmp/merge.txt" && fail "merge names a complete shard: $(cat "$tmp/merge.txt")"
+cp "$tmp/shard-3.db" "$out/shards/shard-3-of-4.db"
+
 bash "$out/job/slurm-label" --out "$out" merge >"$tmp/merge.txt" 2>&1 || fail "merge failed: $(cat "$tmp/merge.txt")"
 grep -q "merged: shard 1/1 complete: 10 problems, 40 runs" "$tmp/merge.txt" || fail "merge: $(cat "$tmp/merge.txt")"
 "$binary" check --problems "$out/problems.jsonl" "${options[@]}" --db "$out/labels.db" >/dev/null ||
