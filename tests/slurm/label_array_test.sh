@@ -14,14 +14,6 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 binary="$(readlink -f "${1:?usage: $0 BINARY}")"
 me="slurm test"
-fail() {
-    echo "$me: FAIL: $*" >&2
-    echo "$me: files kept in $tmp" >&2
-    exit 1
-}
-note() { echo "$me: $*" >&2; }
-now() { date +%s.%N; }
-elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 
 problems_count="${SLURM_TEST_PROBLEMS:-32}"
 runs="${SLURM_TEST_RUNS:-10}"
@@ -32,11 +24,11 @@ throttle=2
 killed_task=1
 
 tmp="$(mktemp -d /tmp/ompl_portfolio-slurm-test.XXXXXX)"
+# shellcheck source=tests/slurm/lib.sh
+source "$root/tests/slurm/lib.sh"
 out="$tmp/job"
 scratch="$tmp/scratch"
 mkdir -p "$scratch"
-state_of() { scontrol show job "$1" -o 2>/dev/null | sed -n 's/.* JobState=\([A-Z_]*\) .*/\1/p' | head -1; }
-runs_in() { [[ -f "$1" ]] && sqlite3 -readonly "$1" "SELECT count(*) FROM runs" 2>/dev/null || echo 0; }
 
 "$binary" generate --count "$problems_count" --seed 16 --out "$tmp/problems.jsonl" >/dev/null
 label_options=(--planners "$planners" --runs "$runs" --timeout "$timeout")
@@ -93,6 +85,22 @@ grep -q "missing shard $((killed_task + 1))/$shards (task $killed_task" "$tmp/re
     fail "merge refusal does not name shard $((killed_task + 1))/$shards: $(cat "$tmp/refused.txt")"
 refusal="$(grep 'missing shard' "$tmp/refused.txt" | sed 's/^ *//')"
 note "merge refused: $refusal"
+# The merge job itself, run now by Slurm (no dependency): it must fail and name the shard.
+refused_job="$(sbatch --parsable "$out/job/merge.sbatch")"
+refused_job="${refused_job%%;*}"
+deadline=$((SECONDS + 120))
+while :; do
+    s="$(state_of "$refused_job")"
+    [[ "$s" == FAILED ]] && break
+    [[ "$s" == COMPLETED ]] && fail "the merge job accepted a missing shard: $(cat "$out/logs/merge-$refused_job.log")"
+    ((SECONDS < deadline)) || fail "the early merge job did not end within 120 s (state $s)"
+    sleep 0.5
+done
+grep -q "missing shard $((killed_task + 1))/$shards (task $killed_task" "$out/logs/merge-$refused_job.log" ||
+    fail "the failed merge job does not name shard $((killed_task + 1))/$shards: $(cat "$out/logs/merge-$refused_job.log")"
+[[ ! -f "$out/labels.db" ]] || fail "the refused merge job wrote labels.db"
+refused_exit="$(scontrol show job "$refused_job" -o | sed -n 's/.* ExitCode=\([0-9:]*\) .*/\1/p')"
+note "merge job $refused_job submitted without its dependency: FAILED (exit $refused_exit), its log names the missing shard"
 "$root/scripts/slurm-label" --out "$out" merge --partial >"$tmp/partial.txt" 2>&1 || fail "partial merge failed: $(cat "$tmp/partial.txt")"
 [[ -f "$out/labels.partial.db" ]] || fail "partial merge wrote no labels.partial.db"
 note "partial merge while the shard is missing: $(runs_in "$out/labels.partial.db") runs of $expected_runs"
@@ -148,28 +156,16 @@ single_wall="$(elapsed "$start" "$(now)")"
 # --- the comparison -----------------------------------------------------------------------
 "$binary" check --problems "$out/problems.jsonl" --db "$out/labels.db" "${label_options[@]}" >/dev/null ||
     fail "merged database is not complete"
-keys() { sqlite3 -readonly "$1" "SELECT problem_id, planner, run_index, seed FROM runs ORDER BY 1, 2, 3"; }
-keys "$out/labels.db" >"$tmp/merged.keys"
-keys "$tmp/single.db" >"$tmp/single.keys"
-keys "$tmp/clean/labels.db" >"$tmp/clean.keys"
-cmp -s "$tmp/clean.keys" "$tmp/single.keys" || fail "the array without a kill and the single process differ"
-merged_count="$(wc -l <"$tmp/merged.keys")"
-distinct="$(cut -d'|' -f1-3 "$tmp/merged.keys" | sort -u | wc -l)"
-((merged_count == expected_runs)) || fail "merged database has $merged_count runs, expected $expected_runs"
-((distinct == merged_count)) || fail "merged database has a run twice"
-cmp -s "$tmp/merged.keys" "$tmp/single.keys" ||
-    fail "merged and single-process runs differ: $(diff "$tmp/merged.keys" "$tmp/single.keys" | head -5)"
-problems_merged="$(sqlite3 -readonly "$out/labels.db" "SELECT group_concat(problem_id || line, '') FROM (SELECT * FROM problems ORDER BY problem_id)")"
-problems_single="$(sqlite3 -readonly "$tmp/single.db" "SELECT group_concat(problem_id || line, '') FROM (SELECT * FROM problems ORDER BY problem_id)")"
-[[ "$problems_merged" == "$problems_single" ]] || fail "merged and single-process problems differ"
+cmp -s <(keys "$tmp/clean/labels.db") <(keys "$tmp/single.db") || fail "the array without a kill and the single process differ"
+merged_count="$(expect_same_as_single "$out/labels.db" "$tmp/single.db" "$expected_runs")"
 same_outcome="$(sqlite3 -readonly "$out/labels.db" "ATTACH '$tmp/single.db' AS s; SELECT count(*) FROM runs r JOIN s.runs t USING (problem_id, planner, run_index) WHERE r.status = t.status")"
 
-cluster_rate="$(awk -v n="$expected_runs" -v t="$cluster_wall" 'BEGIN { printf "%.1f", n / t }')"
-single_rate="$(awk -v n="$expected_runs" -v t="$single_wall" 'BEGIN { printf "%.1f", n / t }')"
+cluster_rate="$(rate "$expected_runs" "$cluster_wall")"
+single_rate="$(rate "$expected_runs" "$single_wall")"
 echo "$me: PASS: $problems_count problems x 2 planners ($planners) x $runs runs, timeout $timeout s = $expected_runs runs"
 echo "$me:   cluster: $shards array tasks (1 CPU each, at most $throttle at once) + merge job: ${cluster_wall} s wall from submit to merged, $cluster_rate runs/s (including the kill, the refused merge and the requeue)"
-echo "$me:   kill + requeue: task $killed_task killed by scancel --signal=KILL at ${kill_at} s with $at_kill runs stored; merge refused ($refusal); requeued at ${requeue_at} s once the other tasks were done, resumed with $resumed runs, completed; merge job ran"
-clean_rate="$(awk -v n="$expected_runs" -v t="$clean_wall" 'BEGIN { printf "%.1f", n / t }')"
+echo "$me:   kill + requeue: task $killed_task killed by scancel --signal=KILL at ${kill_at} s with $at_kill runs stored; merge refused ($refusal), and so did a merge job run by Slurm without its dependency (FAILED, exit $refused_exit); requeued at ${requeue_at} s once the other tasks were done, resumed with $resumed runs, completed; merge job ran"
+clean_rate="$(rate "$expected_runs" "$clean_wall")"
 echo "$me:   the same array without a kill: ${clean_wall} s wall from submit to merged, $clean_rate runs/s (tasks ran ${task_seconds} s in all)"
 echo "$me:   single process (--jobs 2): ${single_wall} s, $single_rate runs/s"
 echo "$me:   merged == single process: $merged_count runs, the same (problem, planner, run index, seed) and problem lines, none missing, none twice; the same status in $same_outcome of $expected_runs runs"
