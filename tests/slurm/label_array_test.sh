@@ -114,15 +114,7 @@ grep -q "requeued task ${array_id}_$killed_task " "$tmp/requeue.txt" || fail "re
 [[ "$(grep -c "requeued task" "$tmp/requeue.txt")" == 1 ]] || fail "requeue requeued more than the killed task"
 # shellcheck source=/dev/null
 source "$out/job/ids" # the merge job id, if requeue had to submit a new one
-deadline=$((SECONDS + 600))
-while :; do
-    state="$(state_of "$merge_id")"
-    [[ "$state" == COMPLETED ]] && break
-    [[ "$state" == FAILED || "$state" == CANCELLED || "$state" == TIMEOUT ]] &&
-        fail "merge job ended $state: $(cat "$out"/logs/merge-*.log)"
-    ((SECONDS < deadline)) || fail "merge job did not run within 600 s (state $state)"
-    sleep 0.5
-done
+wait_completed "$merge_id" 600 "the merge job after the requeue"
 cluster_wall="$(elapsed "$start" "$(now)")"
 grep -q "resuming with" "$out/logs/task-$killed_task.log" ||
     fail "the requeued task did not resume: $(cat "$out/logs/task-$killed_task.log")"
@@ -136,14 +128,7 @@ start="$(now)"
 read -r clean_array clean_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/problems.jsonl" \
     --out "$tmp/clean" --shards "$shards" --throttle "$throttle" --cpus 1 --scratch "$scratch" \
     --binary "$binary" "${label_options[@]}" 2>/dev/null)
-deadline=$((SECONDS + 600))
-while [[ "$(state_of "$clean_merge")" != COMPLETED ]]; do
-    ((SECONDS < deadline)) || fail "the array without a kill did not finish within 600 s"
-    s="$(state_of "$clean_merge")"
-    [[ "$s" == PENDING || "$s" == RUNNING || "$s" == COMPLETING || "$s" == CONFIGURING ]] ||
-        fail "merge job $clean_merge of the array without a kill ended $s"
-    sleep 0.5
-done
+wait_completed "$clean_merge" 600 "the merge job of the array without a kill"
 clean_wall="$(elapsed "$start" "$(now)")"
 task_seconds="$(for t in $(seq 0 $((shards - 1))); do scontrol show job "${clean_array}_$t" -o |
     sed -n 's/.* RunTime=\([0-9:]*\) .*/\1/p'; done | awk -F: '{ s += $1 * 3600 + $2 * 60 + $3 } END { print s }')"
@@ -180,14 +165,7 @@ if [[ "${SLURM_TEST_TIME_LIMIT:-0}" == 1 ]]; then
     read -r limit_array limit_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/limit.jsonl" \
         --out "$tmp/limit" --shards 1 --cpus 1 --time 2 --requeue-before 105 --checkpoint-every 5 \
         --scratch "$scratch" --binary "$binary" "${label_options[@]}" 2>/dev/null)
-    deadline=$((SECONDS + 900))
-    while [[ "$(state_of "$limit_merge")" != COMPLETED ]]; do
-        ((SECONDS < deadline)) || fail "the time-limited job did not finish within 900 s"
-        s="$(state_of "$limit_merge")"
-        [[ "$s" == PENDING || "$s" == RUNNING || "$s" == COMPLETING || "$s" == CONFIGURING ]] ||
-            fail "merge job $limit_merge of the time-limited job ended $s"
-        sleep 1
-    done
+    wait_completed "$limit_merge" 900 "the merge job of the time-limited job"
     limit_wall="$(elapsed "$start" "$(now)")"
     log="$tmp/limit/logs/task-0.log"
     requeues="$(grep -c "time limit near: requeueing this task" "$log" || true)"
