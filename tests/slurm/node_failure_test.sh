@@ -14,7 +14,9 @@
 # SlurmdTimeout), slurmd is started again and the node resumed. The test checks that Slurm
 # requeued the running tasks by itself (--requeue; nobody runs `requeue`), that the pending task
 # waited, that the merge job (afterok on the array) ran, and that the merge equals a single
-# `label` process: no run missing, none twice.
+# `label` process: no run missing, none twice. Once the node is back, task 2 is requeued while
+# it runs (`scontrol requeue`: SIGTERM, then requeue, what preemption with PreemptMode=REQUEUE
+# does): it must checkpoint on SIGTERM and resume from there.
 #
 # Sizes: SLURM_TEST_PROBLEMS (30), SLURM_TEST_RUNS (40), SLURM_TEST_TIMEOUT (0.5) s; 3 shards,
 # 2 at once. Slurm holds a requeued job for about two minutes; the test lets the tasks start at
@@ -163,6 +165,24 @@ if [[ "${SLURM_TEST_WAIT_HOLD:-0}" != 1 ]]; then
 fi
 note "node back at $back_at s"
 
+# Preemption as PreemptMode=REQUEUE does it: `scontrol requeue` of a running task makes Slurm send
+# it SIGTERM (SIGKILL after KillWait) and queue it again. Task 2 runs once task 0 or 1 is done.
+deadline=$((SECONDS + 300))
+until (($(runs_in "$(live_db 2)") >= 5)); do
+    ((SECONDS < deadline)) || fail "task 2 did not start labelling within 300 s"
+    [[ -f "$out/shards/shard-3-of-$shards.db" ]] && fail "task 2 finished before it could be preempted; make the test larger"
+    sleep 0.1
+done
+scontrol requeue "${array_id}_2" || fail "scontrol requeue of the running task 2 failed"
+preempt_at="$(elapsed "$start" "$(now)")"
+deadline=$((SECONDS + 60))
+until [[ "$(restarts_of "${array_id}_2")" == 1 && "$(state_of "${array_id}_2")" == PENDING ]]; do
+    ((SECONDS < deadline)) || fail "task 2 was not requeued: $(scontrol show job "${array_id}_2" -o)"
+    sleep 0.5
+done
+[[ "${SLURM_TEST_WAIT_HOLD:-0}" == 1 ]] || scontrol update jobid="${array_id}_2" StartTime=now >/dev/null 2>&1 || true
+note "task 2 requeued by scontrol requeue at $preempt_at s (as preemption does)"
+
 wait_completed "$merge_id" 900 "merge job"
 cluster_wall="$(elapsed "$start" "$(now)")"
 log0="$out/logs/task-0.log" log1="$out/logs/task-1.log"
@@ -173,6 +193,12 @@ from1="$(sed -n 's/.*resuming with \([0-9]*\) runs already labelled.*/\1/p' "$lo
 [[ -n "$from1" ]] && ((from1 >= live1)) || fail "task 1 resumed with '$from1' runs, its database held $live1: $(cat "$log1")"
 grep -q "resuming from the checkpoint" <(grep -A99 "attempt 2" "$log1") &&
     fail "task 1 took the checkpoint over its own larger database: $(cat "$log1")"
+log2="$out/logs/task-2.log"
+grep -q "stopped by a signal" "$log2" || fail "task 2 did not stop on the preemption's SIGTERM: $(cat "$log2")"
+at_term="$(grep -B1 "stopped by a signal" "$log2" | sed -n 's/.*checkpoint: \([0-9]*\) runs.*/\1/p' | head -1)"
+[[ -n "$at_term" ]] || fail "task 2 took no checkpoint when it was stopped: $(cat "$log2")"
+from2="$(sed -n 's/.*resuming with \([0-9]*\) runs already labelled.*/\1/p' "$log2" | tail -1)"
+[[ -n "$from2" ]] && ((from2 >= at_term)) || fail "task 2 resumed with '$from2' runs, it had $at_term at SIGTERM: $(cat "$log2")"
 for t in 0 1 2; do [[ -f "$out/shards/shard-$((t + 1))-of-$shards.db" ]] || fail "shard $((t + 1)) not published"; done
 
 "$binary" label --problems "$out/problems.jsonl" --db "$tmp/single.db" "${label_options[@]}" --jobs 2 --progress none >/dev/null
@@ -183,5 +209,6 @@ count="$(expect_same_as_single "$out/labels.db" "$tmp/single.db" "$expected_runs
 echo "$me: PASS: $problems_count problems x 2 planners x $runs runs, timeout $timeout s = $expected_runs runs, $shards shards, $throttle at once"
 echo "$me:   node crash at ${crash_at} s (SIGKILL to slurmd and the ${#victims[@]} processes of tasks 0 and 1; node marked down): Slurm requeued both running tasks by itself (Restarts=1), task 2 and the merge waited"
 echo "$me:   task 0 lost its scratch with $live0 runs and resumed from its checkpoint of $c0 ($((live0 - c0)) runs labelled again); task 1 kept its scratch with $live1 runs and resumed with $from1"
+echo "$me:   preemption: task 2 requeued while running (scontrol requeue, at ${preempt_at} s): SIGTERM, it checkpointed $at_term runs, stopped, and resumed with $from2"
 echo "$me:   node back at ${back_at} s; merge job ran at ${cluster_wall} s; merged == single process: $count runs, the same (problem, planner, run index, seed) and problem lines, none missing, none twice"
 rm -rf "$tmp"
