@@ -162,7 +162,7 @@ if [[ "${SLURM_TEST_TIME_LIMIT:-0}" == 1 ]]; then
     # resumes; the merge job (afterok on the array) still runs.
     "$binary" generate --count 16 --seed 16 --out "$tmp/limit.jsonl" >/dev/null
     start="$(now)"
-    read -r limit_array limit_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/limit.jsonl" \
+    read -r _ limit_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/limit.jsonl" \
         --out "$tmp/limit" --shards 1 --cpus 1 --time 2 --requeue-before 105 --checkpoint-every 5 \
         --scratch "$scratch" --binary "$binary" "${label_options[@]}" 2>/dev/null)
     wait_completed "$limit_merge" 900 "the merge job of the time-limited job"

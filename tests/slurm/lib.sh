@@ -1,5 +1,7 @@
+# shellcheck shell=bash
 # Helpers of the opt-in Slurm tests (sourced; SLURM_CONF points at a running cluster).
 # The sourcing script sets `me` (its name in messages) and `tmp` (its scratch directory).
+# shellcheck disable=SC2154
 
 fail() {
     echo "$me: FAIL: $*" >&2

@@ -190,7 +190,7 @@ grep -q "attempt 2" "$log0" || fail "task 0 has no second attempt: $(cat "$log0"
 from0="$(sed -n 's/.*resuming from the checkpoint (\([0-9]*\) runs.*/\1/p' "$log0" | tail -1)"
 [[ "$from0" == "$c0" ]] || fail "task 0 resumed from '$from0' runs, its checkpoint held $c0: $(cat "$log0")"
 from1="$(sed -n 's/.*resuming with \([0-9]*\) runs already labelled.*/\1/p' "$log1" | tail -1)"
-[[ -n "$from1" ]] && ((from1 >= live1)) || fail "task 1 resumed with '$from1' runs, its database held $live1: $(cat "$log1")"
+if [[ -z "$from1" ]] || ((from1 < live1)); then fail "task 1 resumed with '$from1' runs, its database held $live1: $(cat "$log1")"; fi
 grep -q "resuming from the checkpoint" <(grep -A99 "attempt 2" "$log1") &&
     fail "task 1 took the checkpoint over its own larger database: $(cat "$log1")"
 log2="$out/logs/task-2.log"
@@ -198,7 +198,7 @@ grep -q "stopped by a signal" "$log2" || fail "task 2 did not stop on the preemp
 at_term="$(grep -B1 "stopped by a signal" "$log2" | sed -n 's/.*checkpoint: \([0-9]*\) runs.*/\1/p' | head -1)"
 [[ -n "$at_term" ]] || fail "task 2 took no checkpoint when it was stopped: $(cat "$log2")"
 from2="$(sed -n 's/.*resuming with \([0-9]*\) runs already labelled.*/\1/p' "$log2" | tail -1)"
-[[ -n "$from2" ]] && ((from2 >= at_term)) || fail "task 2 resumed with '$from2' runs, it had $at_term at SIGTERM: $(cat "$log2")"
+if [[ -z "$from2" ]] || ((from2 < at_term)); then fail "task 2 resumed with '$from2' runs, it had $at_term at SIGTERM: $(cat "$log2")"; fi
 for t in 0 1 2; do [[ -f "$out/shards/shard-$((t + 1))-of-$shards.db" ]] || fail "shard $((t + 1)) not published"; done
 
 "$binary" label --problems "$out/problems.jsonl" --db "$tmp/single.db" "${label_options[@]}" --jobs 2 --progress none >/dev/null
