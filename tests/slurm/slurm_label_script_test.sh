@@ -70,6 +70,17 @@ PARTITION_FOR_TEST=short expect_error "holds a job with other settings" "${submi
 PARTITION_FOR_TEST=short "${submit[@]}" --config "$tmp/good.conf" --out "$out" --cpus 1 --scratch "$tmp/scratch" \
     >/dev/null 2>"$tmp/err" || fail "the same submit again was refused: $(cat "$tmp/err")"
 
+# --- label-arm --slurm: a subset of the arm set, with the arm budget overridden ---------------
+"$root/scripts/label-arm" --slurm --out "$tmp/arm" --shards 2 --limit 3 --runs 2 --timeout 3 \
+    --binary "$binary" --dry-run >"$tmp/arm.txt" 2>&1 || fail "label-arm --slurm --dry-run: $(cat "$tmp/arm.txt")"
+cmp -s <(grep . "$root/data/arm/problems.jsonl" | head -3) "$tmp/arm/problems.jsonl" ||
+    fail "label-arm --limit 3 did not submit the first 3 arm problems"
+for line in "planners=arm" "runs=2" "timeout=3" "shards=2"; do
+    grep -qx "$line" "$tmp/arm/job/settings" || fail "label-arm settings lack '$line': $(cat "$tmp/arm/job/settings")"
+done
+expect_error "--limit 2000: '$root/data/arm/problems.jsonl' holds only" "$root/scripts/label-arm" --slurm \
+    --out "$tmp/arm2" --shards 2 --limit 2000 --binary "$binary" --dry-run
+
 # --- tasks and merge by hand, as Slurm runs them ----------------------------------------------
 task() { # T: run array task T of job 90
     SLURM_ARRAY_JOB_ID=90 SLURM_JOB_ID=$((100 + $1)) SLURM_ARRAY_TASK_ID="$1" \
