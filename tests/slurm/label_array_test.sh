@@ -155,26 +155,40 @@ echo "$me:   the same array without a kill: ${clean_wall} s wall from submit to 
 echo "$me:   single process (--jobs 2): ${single_wall} s, $single_rate runs/s"
 echo "$me:   merged == single process: $merged_count runs, the same (problem, planner, run index, seed) and problem lines, none missing, none twice; the same status in $same_outcome of $expected_runs runs"
 
-# --- optional: a time limit that is too short (SLURM_TEST_TIME_LIMIT=1, ~4 more minutes) ------
+# --- optional: a time limit that is too short (SLURM_TEST_TIME_LIMIT=1, ~2 more minutes) ------
 if [[ "${SLURM_TEST_TIME_LIMIT:-0}" == 1 ]]; then
-    # One shard, a 2-minute limit and --requeue-before 105: USR1 comes 15 s into each attempt,
-    # the task checkpoints and requeues itself (Slurm holds it ~2 minutes), the next attempt
-    # resumes; the merge job (afterok on the array) still runs.
+    # One shard of about 40 s of work, a 2-minute limit and --requeue-before 105: USR1 is due
+    # 15 s into each attempt (Slurm may send it up to a minute early, even while the task starts),
+    # the task checkpoints and requeues itself, the next attempt resumes, until the shard is done;
+    # the merge job (afterok on the array) still runs. Slurm holds each requeued attempt about
+    # two minutes; the test lets it start at once (StartTime=now) unless SLURM_TEST_WAIT_HOLD=1.
     "$binary" generate --count 16 --seed 16 --out "$tmp/limit.jsonl" >/dev/null
+    limit_options=(--planners "$planners" --runs 40 --timeout "$timeout")
     start="$(now)"
-    read -r _ limit_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/limit.jsonl" \
+    read -r limit_array limit_merge < <("$root/scripts/slurm-label" submit --problems "$tmp/limit.jsonl" \
         --out "$tmp/limit" --shards 1 --cpus 1 --time 2 --requeue-before 105 --checkpoint-every 5 \
-        --scratch "$scratch" --binary "$binary" "${label_options[@]}" 2>/dev/null)
-    wait_completed "$limit_merge" 900 "the merge job of the time-limited job"
+        --scratch "$scratch" --binary "$binary" "${limit_options[@]}" 2>/dev/null)
+    deadline=$((SECONDS + 900))
+    while [[ "$(state_of "$limit_merge")" != COMPLETED ]]; do
+        ((SECONDS < deadline)) || fail "the time-limited job did not finish within 900 s"
+        s="$(state_of "${limit_array}_0")"
+        [[ "$s" == TIMEOUT || "$s" == FAILED || "$s" == CANCELLED ]] &&
+            fail "the time-limited task ended $s: $(cat "$tmp/limit/logs/task-0.log")"
+        if [[ "$s" == PENDING && "${SLURM_TEST_WAIT_HOLD:-0}" != 1 ]]; then
+            scontrol update jobid="${limit_array}_0" StartTime=now >/dev/null 2>&1 || true
+        fi
+        sleep 0.5
+    done
     limit_wall="$(elapsed "$start" "$(now)")"
     log="$tmp/limit/logs/task-0.log"
     requeues="$(grep -c "time limit near: requeueing this task" "$log" || true)"
+    early="$(grep -c "signalled while starting" "$log" || true)"
     ((requeues >= 1)) || fail "the time-limited task never requeued itself: $(cat "$log")"
     grep -q "resuming with" "$log" || fail "the requeued task did not resume: $(cat "$log")"
-    "$binary" label --problems "$tmp/limit/problems.jsonl" --db "$tmp/limit-single.db" "${label_options[@]}" --jobs 2 \
+    limit_runs=$((16 * 2 * 40))
+    "$binary" label --problems "$tmp/limit/problems.jsonl" --db "$tmp/limit-single.db" "${limit_options[@]}" --jobs 2 \
         --progress none >/dev/null
-    cmp -s <(keys "$tmp/limit/labels.db") <(keys "$tmp/limit-single.db") ||
-        fail "the time-limited job's runs differ from a single process"
-    echo "$me:   time limit: 1 task with --time 2 --requeue-before 105 requeued itself $requeues times, resumed each time, merged in ${limit_wall} s; the same $(keys "$tmp/limit/labels.db" | wc -l) runs and seeds as a single process"
+    count="$(expect_same_as_single "$tmp/limit/labels.db" "$tmp/limit-single.db" "$limit_runs")"
+    echo "$me:   time limit: 1 task of $limit_runs runs with --time 2 --requeue-before 105 requeued itself $requeues times ($early of them signalled while still starting), resumed each time, merged in ${limit_wall} s; the same $count runs and seeds as a single process, none twice"
 fi
 rm -rf "$tmp"
