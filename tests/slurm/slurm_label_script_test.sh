@@ -70,6 +70,17 @@ PARTITION_FOR_TEST=short expect_error "holds a job with other settings" "${submi
 PARTITION_FOR_TEST=short "${submit[@]}" --config "$tmp/good.conf" --out "$out" --cpus 1 --scratch "$tmp/scratch" \
     >/dev/null 2>"$tmp/err" || fail "the same submit again was refused: $(cat "$tmp/err")"
 
+# --- label-arm --slurm: a subset of the arm set, with the arm budget overridden ---------------
+"$root/scripts/label-arm" --slurm --out "$tmp/arm" --shards 2 --limit 3 --runs 2 --timeout 3 \
+    --binary "$binary" --dry-run >"$tmp/arm.txt" 2>&1 || fail "label-arm --slurm --dry-run: $(cat "$tmp/arm.txt")"
+cmp -s <(grep . "$root/data/arm/problems.jsonl" | head -3) "$tmp/arm/problems.jsonl" ||
+    fail "label-arm --limit 3 did not submit the first 3 arm problems"
+for line in "planners=arm" "runs=2" "timeout=3" "shards=2"; do
+    grep -qx "$line" "$tmp/arm/job/settings" || fail "label-arm settings lack '$line': $(cat "$tmp/arm/job/settings")"
+done
+expect_error "--limit 2000: '$root/data/arm/problems.jsonl' holds only" "$root/scripts/label-arm" --slurm \
+    --out "$tmp/arm2" --shards 2 --limit 2000 --binary "$binary" --dry-run
+
 # --- tasks and merge by hand, as Slurm runs them ----------------------------------------------
 task() { # T: run array task T of job 90
     SLURM_ARRAY_JOB_ID=90 SLURM_JOB_ID=$((100 + $1)) SLURM_ARRAY_TASK_ID="$1" \
@@ -109,6 +120,14 @@ grep -q "$checkpoint_runs already present" "$tmp/task-1.txt" || fail "task 1 ran
 [[ ! -f "$out/shards/shard-2-of-4.partial.db" ]] || fail "the checkpoint of a published shard was kept"
 task 0
 grep -q "already published: shard 1/4 complete" "$tmp/task-0.txt" || fail "a finished task ran again"
+
+# A published shard that lost a run (damaged on the shared filesystem, or replaced by hand): the
+# merge names it as incomplete, with what check found missing.
+cp "$out/shards/shard-3-of-4.db" "$tmp/shard-3.db"
+sqlite3 "$out/shards/shard-3-of-4.db" "DELETE FROM runs WHERE run_index = 1 AND planner = 'RRT' AND problem_id = (SELECT min(problem_id) FROM runs)"
+expect_merge_refusal "refusing to merge: 1 of 4 shards are not complete" "incomplete shard 3/4 (task 2: shard 3/4 incomplete: 1 of 20 runs missing"
+grep -q "shard [124]/4" "$tmp/merge.txt" && fail "merge names a complete shard: $(cat "$tmp/merge.txt")"
+cp "$tmp/shard-3.db" "$out/shards/shard-3-of-4.db"
 
 bash "$out/job/slurm-label" --out "$out" merge >"$tmp/merge.txt" 2>&1 || fail "merge failed: $(cat "$tmp/merge.txt")"
 grep -q "merged: shard 1/1 complete: 10 problems, 40 runs" "$tmp/merge.txt" || fail "merge: $(cat "$tmp/merge.txt")"
