@@ -88,6 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
                         std::abort();
                     }
             static_cast<void>(summary);
-        });
+        },
+        path.c_str());
     return 0;
 }

@@ -17,8 +17,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         {
             const auto predictor = ompl_portfolio::predictorFromText(text, "fuzz.json");
             for (double score : predictor->predict(scene))
-                if (!std::isfinite(score))
-                    throw ompl_portfolio::Error("non-finite score"); // accepted garbage, but not a crash
-        });
+                if (!std::isfinite(score)) // accepted garbage, not a crash
+                    throw ompl_portfolio::Error("fuzz.json: non-finite score");
+        },
+        "fuzz.json");
     return 0;
 }

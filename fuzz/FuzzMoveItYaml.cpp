@@ -29,7 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
                 obstacles.insert(obstacles.end(), object.shapes.begin(), object.shapes.end());
             const RobotCollisionChecker checker(panda(), {}, obstacles);
             checker.inCollision(panda().defaultConfiguration());
-        });
-    ompl_portfolio::fuzz::expectCleanRejection([&] { motionPlanRequestFromYaml(text, "fuzz_request.yaml"); });
+        },
+        "fuzz_scene.yaml");
+    ompl_portfolio::fuzz::expectCleanRejection([&] { motionPlanRequestFromYaml(text, "fuzz_request.yaml"); },
+                                               "fuzz_request.yaml");
     return 0;
 }

@@ -12,10 +12,15 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     const std::string bytes(reinterpret_cast<const char *>(data), size);
+    std::shared_ptr<const octomap::OcTree> tree;
+    ompl_portfolio::fuzz::expectCleanRejection([&] { tree = ompl_portfolio::parseOctree(bytes, "fuzz.bt"); },
+                                               "fuzz.bt");
+    if (!tree)
+        return 0;
+    // What the reader accepted: segmentation's own limits may reject it (they name no file).
     ompl_portfolio::fuzz::expectCleanRejection(
         [&]
         {
-            std::shared_ptr<const octomap::OcTree> tree = ompl_portfolio::parseOctree(bytes, "fuzz.bt");
             ompl_portfolio::SegmentationParameters parameters;
             parameters.maxVoxels = 100'000; // a huge pruned leaf is an Error, not a slow input
             ompl_portfolio::segmentOctree(*tree, parameters);

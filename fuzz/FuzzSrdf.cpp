@@ -37,6 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
                     srdf.configuration(model, state.name, model.defaultConfiguration());
                 const RobotCollisionChecker checker(model, srdf.disabledCollisions, {});
                 checker.inCollision(model.defaultConfiguration());
-            });
+            },
+            "fuzz.srdf");
     return 0;
 }

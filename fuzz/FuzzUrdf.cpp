@@ -17,6 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             const std::vector<double> q = model.defaultConfiguration();
             const RobotCollisionChecker checker(std::move(model), {}, {});
             checker.inCollision(q);
-        });
+        },
+        "fuzz.urdf");
     return 0;
 }

@@ -352,6 +352,18 @@ TEST(GnnModel, AWeightBeyondFloatRangeIsRejectedAtLoad)
     EXPECT_EQ(loadError(edited(text, [](auto &) {})), "no error");
 }
 
+TEST(GnnModel, AnInconsistentArchitectureNamesTheFileAndItsFields)
+{
+    // The audit saw "inconsistent network architecture" alone: which file, which fields?
+    const std::string text = smallModel(PredictionTask::Regress).toText();
+    const std::string e = loadError(edited(text, [](auto &j) { j["architecture"]["global_inputs"] = 3; }));
+    EXPECT_EQ(e.rfind("model 'm.json': inconsistent network architecture: ", 0), 0u) << e;
+    EXPECT_NE(e.find("global_inputs (3) must be 0 exactly when global_branch (0 layers) is empty"),
+              std::string::npos)
+        << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
 TEST(GnnModel, DuplicatePlannerNamesAreRejected)
 {
     const std::string text = smallModel(PredictionTask::Regress).toText();
