@@ -38,6 +38,9 @@ namespace ompl_portfolio
         const fcl::OcTree<double> &fclTree() const { return *fclTree_; }
         /// Edge length of the finest voxels.
         double resolution() const;
+        /// The axis-aligned box around every occupied voxel (empty when none is occupied): a
+        /// cheap pre-test before FCL's traversal.
+        const Eigen::AlignedBox3d &occupiedBounds() const { return occupiedBounds_; }
 
         /// True if `body` placed at `pose` (body frame -> workspace frame) overlaps an occupied
         /// voxel. FCL stops at the first contact.
@@ -46,5 +49,6 @@ namespace ompl_portfolio
     private:
         std::shared_ptr<const octomap::OcTree> octree_;
         std::shared_ptr<const fcl::OcTree<double>> fclTree_;
+        Eigen::AlignedBox3d occupiedBounds_;
     };
 } // namespace ompl_portfolio

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "ompl_portfolio/geometry/OctreeCollisionModel.h"
 #include "ompl_portfolio/robot/RobotModel.h"
 
 #include <Eigen/Geometry>
@@ -25,8 +26,18 @@ namespace ompl_portfolio::robot
     /// the pairs given as disabled (an SRDF's `<disable_collisions>`), and links that no moving
     /// joint separates (they form one rigid body, so their relation never changes).
     ///
+    /// The scene may also be (or hold) an occupancy octree, e.g. one built from depth scans
+    /// (scene/Octree.h): every link shape whose world box meets the occupied voxels' bounds is
+    /// collided with the tree by fcl::collide (OctreeCollisionModel). Only occupied voxels
+    /// collide; free and unknown space pass, so a link wholly inside an obstacle whose inside no
+    /// sensor saw is not a collision (as for a hollow mesh). Voxels reach up to one resolution
+    /// beyond a sensed surface, so the robot's own mount must be filtered out of the scans
+    /// (removeRobotPoints, RobotSelfFilter.h) or it touches the base links.
+    ///
     /// `inCollision` is const and thread-safe: the scratch space (link poses, shape boxes) is per
-    /// thread and reused, so a check of primitives allocates nothing once a thread has warmed up.
+    /// thread and reused, so a check of primitives allocates nothing once a thread has warmed up
+    /// (the octree test allocates inside FCL, per voxel that a shape's box meets). FCL only reads
+    /// the shared tree and the link geometry (OBBRSS meshes are read in place).
     /// A mesh surface is hollow, as in FCL: a shape wholly inside a mesh without touching a
     /// triangle is not a collision (unless the other shape is a solid primitive containing it).
     class RobotCollisionChecker
@@ -34,11 +45,13 @@ namespace ompl_portfolio::robot
     public:
         /// `obstacles`: scene shapes, `origin` = pose in the robot's root frame.
         /// `movingJoints`: joint indices that may change between checks (a planning group); empty
-        /// means every movable joint. Unknown link names in `disabledPairs` throw.
+        /// means every movable joint. `octree`: an occupancy map in the robot's root frame checked
+        /// beside `obstacles` (none when null). Unknown link names in `disabledPairs` throw.
         RobotCollisionChecker(RobotModel model,
                               const std::vector<std::pair<std::string, std::string>> &disabledPairs,
                               const std::vector<CollisionShape> &obstacles,
-                              const std::vector<int> &movingJoints = {});
+                              const std::vector<int> &movingJoints = {},
+                              std::shared_ptr<const OctreeCollisionModel> octree = nullptr);
 
         /// True when the configuration (one value per model joint) is in self- or scene collision.
         bool inCollision(const double *jointValues) const;
@@ -56,6 +69,13 @@ namespace ompl_portfolio::robot
 
         const RobotModel &model() const { return model_; }
         std::size_t obstacleCount() const { return obstacles_.size(); }
+        /// The octree the links are checked against, null when there is none.
+        const std::shared_ptr<const OctreeCollisionModel> &octree() const { return octree_; }
+
+        /// Name of the first link (in link order) whose shapes overlap an occupied voxel of the
+        /// octree at the configuration, "" when none does or there is no octree. For messages
+        /// and tests (the scene's primitives and self-collision are not tested).
+        std::string linkInOctree(const std::vector<double> &jointValues) const;
 
         /// FCL geometry of a shape, a fresh BVH (scale applied) for a mesh (for FCL users, e.g. the
         /// brute-force cross-check in the tests).
@@ -90,6 +110,7 @@ namespace ompl_portfolio::robot
         RobotModel model_;
         std::vector<RobotShape> shapes_;
         std::vector<SceneShape> obstacles_;
+        std::shared_ptr<const OctreeCollisionModel> octree_;
         std::vector<std::pair<int, int>> selfShapePairs_; ///< indices into shapes_
         std::vector<int> geometricParent_;                ///< per link: nearest ancestor with geometry, -1
     };

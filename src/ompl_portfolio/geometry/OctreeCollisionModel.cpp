@@ -20,6 +20,15 @@ namespace ompl_portfolio
         if (!octree_)
             throw Error("octree collision model: no octree");
         fclTree_ = std::make_shared<const fcl::OcTree<double>>(octree_);
+        occupiedBounds_.setEmpty();
+        for (auto leaf = octree_->begin_leafs(), end = octree_->end_leafs(); leaf != end; ++leaf)
+            if (octree_->isNodeOccupied(*leaf))
+            {
+                const octomap::point3d c = leaf.getCoordinate();
+                const Eigen::Vector3d centre(c.x(), c.y(), c.z());
+                const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * leaf.getSize());
+                occupiedBounds_.extend(Eigen::AlignedBox3d(centre - half, centre + half));
+            }
     }
 
     double OctreeCollisionModel::resolution() const

@@ -175,8 +175,9 @@ namespace ompl_portfolio::robot
 
     RobotCollisionChecker::RobotCollisionChecker(
         RobotModel model, const std::vector<std::pair<std::string, std::string>> &disabledPairs,
-        const std::vector<CollisionShape> &obstacles, const std::vector<int> &movingJoints)
-        : model_(std::move(model))
+        const std::vector<CollisionShape> &obstacles, const std::vector<int> &movingJoints,
+        std::shared_ptr<const OctreeCollisionModel> octree)
+        : model_(std::move(model)), octree_(std::move(octree))
     {
         const auto &links = model_.links();
         const auto &joints = model_.joints();
@@ -278,6 +279,21 @@ namespace ompl_portfolio::robot
         return {pairs.begin(), pairs.end()};
     }
 
+    std::string RobotCollisionChecker::linkInOctree(const std::vector<double> &jointValues) const
+    {
+        if (jointValues.size() != model_.joints().size())
+            throw Error(model_.source() + ": linkInOctree: " + std::to_string(jointValues.size()) +
+                        " joint values, expected " + std::to_string(model_.joints().size()));
+        if (!octree_)
+            return "";
+        Scratch &s = placeShapes(jointValues.data());
+        for (std::size_t i = 0; i < shapes_.size(); ++i)
+            if (s.shapeBoxes[i].intersects(octree_->occupiedBounds()) &&
+                octree_->collides(*shapes_[i].geometry, s.shapePoses[i]))
+                return model_.links()[static_cast<std::size_t>(shapes_[i].link)].name;
+        return "";
+    }
+
     RobotCollisionChecker::Scratch &RobotCollisionChecker::placeShapes(const double *jointValues) const
     {
         thread_local Scratch s;
@@ -309,6 +325,15 @@ namespace ompl_portfolio::robot
             for (const auto &o : obstacles_)
                 if (s.shapeBoxes[i].intersects(o.box) &&
                     shapesIntersect(link, {o.kind, &o.origin, &o.half, o.geometry.get()}))
+                    return true;
+        }
+        // The octree after the primitives: its traversal costs more than a GJK call.
+        if (octree_)
+        {
+            const Eigen::AlignedBox3d &occupied = octree_->occupiedBounds();
+            for (std::size_t i = 0; i < shapes_.size(); ++i)
+                if (s.shapeBoxes[i].intersects(occupied) &&
+                    octree_->collides(*shapes_[i].geometry, s.shapePoses[i]))
                     return true;
         }
         for (const auto &[a, b] : selfShapePairs_)
