@@ -113,6 +113,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/robot/PlanningGroup.cpp
   src/ompl_portfolio/robot/SemanticDescription.cpp
   src/ompl_portfolio/robot/RobotCollisionChecker.cpp
+  src/ompl_portfolio/robot/RobotSelfFilter.cpp
   src/ompl_portfolio/robot/GroupStateSpace.cpp
   src/ompl_portfolio/robot/MoveItYaml.cpp
   src/ompl_portfolio/robot/DisabledCollisionSampling.cpp
