@@ -125,10 +125,10 @@ ompl_portfolio_add_test(test_eval
   LIBRARIES nlohmann_json::nlohmann_json)
 
 # Sensed scenes: the depth camera, octree files, segmentation, the octomap provider, and
-# rigid bodies planned against an octree (also from a .cfg with `octomap =`).
+# rigid bodies (also from a .cfg with `octomap =`) and arms planned against an octree.
 ompl_portfolio_add_test(test_sensing
   SOURCES scene/DepthCameraTest.cpp scene/OctreeTest.cpp scene/OctreeSegmentationTest.cpp
-          scene/OctomapSceneProviderTest.cpp problems/RigidBodyOctreeTest.cpp
+          scene/OctomapSceneProviderTest.cpp problems/RigidBodyOctreeTest.cpp problems/ArmOctreeTest.cpp
   LIBRARIES fcl octomap)
 
 # SVG drawing, evaluation plots and the obstacle ablation (`explain`).
@@ -169,8 +169,9 @@ target_compile_definitions(test_arm PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_S
 ompl_portfolio_add_test(test_robot
   SOURCES robot/RobotModelTest.cpp robot/SemanticDescriptionTest.cpp robot/RobotCollisionCheckerTest.cpp
           robot/GroupStateSpaceTest.cpp robot/MeshLinkTest.cpp robot/MoveItYamlTest.cpp
-          robot/DisabledCollisionSamplingTest.cpp
-  LIBRARIES fcl Threads::Threads)
+          robot/DisabledCollisionSamplingTest.cpp robot/RobotCollisionCheckerOctreeTest.cpp
+          robot/RobotSelfFilterTest.cpp
+  LIBRARIES fcl octomap Threads::Threads)
 target_compile_definitions(test_robot PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Counts heap allocations of a state check with a replaced operator new: its own executable, and
 # not under sanitizers (they replace the allocator themselves).

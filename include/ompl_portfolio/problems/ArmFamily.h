@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "ompl_portfolio/geometry/OctreeCollisionModel.h"
 #include "ompl_portfolio/problems/Problem.h"
+#include "ompl_portfolio/robot/ArmSceneProvider.h"
 #include "ompl_portfolio/robot/PlanningGroup.h"
 #include "ompl_portfolio/robot/RobotModel.h"
+#include "ompl_portfolio/robot/RobotSelfFilter.h"
 #include "ompl_portfolio/robot/SemanticDescription.h"
-#include "ompl_portfolio/robot/ArmSceneProvider.h"
+#include "ompl_portfolio/scene/DepthCamera.h"
+#include "ompl_portfolio/scene/OctomapSceneProvider.h"
 
 #include <memory>
 #include <optional>
@@ -73,10 +77,26 @@ namespace ompl_portfolio
         /// One value per model joint: the base values with `groupValues` scattered in.
         std::vector<double> fullConfiguration(const std::vector<double> &groupValues) const;
 
+        /// As planningContext(), the links checked against `octree` (in the robot's root frame;
+        /// only occupied voxels collide) instead of the problem's primitive obstacles, or beside
+        /// them with `keepObstacles`. Self-collision is checked as always. describeCollision
+        /// names an octree contact "LINK and octree". Throws Error for a null octree.
+        PlanningContext octreePlanningContext(std::shared_ptr<const OctreeCollisionModel> octree,
+                                              bool keepObstacles = false) const;
+
+        /// What a portfolio sees when the problem is planned against `world`: the world's
+        /// segmented obstacles and the robot's links at the start (an OctomapSceneProvider over
+        /// this problem's ArmSceneProvider without its obstacles). Throws Error for a null world.
+        std::shared_ptr<OctomapSceneProvider>
+        octomapSceneProvider(std::shared_ptr<const OctreeWorld> world) const;
+
         /// Parses a problem line of this family; throws Error naming the field.
         static std::shared_ptr<const ArmFamilyProblem> fromJsonLine(const std::string &line);
 
     private:
+        PlanningContext makeContext(const std::vector<ArmObstacle> &obstacles,
+                                    std::shared_ptr<const OctreeCollisionModel> octree) const;
+
         std::string id_;
         std::string family_{kFamily};
         std::shared_ptr<const ArmRobot> robot_;
@@ -88,6 +108,17 @@ namespace ompl_portfolio
         std::optional<double> longestValidSegmentFraction_;
         std::string generatorJson_;
     };
+
+    /// The obstacles of an arm problem as a depth sensor sees them, for planning from sensor data
+    /// alone: its scene's obstacles scanned by senseScene (the robot's links are not in the
+    /// simulated images), the points within `selfFilterPadding` of the robot at the start removed
+    /// (removeRobotPoints: what it stands on), inserted into an octree of `resolution`
+    /// (octreeFromScans) and segmented (makeOctreeWorld). Use with octreePlanningContext (its
+    /// `collision`) and octomapSceneProvider. Errors as those.
+    std::shared_ptr<const OctreeWorld>
+    senseArmWorld(const ArmFamilyProblem &problem, const SensingParameters &sensing, double resolution,
+                  double selfFilterPadding = robot::kDefaultSelfFilterPadding,
+                  const SegmentationParameters &segmentation = {});
 
     /// What an arm configuration collides with: "LINK and OBSTACLE" or "LINK and LINK" (self
     /// collision) for the first colliding pair found by FCL, "" when collision-free. For error

@@ -7,6 +7,7 @@
 #include "ompl_portfolio/problems/Nav2dProblem.h"
 #include "ompl_portfolio/robot/GroupStateSpace.h"
 #include "ompl_portfolio/robot/RobotCollisionChecker.h"
+#include "ompl_portfolio/scene/Octree.h"
 
 #include <fcl/narrowphase/collision.h>
 #include <nlohmann/json.hpp>
@@ -267,6 +268,21 @@ namespace ompl_portfolio
 
     PlanningContext ArmFamilyProblem::planningContext() const
     {
+        return makeContext(obstacles_, nullptr);
+    }
+
+    PlanningContext
+    ArmFamilyProblem::octreePlanningContext(std::shared_ptr<const OctreeCollisionModel> octree,
+                                            bool keepObstacles) const
+    {
+        if (!octree)
+            throw Error("arm problem '" + id_ + "': octree planning context without an octree");
+        return makeContext(keepObstacles ? obstacles_ : std::vector<ArmObstacle>{}, std::move(octree));
+    }
+
+    PlanningContext ArmFamilyProblem::makeContext(const std::vector<ArmObstacle> &obstacles,
+                                                  std::shared_ptr<const OctreeCollisionModel> octree) const
+    {
         const robot::RobotModel &model = robot_->model;
         auto space = std::make_shared<robot::GroupStateSpace>(
             model, group_,
@@ -274,10 +290,10 @@ namespace ompl_portfolio
                 robot::GroupStateSpace::kDefaultLongestValidSegmentFraction));
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         std::vector<robot::CollisionShape> shapes;
-        for (const ArmObstacle &obstacle : obstacles_)
+        for (const ArmObstacle &obstacle : obstacles)
             shapes.push_back(obstacle.collisionShape());
         auto collision = std::make_shared<const robot::RobotCollisionChecker>(
-            model, robot_->semantics.disabledCollisions, shapes, group_.jointIndices());
+            model, robot_->semantics.disabledCollisions, shapes, group_.jointIndices(), std::move(octree));
         auto checker = std::make_shared<CountingRobotValidityChecker>(si, collision, group_, base_);
         si->setStateValidityChecker(checker);
         si->setup();
@@ -293,18 +309,35 @@ namespace ompl_portfolio
 
         const std::shared_ptr<const ArmRobot> robot = robot_;
         const std::vector<int> moving = group_.jointIndices();
-        const std::vector<ArmObstacle> obstacles = obstacles_;
         const robot::PlanningGroup group = group_;
         const std::vector<double> base = base_;
-        auto describe = [robot, moving, obstacles, group, base, space](const ompl::base::State *state)
+        auto describe =
+            [robot, moving, obstacles, group, base, space, collision](const ompl::base::State *state)
         {
             std::vector<double> values(group.size()), full = base;
             space->copyToGroupValues(state, values.data());
             group.scatter(values.data(), full.data());
-            return describeArmCollision(*robot, moving, obstacles, full);
+            std::string what = describeArmCollision(*robot, moving, obstacles, full);
+            if (what.empty() && collision->octree())
+            {
+                const std::string link = collision->linkInOctree(full);
+                if (!link.empty())
+                    what = link + " and octree";
+            }
+            return what;
         };
         return PlanningContext{si, pdef, [checker] { return checker->checks(); },
                                [checker] { checker->resetChecks(); }, describe};
+    }
+
+    std::shared_ptr<OctomapSceneProvider>
+    ArmFamilyProblem::octomapSceneProvider(std::shared_ptr<const OctreeWorld> world) const
+    {
+        if (!world)
+            throw Error("arm problem '" + id_ + "': octomap scene provider without an octree world");
+        return std::make_shared<OctomapSceneProvider>(
+            std::move(world),
+            std::make_shared<ArmSceneProvider>(robot_->model, group_, base_, std::vector<ArmObstacle>{}));
     }
 
     SceneProviderPtr ArmFamilyProblem::sceneProvider() const
@@ -402,6 +435,18 @@ namespace ompl_portfolio
                 throw Error("field 'group': " + what);
             throw;
         }
+    }
+
+    std::shared_ptr<const OctreeWorld> senseArmWorld(const ArmFamilyProblem &problem,
+                                                     const SensingParameters &sensing, double resolution,
+                                                     double selfFilterPadding,
+                                                     const SegmentationParameters &segmentation)
+    {
+        std::vector<DepthScan> scans = senseScene(problem.scene(), sensing);
+        robot::removeRobotPoints(scans, problem.robot().model, problem.fullConfiguration(problem.start()),
+                                 selfFilterPadding);
+        return makeOctreeWorld(octreeFromScans(scans, resolution), segmentation, 3,
+                               "sensed arm problem '" + problem.id() + "'");
     }
 
     std::string describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
