@@ -15,3 +15,9 @@ target_link_libraries(bench_arm_collision PRIVATE ompl_portfolio benchmark::benc
 add_executable(bench_selection selection_benchmark.cpp)
 target_compile_options(bench_selection PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
 target_link_libraries(bench_selection PRIVATE ompl_portfolio_tools benchmark::benchmark Threads::Threads) # tools: generated problems
+
+# Sensed arm scenes (issue 15): scan -> octree -> objects per scene, and arm state checks per second
+# against the sensed octree beside the same problem's primitive obstacles.
+add_executable(bench_sensing sensing_benchmark.cpp)
+target_compile_options(bench_sensing PRIVATE ${OMPL_PORTFOLIO_WARNINGS})
+target_link_libraries(bench_sensing PRIVATE ompl_portfolio_tools benchmark::benchmark) # tools: ArmGenerator
