@@ -2,6 +2,7 @@
 // Robot links against an occupancy octree (RobotCollisionChecker with an OctreeCollisionModel):
 // voxels placed by hand, and an octree sensed from boxes cross-checked with the boxes themselves.
 #include "RobotFiles.h"
+#include "support/ConcurrentChecks.h"
 
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/robot/RobotCollisionChecker.h"
@@ -232,26 +233,7 @@ TEST(RobotCollisionCheckerOctree, ConcurrentChecksOfOneSharedCheckerGiveTheSameA
     std::vector<std::vector<double>> qs;
     for (int i = 0; i < 400; ++i)
         qs.push_back(randomConfiguration(panda.model, rng));
-    std::vector<char> serial;
-    for (const auto &q : qs)
-        serial.push_back(checker.inCollision(q));
-    std::vector<char> a(qs.size()), b(qs.size());
-    std::thread ta(
-        [&]
-        {
-            for (std::size_t i = 0; i < qs.size(); ++i)
-                a[i] = checker.inCollision(qs[i]);
-        });
-    std::thread tb(
-        [&]
-        {
-            for (std::size_t i = qs.size(); i-- > 0;)
-                b[i] = checker.inCollision(qs[i]);
-        });
-    ta.join();
-    tb.join();
-    EXPECT_EQ(a, serial);
-    EXPECT_EQ(b, serial);
+    const std::vector<char> serial = test::expectSharedRobotCheckerGivesTheSerialAnswers(checker, qs);
     // Both outcomes occur, so the threads exercised FCL's octree traversal on hits and misses.
     const auto hits = std::count(serial.begin(), serial.end(), 1);
     EXPECT_GT(hits, 0);

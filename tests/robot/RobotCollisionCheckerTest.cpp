@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "RobotFiles.h"
+#include "support/ConcurrentChecks.h"
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
@@ -189,24 +190,5 @@ TEST(RobotCollisionChecker, ConcurrentChecksGiveTheSameAnswers)
     std::vector<std::vector<double>> qs;
     for (int i = 0; i < 500; ++i)
         qs.push_back(randomConfiguration(panda.model, rng));
-    std::vector<char> serial;
-    for (const auto &q : qs)
-        serial.push_back(checker.inCollision(q));
-    std::vector<char> a(qs.size()), b(qs.size());
-    std::thread ta(
-        [&]
-        {
-            for (std::size_t i = 0; i < qs.size(); ++i)
-                a[i] = checker.inCollision(qs[i]);
-        });
-    std::thread tb(
-        [&]
-        {
-            for (std::size_t i = qs.size(); i-- > 0;)
-                b[i] = checker.inCollision(qs[i]);
-        });
-    ta.join();
-    tb.join();
-    EXPECT_EQ(a, serial);
-    EXPECT_EQ(b, serial);
+    test::expectSharedRobotCheckerGivesTheSerialAnswers(checker, qs);
 }

@@ -34,7 +34,8 @@ namespace ompl_portfolio::test
         auto checkRange = [&](int first)
         {
             for (int i = first; i < first + perThread; ++i)
-                parallel[static_cast<std::size_t>(i)] = checker.isValid(states[static_cast<std::size_t>(i)].get());
+                parallel[static_cast<std::size_t>(i)] =
+                    checker.isValid(states[static_cast<std::size_t>(i)].get());
         };
         std::thread other(checkRange, perThread);
         checkRange(0);
@@ -42,5 +43,35 @@ namespace ompl_portfolio::test
         EXPECT_EQ(parallel, serial);
         EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 100);
         EXPECT_GT(std::count(serial.begin(), serial.end(), 0), 100);
+    }
+
+    /// One robot checker shared by two threads, one walking `configurations` forwards and one
+    /// backwards, gives the serial answers. Returns the serial answers (1: in collision).
+    template <typename RobotChecker, typename Configuration>
+    std::vector<char>
+    expectSharedRobotCheckerGivesTheSerialAnswers(const RobotChecker &checker,
+                                                  const std::vector<Configuration> &configurations)
+    {
+        std::vector<char> serial;
+        for (const auto &q : configurations)
+            serial.push_back(checker.inCollision(q));
+        std::vector<char> forwards(configurations.size()), backwards(configurations.size());
+        std::thread first(
+            [&]
+            {
+                for (std::size_t i = 0; i < configurations.size(); ++i)
+                    forwards[i] = checker.inCollision(configurations[i]);
+            });
+        std::thread second(
+            [&]
+            {
+                for (std::size_t i = configurations.size(); i-- > 0;)
+                    backwards[i] = checker.inCollision(configurations[i]);
+            });
+        first.join();
+        second.join();
+        EXPECT_EQ(forwards, serial);
+        EXPECT_EQ(backwards, serial);
+        return serial;
     }
 } // namespace ompl_portfolio::test
