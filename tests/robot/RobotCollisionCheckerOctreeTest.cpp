@@ -20,6 +20,7 @@
 
 using namespace ompl_portfolio;
 using namespace ompl_portfolio::robot;
+using test::randomConfiguration;
 
 namespace
 {
@@ -36,21 +37,6 @@ namespace
                     tree.updateNode(
                         octomap::point3d(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)),
                         occupied);
-    }
-
-    std::vector<double> randomConfiguration(const RobotModel &model, SplitMix64 &rng)
-    {
-        std::vector<double> q(model.joints().size(), 0.0);
-        for (std::size_t j = 0; j < q.size(); ++j)
-        {
-            const Joint &joint = model.joints()[j];
-            if (!joint.movable())
-                continue;
-            const double lo = joint.type == Joint::Type::Continuous ? -M_PI : joint.lower;
-            const double hi = joint.type == Joint::Type::Continuous ? M_PI : joint.upper;
-            q[j] = lo + (hi - lo) * rng.unit();
-        }
-        return q;
     }
 
     /// Three boxes around the Panda, apart (no box hides another's faces from the cameras).

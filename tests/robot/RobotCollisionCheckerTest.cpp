@@ -17,6 +17,7 @@
 
 using namespace ompl_portfolio;
 using namespace ompl_portfolio::robot;
+using test::randomConfiguration;
 
 namespace
 {
@@ -49,22 +50,6 @@ namespace
         scene.push_back(cylinder(0.03, 0.12, {0.7, 0.2, 0.78}));
         scene.push_back(box({0.2, 0.02, 0.4}, {0.8, -0.3, 0.92}, 0.4));
         return scene;
-    }
-
-    /// Uniform joint values within limits ([-pi, pi) for continuous joints).
-    std::vector<double> randomConfiguration(const RobotModel &model, SplitMix64 &rng)
-    {
-        std::vector<double> q(model.joints().size(), 0.0);
-        for (std::size_t j = 0; j < q.size(); ++j)
-        {
-            const Joint &joint = model.joints()[j];
-            if (!joint.movable())
-                continue;
-            const double lo = joint.type == Joint::Type::Continuous ? -M_PI : joint.lower;
-            const double hi = joint.type == Joint::Type::Continuous ? M_PI : joint.upper;
-            q[j] = lo + (hi - lo) * rng.unit();
-        }
-        return q;
     }
 
     /// The reference: every checked pair with plain FCL collision objects, no bounding-box pre-test.
