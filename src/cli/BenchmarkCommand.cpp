@@ -25,6 +25,7 @@ namespace ompl_portfolio::cli
             bool plots{false};
             bool recordInvalid{false};
             bool noWarmUp{false};
+            bool pairedSeeds{false};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -53,6 +54,11 @@ namespace ompl_portfolio::cli
             "--no-warm-up", o->noWarmUp,
             "Skip the discarded warm-up solve before each experiment's runs (then the first planner "
             "listed pays for cold caches in its first run)");
+        cmd->add_flag(
+            "--paired-seeds", o->pairedSeeds,
+            "Start run j of every planner from the same seed (from --seed, default 1, the experiment "
+            "and j; recorded as each run's `seed`), so planners are compared on the same random "
+            "numbers where OMPL lets them be reseeded");
         cmd->add_flag("--verbose", o->verbose, "Show OMPL's informational messages");
         cmd->callback(
             [o]
@@ -81,6 +87,8 @@ namespace ompl_portfolio::cli
                 if (o->recordInvalid)
                     limits.invalidProblems = InvalidProblems::RecordUnsolved;
                 limits.warmUp = !o->noWarmUp;
+                if (o->pairedSeeds)
+                    limits.pairedSeed = static_cast<std::uint32_t>(o->seed >= 0 ? o->seed : 1);
                 // Recorded beside the results, so a report of them (evaluate --execution) names it.
                 std::string command = "ompl_portfolio benchmark " + o->config + " --out " + out;
                 if (o->seed >= 0)
@@ -93,6 +101,8 @@ namespace ompl_portfolio::cli
                     command += " --record-invalid";
                 if (o->noWarmUp)
                     command += " --no-warm-up";
+                if (o->pairedSeeds)
+                    command += " --paired-seeds";
                 // Mistakes surface before anything is written.
                 checkBenchmarkExperiments(
                     experiments, planners, limits,

@@ -8,6 +8,7 @@
 #include "support/TempDirectory.h"
 
 #include "ompl_portfolio/problems/Nav2dFamily.h"
+#include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/scene/MeshWriter.h"
 
@@ -647,4 +648,61 @@ TEST(BenchmarkExperiments, MeshProblemsMeanWhatTheyMeanInOmplApp)
                             0),
               0u)
         << message;
+}
+
+TEST_F(BenchmarkRunnerTest, PairedSeedsReplayTheSameRunForEveryPlannerThatDrawsInSolve)
+{
+    // RRTConnect draws all its random numbers from a sampler made in solve() after clear(), so
+    // with paired seeds two instances - and the portfolio running it as its only child - make
+    // the same trees: run j checks exactly as many states in each (the portfolio two more: it
+    // checks the start and the goal itself before any child runs).
+    const std::vector<BenchmarkExperiment> generated{
+        problemExperiment(Nav2dFamilyProblem(Nav2dGenerator().generate(77, 0)))};
+    const std::vector<PlannerInstance> same{
+        {"RRTConnect", "", {}, ""},
+        {"RRTConnect", "RRTConnect-again", {}, ""},
+        {kPortfolioPlannerName, "", {{"children", "RRTConnect", ""}}, ""}};
+    BenchmarkLimits paired = limits;
+    paired.runCount = 3;
+    paired.pairedSeed = 7;
+    auto checksPerRun = [&](const BenchmarkLimits &l, const std::string &out)
+    {
+        const auto logs = runBenchmarks(generated, same, l, dir.file(out));
+        writeStatisticsDatabase(logs, dir.file(out + "/benchmark.db"));
+        test::SqliteConnection db(dir.file(out + "/benchmark.db"), true);
+        std::map<std::string, std::vector<std::string>> checks;
+        for (const auto &row : db.rows("SELECT plannerConfigs.name, runs.validity_checks FROM runs "
+                                       "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id ORDER BY runs.id"))
+            checks[row.at(0)].push_back(row.at(1));
+        return checks;
+    };
+    const auto checks = checksPerRun(paired, "paired");
+    ASSERT_EQ(checks.size(), 3u);
+    const std::vector<std::string> &first = checks.at("geometric_RRTConnect");
+    ASSERT_EQ(first.size(), paired.runCount);
+    EXPECT_EQ(checks.at("geometric_RRTConnect-again"), first);
+    std::vector<std::string> plusStartAndGoal;
+    for (const std::string &count : first)
+        plusStartAndGoal.push_back(std::to_string(std::stoll(count) + 2));
+    EXPECT_EQ(checks.at("geometric_Portfolio"), plusStartAndGoal);
+    // The runs themselves differ from each other (each has its own seed), and the seed is logged.
+    EXPECT_GT(std::set<std::string>(first.begin(), first.end()).size(), 1u);
+    EXPECT_NE(test::readBytes(dir.file("paired/" + generated[0].name + ".log")).find("seed INTEGER"),
+              std::string::npos);
+
+    // Without paired seeds the two instances do not replay each other.
+    BenchmarkLimits unpaired = paired;
+    unpaired.pairedSeed.reset();
+    const auto free = checksPerRun(unpaired, "unpaired");
+    EXPECT_NE(free.at("geometric_RRTConnect"), free.at("geometric_RRTConnect-again"));
+}
+
+TEST(BenchmarkRunner, PairedRunSeedsDependOnBaseExperimentAndRunAndAreNeverZero)
+{
+    EXPECT_EQ(pairedRunSeed(1, "a", 0), pairedRunSeed(1, "a", 0));
+    EXPECT_NE(pairedRunSeed(1, "a", 0), pairedRunSeed(1, "a", 1));
+    EXPECT_NE(pairedRunSeed(1, "a", 0), pairedRunSeed(2, "a", 0));
+    EXPECT_NE(pairedRunSeed(1, "a", 0), pairedRunSeed(1, "b", 0));
+    for (unsigned j = 0; j < 1000; ++j)
+        EXPECT_NE(pairedRunSeed(0, "", j), 0u);
 }

@@ -92,7 +92,18 @@ namespace ompl_portfolio
         /// otherwise pay for cold caches (the experiment's geometry, the allocator, lazily loaded
         /// models).
         bool warmUp{true};
+        /// Paired runs: when set, run j of every planner of an experiment starts from the same
+        /// global seed (`pairedRunSeed`), recorded as the run's `seed`. Planners whose random
+        /// numbers come from samplers made in solve() after clear() (RRTConnect, the portfolio's
+        /// children, ...) then replay the same run, so differences between them are their own
+        /// (e.g. the portfolio's selection), not luck; generators a planner makes at construction
+        /// (RRT's goal bias, KPIECE's cell choice) are not reseeded by OMPL, so those pair partly.
+        std::optional<std::uint32_t> pairedSeed;
     };
+
+    /// Seed of run `runIndex` of every planner in experiment `experiment` under paired seeds:
+    /// a hash of (base, experiment, run index), never 0 (OMPL ignores 0).
+    std::uint32_t pairedRunSeed(std::uint32_t base, const std::string &experiment, unsigned runIndex);
 
     /// Per planner, over every run of every experiment.
     struct PlannerSummary

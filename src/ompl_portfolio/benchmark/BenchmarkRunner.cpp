@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/core/Hash.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/planning/RefusedParameter.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
@@ -26,6 +27,7 @@
 #include <ompl/util/String.h>
 
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <cctype>
@@ -363,6 +365,13 @@ namespace ompl_portfolio
         }
     } // namespace
 
+    std::uint32_t pairedRunSeed(std::uint32_t base, const std::string &experiment, unsigned runIndex)
+    {
+        const std::string key = std::to_string(base) + '\0' + experiment + '\0' + std::to_string(runIndex);
+        const auto seed = static_cast<std::uint32_t>(mix64(fnv1a64(key)) & 0x7fffffffU);
+        return seed == 0 ? 1U : seed;
+    }
+
     ompl::base::PlannerPtr allocateBenchmarkPlanner(const std::string &type,
                                                     const ompl::base::SpaceInformationPtr &si)
     {
@@ -581,9 +590,22 @@ namespace ompl_portfolio
             }
 
             double cpuAtStart = 0.0;
+            std::uint32_t runSeed = 0;
             benchmark.setPreRunEvent(
                 [&](const ompl::base::PlannerPtr &)
                 {
+                    if (limits.pairedSeed)
+                    {
+                        // After Benchmark's clear(), so the samplers the run makes draw from here.
+                        // OMPL says reseeding after sampling started is not deterministic; for what
+                        // is made from now on it is, and that is the point, so keep the message out.
+                        runSeed = pairedRunSeed(*limits.pairedSeed, experiment.name,
+                                                benchmark.getStatus().activeRun);
+                        const auto level = ompl::msg::getLogLevel();
+                        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+                        ompl::RNG::setSeed(runSeed);
+                        ompl::msg::setLogLevel(level);
+                    }
                     if (experiment.takeValidityChecks)
                         experiment.takeValidityChecks();
                     cpuAtStart = processCpuSeconds(); // last: nothing of ours counts
@@ -597,6 +619,8 @@ namespace ompl_portfolio
                     run["cpu time REAL"] = ompl::toString(processCpuSeconds() - cpuAtStart); // first
                     if (experiment.takeValidityChecks)
                         run["validity checks INTEGER"] = std::to_string(experiment.takeValidityChecks());
+                    if (limits.pairedSeed)
+                        run["seed INTEGER"] = std::to_string(runSeed);
                     const int index = runIndex[planner->getName()]++;
                     const auto pdef = planner->getProblemDefinition();
                     if (limits.savedPaths == SavedPaths::None || !pdef->hasExactSolution())
