@@ -104,6 +104,12 @@ ompl_portfolio_add_test(test_benchmark_runner
   SOURCES benchmark/BenchmarkRunnerTest.cpp
   ${OMPL_PORTFOLIO_EVERY_PLANNER_ENVIRONMENT})
 
+# Every shipped .cfg loads; the out-of-distribution ones make the portfolio fall back.
+ompl_portfolio_add_test(test_shipped_configs
+  SOURCES benchmark/ShippedConfigsTest.cpp
+  ${OMPL_PORTFOLIO_EVERY_PLANNER_ENVIRONMENT})
+target_compile_definitions(test_shipped_configs PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 ompl_portfolio_add_test(test_core
   SOURCES core/PluginTest.cpp)
 target_compile_definitions(test_core PRIVATE
