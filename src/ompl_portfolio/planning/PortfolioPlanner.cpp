@@ -282,8 +282,8 @@ namespace ompl_portfolio
             return omplDefaultPlanner();
         if (!fallbackName_.empty())
             return fallbackName_;
-        // Measured on problems the model does not fit (README, "Out of distribution"): the
-        // model's single best planner beat OMPL's default (LBKPIECE1 for SE(2)/SE(3)) there.
+        // Measured on problems the model does not fit (docs/results/out-of-distribution.md):
+        // the model's single best planner beat OMPL's default (LBKPIECE1 for SE(3)) 8-23 x there.
         if (predictor_)
         {
             const std::string sbs = predictor_->singleBestPlanner();
