@@ -40,6 +40,7 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -572,20 +573,25 @@ namespace ompl_portfolio
             {
                 // Discarded: warms the caches the first recorded run would otherwise fill.
                 applyContextOf(0);
-                try
+                // In a thread of its own, as Benchmark runs every solve: a new thread gets its own
+                // malloc arena, and the first recorded run would otherwise pay for growing it.
+                std::thread([&]
                 {
-                    ompl::base::PlannerPtr warm = makeBenchmarkPlanner(
-                        planners[0], experiment.setup->getSpaceInformation(), experiment.scene);
-                    warm->setProblemDefinition(experiment.setup->getProblemDefinition());
-                    warm->setup();
-                    warm->solve(limits.timeLimitSeconds);
-                    warm->clear(); // frees what LazyPRM's destructor would not (releasePlanners)
-                }
-                catch (const std::exception &e)
-                {
-                    // The recorded runs will meet (and record) the same failure.
-                    OMPL_WARN("%s: warm-up solve failed: %s", experiment.name.c_str(), e.what());
-                }
+                    try
+                    {
+                        ompl::base::PlannerPtr warm = makeBenchmarkPlanner(
+                            planners[0], experiment.setup->getSpaceInformation(), experiment.scene);
+                        warm->setProblemDefinition(experiment.setup->getProblemDefinition());
+                        warm->setup();
+                        warm->solve(limits.timeLimitSeconds);
+                        warm->clear(); // frees what LazyPRM's destructor would not (releasePlanners)
+                    }
+                    catch (const std::exception &e)
+                    {
+                        // The recorded runs will meet (and record) the same failure.
+                        OMPL_WARN("%s: warm-up solve failed: %s", experiment.name.c_str(), e.what());
+                    }
+                }).join();
                 experiment.setup->getProblemDefinition()->clearSolutionPaths();
             }
 
