@@ -7,6 +7,11 @@
 #include <cstddef>
 #include <vector>
 
+namespace octomap
+{
+    class OcTree;
+}
+
 namespace ompl_portfolio::robot
 {
     /// Padding of removeRobotPoints for arm scenes: 3 cm, the padding of MoveIt's depth self
@@ -22,5 +27,13 @@ namespace ompl_portfolio::robot
     /// changed. Returns the number of points removed; throws Error for a negative padding or a
     /// configuration of the wrong size.
     std::size_t removeRobotPoints(std::vector<DepthScan> &scans, const RobotModel &model,
+                                  const std::vector<double> &configuration, double padding);
+
+    /// The same self filter on a map that already holds the robot (an octree saved without one):
+    /// every occupied voxel (pruned leaves expanded to the finest resolution) whose centre lies
+    /// inside a link shape's bounding box grown by `padding`, with the robot posed at
+    /// `configuration`, is set free (clamped to the tree's minimum log-odds). Returns the number
+    /// of voxels cleared; errors as removeRobotPoints.
+    std::size_t removeRobotVoxels(octomap::OcTree &tree, const RobotModel &model,
                                   const std::vector<double> &configuration, double padding);
 } // namespace ompl_portfolio::robot
