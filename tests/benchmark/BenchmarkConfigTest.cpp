@@ -293,11 +293,49 @@ problem.sampler = obstacle_based
         expectError(arm + "world = w.dae\n[planner]\nrrt=\n", 7,
                     "'world' cannot be combined with 'urdf' (line 3)");
         expectError(arm + "problems = p.jsonl\n[planner]\nrrt=\n", 7, "'problems' cannot be combined");
-        expectError(arm + "octomap = m.bt\n[planner]\nrrt=\n", 7, "'octomap' cannot be combined");
+        expectError(arm + "start.x = 1\n[planner]\nrrt=\n", 7, "'start.x' cannot be combined with 'urdf'");
         expectError(
             "[problem]\nname = a\nurdf = u.urdf\nsrdf = s.srdf\nmoveit.scene = s.yaml\n[planner]\nrrt=\n", 1,
             "missing key 'moveit.request'");
         expectError(arm + "moveit.scne = x\n[planner]\nrrt=\n", 7, "did you mean 'moveit.scene'");
+    }
+
+    // Issue 15: an arm problem planned against an octree, with or without a planning scene.
+    TEST(BenchmarkConfig, ReadsAnArmProblemOnAnOctree)
+    {
+        const std::string arm = "[problem]\nname = a\nurdf = u.urdf\nsrdf = s.srdf\n"
+                                "moveit.request = r.yaml\noctomap = maps/table.bt\n"; // lines 1-6
+        const BenchmarkConfig alone = parseBenchmarkConfig(arm + "[planner]\nportfolio =\n", "dir/bench.cfg");
+        ASSERT_TRUE(alone.problem.moveit.has_value());
+        EXPECT_TRUE(alone.problem.moveit->scene.empty());
+        EXPECT_EQ(alone.problem.moveit->request, "dir/r.yaml");
+        EXPECT_EQ(alone.problem.octomap, "dir/maps/table.bt");
+        EXPECT_EQ(alone.problem.octomapLine, 6u);
+        EXPECT_FALSE(alone.problem.moveit->selfFilter.has_value());
+
+        const BenchmarkConfig both = parseBenchmarkConfig(
+            arm + "moveit.scene = s.yaml\noctomap.self_filter = 0.03\n[planner]\nrrt=\n", "bench.cfg");
+        EXPECT_EQ(both.problem.moveit->scene, "s.yaml");
+        EXPECT_EQ(both.problem.octomap, "maps/table.bt");
+        ASSERT_TRUE(both.problem.moveit->selfFilter.has_value());
+        EXPECT_DOUBLE_EQ(*both.problem.moveit->selfFilter, 0.03);
+        EXPECT_EQ(both.problem.moveit->selfFilterLine, 8u);
+
+        expectError(arm + "world = w.obj\n[planner]\nrrt=\n", 7, "'world' cannot be combined with 'urdf'");
+        expectError(arm + "start.theta = 0\n[planner]\nrrt=\n", 7, "'start.theta' cannot be combined");
+        expectError(arm + "volume.min.x = 0\n[planner]\nrrt=\n", 7, "'volume.min.x' cannot be combined");
+        expectError(arm + "octomap.self_filter = -1\n[planner]\nrrt=\n", 7, "in [0, 1]");
+        expectError(arm + "octomap.self_filter = 2cm\n[planner]\nrrt=\n", 7, "must be a number");
+        expectError(arm + "octomap.self_fliter = 1\n[planner]\nrrt=\n", 7, "octomap.self_fliter");
+        expectError("[problem]\nname = a\nurdf = u.urdf\nsrdf = s.srdf\nmoveit.request = r.yaml\n"
+                    "[planner]\nrrt=\n",
+                    1, "moveit.scene, octomap or both");
+        expectError("[problem]\nname = a\nurdf = u.urdf\nsrdf = s.srdf\nmoveit.request = r.yaml\n"
+                    "moveit.scene = s.yaml\noctomap.self_filter = 0.03\n[planner]\nrrt=\n",
+                    7, "without 'octomap = FILE.bt'");
+        expectError("[problem]\nname = n\nrobot = r.obj\noctomap = m.bt\noctomap.self_filter = 0\n"
+                    "start.x=0\nstart.y=0\nstart.theta=0\ngoal.x=1\ngoal.y=1\ngoal.theta=0\n[planner]\nrrt=\n",
+                    5, "applies to arm problems only");
     }
 
     TEST(BenchmarkConfig, SkipsCommentsAndWhitespace)

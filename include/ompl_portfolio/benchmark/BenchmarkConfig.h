@@ -61,15 +61,24 @@ namespace ompl_portfolio
         std::size_t idsLine = 0;          ///< line of `problems.ids` (0 if absent)
     };
 
-    /// Project extension: one arm problem from MoveIt files (`urdf`, `srdf`, `moveit.scene`,
-    /// `moveit.request`; docs/formats.md). The YAML paths are resolved against the config's
-    /// directory; `urdf`/`srdf` too when that file exists, else they are kept as written for
-    /// resolveRobotFile (current directory, $OMPL_PORTFOLIO_ROBOT_PATH, the shipped robots).
-    /// The files are read by the runner, which reports problems at `line`.
+    /// Project extension: one arm problem from MoveIt files (`urdf`, `srdf`, `moveit.request`
+    /// and `moveit.scene` and/or `octomap`; docs/formats.md). The YAML paths are resolved against
+    /// the config's directory; `urdf`/`srdf` too when that file exists, else they are kept as
+    /// written for resolveRobotFile (current directory, $OMPL_PORTFOLIO_ROBOT_PATH, the shipped
+    /// robots). The files are read by the runner, which reports problems at `line`. With
+    /// `CfgProblem::octomap` the arm is planned against that octree (and the scene's objects, if
+    /// a scene is given).
     struct CfgMoveItProblem
     {
-        std::string urdf, srdf, scene, request;
-        std::size_t line = 0; ///< line of the first of the four keys
+        std::string urdf, srdf;
+        std::string scene; ///< empty: no planning scene (the obstacles are the octree's only)
+        std::string request;
+        std::size_t line = 0; ///< line of the first of the robot, scene and request keys
+        /// `octomap.self_filter = PADDING` (m): clear the octree's voxels within PADDING of the
+        /// robot's links at the start before planning (a map that holds the robot); unset: the
+        /// map is used as it is.
+        std::optional<double> selfFilter;
+        std::size_t selfFilterLine = 0;
     };
 
     /// The `[problem]` section.
@@ -84,6 +93,7 @@ namespace ompl_portfolio
         /// `octomap = FILE.bt` (or .ot): the obstacles are this occupancy octree instead of a
         /// world mesh (exclusive with `world`); resolved path, or empty.
         std::string octomap;
+        std::size_t octomapLine = 0;    ///< line of `octomap =` (0 if absent)
         CfgSpace space = CfgSpace::SE2; ///< meaningful for mesh problems only
         CfgPose start;
         CfgPose goal;

@@ -86,9 +86,11 @@ namespace ompl_portfolio
 
         /// What a portfolio sees when the problem is planned against `world`: the world's
         /// segmented obstacles and the robot's links at the start (an OctomapSceneProvider over
-        /// this problem's ArmSceneProvider without its obstacles). Throws Error for a null world.
+        /// this problem's ArmSceneProvider without its obstacles); with `keepObstacles` (the
+        /// match of octreePlanningContext's) the problem's own obstacles go before the world's.
+        /// Throws Error for a null world.
         std::shared_ptr<OctomapSceneProvider>
-        octomapSceneProvider(std::shared_ptr<const OctreeWorld> world) const;
+        octomapSceneProvider(std::shared_ptr<const OctreeWorld> world, bool keepObstacles = false) const;
 
         /// Parses a problem line of this family; throws Error naming the field.
         static std::shared_ptr<const ArmFamilyProblem> fromJsonLine(const std::string &line);

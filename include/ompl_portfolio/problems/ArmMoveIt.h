@@ -11,7 +11,8 @@ namespace ompl_portfolio
 {
     /// One arm problem from the files a MoveIt user already has: the robot (URDF + SRDF, paths as
     /// ArmRobot::load takes them), a `moveit_msgs/PlanningScene` YAML file and a
-    /// `moveit_msgs/MotionPlanRequest` YAML file (robot/MoveItYaml.h).
+    /// `moveit_msgs/MotionPlanRequest` YAML file (robot/MoveItYaml.h). An empty `sceneYaml` is no
+    /// planning scene: no obstacles, no robot state (for a problem whose world is an octree).
     ///
     /// - group: the request's `group_name` (an SRDF group).
     /// - start: the request's `start_state.joint_state` by joint name; a group joint it does not

@@ -102,12 +102,13 @@ namespace ompl_portfolio
                                                    "problems.count", "problems.ids",
                                                    "octomap",        "urdf",
                                                    "srdf",           "moveit.scene",
-                                                   "moveit.request"};
+                                                   "moveit.request", "octomap.self_filter"};
 
         /// A key starting with one of these is one of ours: if it is not in problemKeys it is a
         /// typo, never a context parameter.
         const std::vector<std::string> reservedPrefixes{"start.",     "goal.",     "volume.",
-                                                        "objective.", "problems.", "moveit."};
+                                                        "objective.", "problems.", "moveit.",
+                                                        "octomap."};
 
         const std::vector<std::string> benchmarkKeys{"time_limit", "mem_limit",  "run_count",
                                                      "output",     "save_paths", "simplify"};
@@ -596,9 +597,27 @@ namespace ompl_portfolio
                 {
                     const std::string why = "' (line " + std::to_string(firstArmKey->line) +
                                             "): a MoveIt problem brings its own robot, scene, start and goal";
-                    if (firstMeshKey != nullptr)
-                        throw at(firstMeshKey->line,
-                                 "'" + firstMeshName + "' cannot be combined with '" + firstArmName + why);
+                    // An octree is an arm problem's world (with or without a planning scene);
+                    // every other mesh key describes a rigid body.
+                    const Entry *firstRigidKey = nullptr;
+                    std::string firstRigidName;
+                    for (const auto &kv : problem_)
+                    {
+                        const bool rigid = kv.first == "world" || kv.first == "robot" ||
+                                           startsWith(kv.first, "start.") || startsWith(kv.first, "goal.") ||
+                                           startsWith(kv.first, "volume.");
+                        if (rigid && (firstRigidKey == nullptr || kv.second.line < firstRigidKey->line))
+                        {
+                            firstRigidKey = &kv.second;
+                            firstRigidName = kv.first;
+                        }
+                    }
+                    if (firstRigidKey != nullptr)
+                        throw at(firstRigidKey->line,
+                                 "'" + firstRigidName + "' cannot be combined with '" + firstArmName + why +
+                                     (firstRigidName == "world" ? " (an arm's obstacles come from "
+                                                                  "'moveit.scene' and/or 'octomap')"
+                                                                : ""));
                     for (const char *key : {"problems", "problems.first", "problems.count", "problems.ids"})
                         if (const Entry *e = find(problem_, key))
                             throw at(e->line, "'" + std::string(key) + "' cannot be combined with '" +
@@ -620,19 +639,23 @@ namespace ompl_portfolio
                 for (const char *key : {"problems.first", "problems.count", "problems.ids"})
                     if (const Entry *e = find(problem_, key))
                         throw at(e->line, "'" + std::string(key) + "' without 'problems = FILE.jsonl'");
+                if (const Entry *e = find(problem_, "octomap.self_filter"))
+                    throw at(e->line, "'octomap.self_filter' applies to arm problems only (urdf, srdf, "
+                                      "moveit.request, octomap)");
                 finishMeshProblem(missing);
             }
 
             void finishMoveItProblem(const Entry &first)
             {
+                const Entry *octomap = find(problem_, "octomap");
                 auto required = [&](const char *key) -> const Entry &
                 {
                     const Entry *e = find(problem_, key);
                     if (e == nullptr)
                         throw at(sectionLine("problem"),
                                  "missing key '" + std::string(key) +
-                                     "' in [problem] (a MoveIt arm problem needs urdf, srdf, moveit.scene "
-                                     "and moveit.request)");
+                                     "' in [problem] (a MoveIt arm problem needs urdf, srdf, moveit.request "
+                                     "and its obstacles: moveit.scene, octomap or both)");
                     return *e;
                 };
                 // A robot file relative to this config if it is there, else as written: the runner
@@ -647,9 +670,27 @@ namespace ompl_portfolio
                 CfgMoveItProblem moveit;
                 moveit.urdf = robotFile("urdf");
                 moveit.srdf = robotFile("srdf");
-                moveit.scene = path(required("moveit.scene"), "moveit.scene");
+                if (octomap == nullptr || find(problem_, "moveit.scene") != nullptr)
+                    moveit.scene = path(required("moveit.scene"), "moveit.scene");
                 moveit.request = path(required("moveit.request"), "moveit.request");
                 moveit.line = first.line;
+                if (octomap != nullptr)
+                {
+                    config_.problem.octomap = path(*octomap, "octomap");
+                    config_.problem.octomapLine = octomap->line;
+                }
+                if (const Entry *filter = find(problem_, "octomap.self_filter"))
+                {
+                    if (octomap == nullptr)
+                        throw at(filter->line, "'octomap.self_filter' without 'octomap = FILE.bt'");
+                    const double padding = number(*filter, "octomap.self_filter");
+                    if (padding < 0.0 || padding > 1.0)
+                        throw at(filter->line, "'octomap.self_filter' is the padding around the robot's "
+                                               "links in m, in [0, 1]; found '" +
+                                                   filter->value + "'");
+                    moveit.selfFilter = padding;
+                    moveit.selfFilterLine = filter->line;
+                }
                 config_.problem.moveit = std::move(moveit);
             }
 
@@ -722,6 +763,7 @@ namespace ompl_portfolio
                                  "'world' and 'octomap' are exclusive: the obstacles come from a mesh or an "
                                  "octree");
                     p.octomap = path(*octomap, "octomap");
+                    p.octomapLine = octomap->line;
                 }
 
                 // As OMPL.app: SE3 when start/goal carry z and an axis, SE2 when they carry

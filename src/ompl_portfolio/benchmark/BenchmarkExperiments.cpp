@@ -7,7 +7,9 @@
 #include "ompl_portfolio/problems/RigidBodySetup.h"
 #include "ompl_portfolio/scene/MeshLoader.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
+#include "ompl_portfolio/robot/RobotSelfFilter.h"
 #include "ompl_portfolio/scene/OctomapSceneProvider.h"
+#include "ompl_portfolio/scene/Octree.h"
 #include "ompl_portfolio/scene/RigidBodySceneProvider.h"
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -124,10 +126,17 @@ namespace ompl_portfolio
             problem.se3 = cfg.space == CfgSpace::SE3;
             problem.start = poseOf(cfg.start, problem.se3);
             problem.goal = poseOf(cfg.goal, problem.se3);
+            std::shared_ptr<const OctreeWorld> world;
             try
             {
-                const auto world =
-                    loadOctreeWorld(cfg.octomap, SegmentationParameters(), problem.se3 ? 3 : 2);
+                world = loadOctreeWorld(cfg.octomap, SegmentationParameters(), problem.se3 ? 3 : 2);
+            }
+            catch (const Error &e)
+            {
+                throw Error(at(config, cfg.octomapLine) + e.what());
+            }
+            try
+            {
                 if (cfg.volume)
                     problem.volume = Eigen::AlignedBox3d(
                         Eigen::Vector3d(cfg.volume->min[0], cfg.volume->min[1], cfg.volume->min[2]),
@@ -370,32 +379,76 @@ namespace ompl_portfolio
         }
     } // namespace
 
+    namespace
+    {
+        /// A problem's experiment planned in `context` with `scene` (its own, or one against an
+        /// octree).
+        BenchmarkExperiment problemExperimentIn(const Problem &problem, const PlanningContext &context,
+                                                SceneProviderPtr scene)
+        {
+            BenchmarkExperiment experiment;
+            experiment.name = problem.id();
+            experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
+            // SimpleSetup owns its problem definition: give it the context's start and goal.
+            experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
+            experiment.setup->setGoal(context.pdef->getGoal());
+            experiment.scene = std::move(scene);
+            experiment.takeValidityChecks = [context]
+            {
+                const std::uint64_t checks = context.validityChecks();
+                context.resetValidityChecks();
+                return checks;
+            };
+            experiment.collidesWith = context.describeCollision;
+            experiment.properties["problem_id"] = problem.id();
+            experiment.properties["family"] = problem.family();
+            return experiment;
+        }
+    } // namespace
+
     BenchmarkExperiment problemExperiment(const Problem &problem)
     {
-        const PlanningContext context = problem.planningContext();
-        BenchmarkExperiment experiment;
-        experiment.name = problem.id();
-        experiment.setup = std::make_shared<ompl::geometric::SimpleSetup>(context.si);
-        // SimpleSetup owns its problem definition: give it the context's start and goal.
-        experiment.setup->getProblemDefinition()->addStartState(context.pdef->getStartState(0));
-        experiment.setup->setGoal(context.pdef->getGoal());
-        experiment.scene = problem.sceneProvider();
-        experiment.takeValidityChecks = [context]
-        {
-            const std::uint64_t checks = context.validityChecks();
-            context.resetValidityChecks();
-            return checks;
-        };
-        experiment.collidesWith = context.describeCollision;
-        experiment.properties["problem_id"] = problem.id();
-        experiment.properties["family"] = problem.family();
-        return experiment;
+        return problemExperimentIn(problem, problem.planningContext(), problem.sceneProvider());
     }
 
     namespace
     {
+        /// An arm problem's octree (`octomap`, with `octomap.self_filter` applied) as its world.
+        std::shared_ptr<const OctreeWorld> armOctreeWorld(const BenchmarkConfig &config,
+                                                          const CfgMoveItProblem &files,
+                                                          const ArmFamilyProblem &problem)
+        {
+            const std::string &file = config.problem.octomap;
+            std::shared_ptr<octomap::OcTree> tree;
+            try
+            {
+                tree = readOctree(file);
+            }
+            catch (const Error &e)
+            {
+                throw Error(at(config, config.problem.octomapLine) + e.what());
+            }
+            if (files.selfFilter)
+            {
+                const std::size_t cleared = robot::removeRobotVoxels(
+                    *tree, problem.robot().model, problem.fullConfiguration(problem.start()), *files.selfFilter);
+                OMPL_INFORM("%s:%zu: self filter cleared %zu voxel(s) of %s within %g m of the robot at the start",
+                            config.origin.c_str(), files.selfFilterLine, cleared, file.c_str(), *files.selfFilter);
+            }
+            try
+            {
+                return makeOctreeWorld(std::move(tree), SegmentationParameters(), 3, file);
+            }
+            catch (const Error &e)
+            {
+                throw Error(at(config, config.problem.octomapLine) + e.what());
+            }
+        }
+
         /// The config's MoveIt files as one arm problem, run exactly as an arm problem line of a
-        /// problems file is.
+        /// problems file is; with `octomap` planned against the octree (and the scene's objects,
+        /// if a scene is given), the portfolio seeing the octree's segmented objects (provider
+        /// `octomap`).
         BenchmarkExperiment moveItExperiment(const BenchmarkConfig &config, const CfgMoveItProblem &files)
         {
             std::vector<std::string> warnings;
@@ -411,9 +464,27 @@ namespace ompl_portfolio
             }
             for (const std::string &warning : warnings)
                 OMPL_WARN("%s", warning.c_str());
-            BenchmarkExperiment experiment = problemExperiment(*problem);
-            experiment.where = config.origin + " (" + files.scene + ", " + files.request + ")";
-            experiment.properties["moveit_scene"] = std::filesystem::path(files.scene).filename().string();
+            const bool octree = !config.problem.octomap.empty();
+            const bool scene = !files.scene.empty();
+            BenchmarkExperiment experiment;
+            if (octree)
+            {
+                const auto world = armOctreeWorld(config, files, *problem);
+                const auto provider = problem->octomapSceneProvider(world, scene);
+                registerOctomapSceneProvider(provider);
+                experiment =
+                    problemExperimentIn(*problem, problem->octreePlanningContext(world->collision, scene), provider);
+                experiment.properties["octomap"] = std::filesystem::path(config.problem.octomap).filename().string();
+            }
+            else
+                experiment = problemExperiment(*problem);
+            std::string where;
+            for (const std::string &file : {files.scene, config.problem.octomap, files.request})
+                if (!file.empty())
+                    where += (where.empty() ? "" : ", ") + file;
+            experiment.where = config.origin + " (" + where + ")";
+            if (scene)
+                experiment.properties["moveit_scene"] = std::filesystem::path(files.scene).filename().string();
             experiment.properties["moveit_request"] =
                 std::filesystem::path(files.request).filename().string();
             return experiment;

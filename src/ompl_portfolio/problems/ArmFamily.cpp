@@ -331,10 +331,21 @@ namespace ompl_portfolio
     }
 
     std::shared_ptr<OctomapSceneProvider>
-    ArmFamilyProblem::octomapSceneProvider(std::shared_ptr<const OctreeWorld> world) const
+    ArmFamilyProblem::octomapSceneProvider(std::shared_ptr<const OctreeWorld> world, bool keepObstacles) const
     {
         if (!world)
             throw Error("arm problem '" + id_ + "': octomap scene provider without an octree world");
+        if (keepObstacles && !obstacles_.empty())
+        {
+            // A world of both, as a MoveIt PlanningScene's collision objects beside its octomap.
+            auto both = std::make_shared<OctreeWorld>(*world);
+            both->obstacles.clear();
+            for (WorkspaceObject &object : scene().objects)
+                if (object.kind == ObjectKind::Obstacle)
+                    both->obstacles.push_back(std::move(object));
+            both->obstacles.insert(both->obstacles.end(), world->obstacles.begin(), world->obstacles.end());
+            world = std::move(both);
+        }
         return std::make_shared<OctomapSceneProvider>(
             std::move(world),
             std::make_shared<ArmSceneProvider>(robot_->model, group_, base_, std::vector<ArmObstacle>{}));

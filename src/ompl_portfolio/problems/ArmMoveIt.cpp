@@ -73,7 +73,8 @@ namespace ompl_portfolio
                          std::vector<std::string> *warnings)
     {
         std::vector<std::string> notes;
-        const robot::MoveItPlanningScene scene = robot::readPlanningSceneYaml(sceneYaml);
+        const robot::MoveItPlanningScene scene =
+            sceneYaml.empty() ? robot::MoveItPlanningScene() : robot::readPlanningSceneYaml(sceneYaml);
         const robot::MotionPlanRequest request = robot::readMotionPlanRequestYaml(requestYaml);
         notes.insert(notes.end(), scene.warnings.begin(), scene.warnings.end());
         notes.insert(notes.end(), request.warnings.begin(), request.warnings.end());
@@ -137,8 +138,9 @@ namespace ompl_portfolio
         };
         if (!noStart.empty())
             throw Error(requestYaml + ": start_state.joint_state: no position for group '" + group->name +
-                        "' joint" + (noStart.size() > 1 ? "s " : " ") + list(noStart) + " (nor in " +
-                        sceneYaml + ": robot_state.joint_state)");
+                        "' joint" + (noStart.size() > 1 ? "s " : " ") + list(noStart) +
+                        (sceneYaml.empty() ? std::string(" (and no planning scene)")
+                                           : " (nor in " + sceneYaml + ": robot_state.joint_state)"));
         if (!noGoal.empty())
             throw Error(requestYaml + ": goal_constraints[0].joint_constraints: no position for group '" +
                         group->name + "' joint" + (noGoal.size() > 1 ? "s " : " ") + list(noGoal));
@@ -191,7 +193,8 @@ namespace ompl_portfolio
         }
 
         nlohmann::ordered_json generator;
-        generator["moveit_scene"] = std::filesystem::path(sceneYaml).filename().string();
+        if (!sceneYaml.empty())
+            generator["moveit_scene"] = std::filesystem::path(sceneYaml).filename().string();
         generator["moveit_request"] = std::filesystem::path(requestYaml).filename().string();
         std::shared_ptr<const ArmFamilyProblem> problem;
         try
