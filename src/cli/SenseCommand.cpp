@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
+#include "ompl_portfolio/benchmark/BenchmarkConfig.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/problems/ArmMoveIt.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/scene/Octree.h"
 #include "ompl_portfolio/scene/SensedScene.h"
 
 #include <octomap/OcTree.h>
+#include <ompl/util/Console.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +17,39 @@
 
 namespace ompl_portfolio::cli
 {
+    namespace
+    {
+        /// The problems to sense: those of a problem file, or the one arm problem of a MoveIt `.cfg`.
+        std::vector<ProblemPtr> problemsToSense(const std::string &path)
+        {
+            std::vector<ProblemPtr> problems;
+            if (std::filesystem::path(path).extension() != ".cfg")
+            {
+                for (const ProblemRecord &record : readProblemFile(path))
+                    problems.push_back(record.problem);
+                return problems;
+            }
+            const BenchmarkConfig config = loadBenchmarkConfig(path);
+            if (!config.problem.moveit || config.problem.moveit->scene.empty())
+                throw Error(path + ": not a MoveIt arm problem (urdf, srdf, moveit.scene, moveit.request): "
+                                   "nothing to sense");
+            const CfgMoveItProblem &files = *config.problem.moveit;
+            std::vector<std::string> warnings;
+            try
+            {
+                problems.push_back(armProblemFromMoveIt(config.problem.name, files.urdf, files.srdf,
+                                                        files.scene, files.request, &warnings));
+            }
+            catch (const Error &e)
+            {
+                throw Error(path + ":" + std::to_string(files.line) + ": " + e.what());
+            }
+            for (const std::string &warning : warnings)
+                OMPL_WARN("%s", warning.c_str());
+            return problems;
+        }
+    } // namespace
+
     void addSenseCommand(CLI::App &app)
     {
         struct Options
@@ -35,7 +71,9 @@ namespace ompl_portfolio::cli
             "sense",
             "Scan each problem's obstacles with a simulated depth camera, write the octree (DIR/ID.bt), "
             "segment it and compare the objects with the true ones");
-        cmd->add_option("problems", o->problems, "Problem file (.jsonl)")->required();
+        cmd->add_option("problems", o->problems,
+                        "Problem file (.jsonl), or a MoveIt arm problem's benchmark configuration (.cfg)")
+            ->required();
         cmd->add_option("--out", o->out, "Output directory for the octree files (created if missing)")
             ->required();
         cmd->add_option("--resolution", o->resolution,
@@ -86,14 +124,23 @@ namespace ompl_portfolio::cli
                             "sensed", "bestIoU", "unionIoU", "voxel_m", "sense_s", "octree_s", "segment_s");
                 double iou = 0.0, unionIou = 0.0, sense = 0.0, octree = 0.0, segment = 0.0;
                 std::size_t n = 0, countMatches = 0, groupMatches = 0;
-                for (const ProblemRecord &record : readProblemFile(o->problems))
+                for (const ProblemPtr &problem : problemsToSense(o->problems))
                 {
-                    const Scene scene = record.problem->scene();
+                    const Scene scene = problem->scene();
+                    // An arm filters itself out of its scans (senseArmWorld's self filter).
+                    ScanFilter selfFilter;
+                    if (const auto *arm = dynamic_cast<const ArmFamilyProblem *>(problem.get()))
+                        selfFilter = [arm](std::vector<DepthScan> &scans)
+                        {
+                            robot::removeRobotPoints(scans, arm->robot().model,
+                                                     arm->fullConfiguration(arm->start()),
+                                                     robot::kDefaultSelfFilterPadding);
+                        };
                     const SensedScene sensed = senseAndSegment(
                         scene, sensing,
                         o->resolution > 0.0 ? std::optional<double>(o->resolution) : std::nullopt,
-                        segmentation);
-                    std::string name = record.problem->id();
+                        segmentation, selfFilter);
+                    std::string name = problem->id();
                     for (char &c : name)
                         if (c == '/' || c == '\\')
                             c = '_';
@@ -106,7 +153,7 @@ namespace ompl_portfolio::cli
                     const SegmentationComparison c =
                         compareObstacles(truth, sensed.obstacles, 0.5 * sensed.resolution);
                     std::printf("%-28s %6zu %6zu %6zu %8.3f %8.3f %8.4f %9.3f %9.3f %9.3f\n",
-                                record.problem->id().c_str(), c.trueObjects, c.separableGroups,
+                                problem->id().c_str(), c.trueObjects, c.separableGroups,
                                 c.sensedObjects, c.meanBestIoU, c.unionIoU, sensed.resolution,
                                 sensed.senseSeconds, sensed.octreeSeconds, sensed.segmentSeconds);
                     std::fflush(stdout);

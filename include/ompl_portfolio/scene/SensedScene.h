@@ -4,6 +4,7 @@
 #include "ompl_portfolio/scene/DepthCamera.h"
 #include "ompl_portfolio/scene/OctreeSegmentation.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -28,10 +29,14 @@ namespace ompl_portfolio
         double segmentSeconds{0.0}; ///< segmentOctree
     };
 
-    /// senseScene -> octreeFromScans -> segmentOctree (in the scene's dimension). Without a
-    /// resolution, defaultOctreeResolution of the scene's bounds (a planar scene's with the
-    /// prism height). Errors as those.
+    /// What is done to the scans before they reach the octree (a robot's self filter).
+    using ScanFilter = std::function<void(std::vector<DepthScan> &)>;
+
+    /// senseScene -> `filter` (if given) -> octreeFromScans -> segmentOctree (in the scene's
+    /// dimension). Without a resolution, defaultOctreeResolution of the scene's bounds (a planar
+    /// scene's with the prism height). Errors as those.
     SensedScene senseAndSegment(const Scene &scene, const SensingParameters &sensing,
                                 std::optional<double> resolution = std::nullopt,
-                                const SegmentationParameters &segmentation = {});
+                                const SegmentationParameters &segmentation = {},
+                                const ScanFilter &filter = {});
 } // namespace ompl_portfolio

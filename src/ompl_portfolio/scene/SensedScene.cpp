@@ -10,7 +10,8 @@
 namespace ompl_portfolio
 {
     SensedScene senseAndSegment(const Scene &scene, const SensingParameters &sensing,
-                                std::optional<double> resolution, const SegmentationParameters &segmentation)
+                                std::optional<double> resolution, const SegmentationParameters &segmentation,
+                                const ScanFilter &filter)
     {
         using Clock = std::chrono::steady_clock;
         auto seconds = [](Clock::time_point since)
@@ -27,6 +28,8 @@ namespace ompl_portfolio
         }
         Clock::time_point start = Clock::now();
         sensed.scans = senseScene(scene, sensing);
+        if (filter)
+            filter(sensed.scans);
         sensed.senseSeconds = seconds(start);
         start = Clock::now();
         sensed.octree = octreeFromScans(sensed.scans, sensed.resolution);
