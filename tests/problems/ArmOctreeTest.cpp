@@ -17,6 +17,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <optional>
 
 namespace
 {
@@ -66,11 +67,22 @@ namespace
     TEST(ArmOctree, SensedProblemIsPlannedFromTheOctreeAlone)
     {
         ompl::RNG::setSeed(7);
-        const ArmFamilyProblem problem = problemOf("panda", "table_pick", 0);
-        const auto world = senseArmWorld(problem, SensingParameters(), kResolution);
+        // The first problem whose start and goal are clear of the octree's margin (occupied voxels
+        // reach up to a voxel beyond a surface; a generated grasp goal is often closer than that:
+        // problem 0's is).
+        std::optional<ArmFamilyProblem> chosen;
+        std::shared_ptr<const OctreeWorld> world;
+        for (std::uint64_t index = 0; index < 8 && !chosen; ++index)
+        {
+            ArmFamilyProblem candidate = problemOf("panda", "table_pick", index);
+            world = senseArmWorld(candidate, SensingParameters(), kResolution);
+            if (startAndGoalValid(candidate.octreePlanningContext(world->collision)))
+                chosen = std::move(candidate);
+        }
+        ASSERT_TRUE(chosen.has_value());
+        const ArmFamilyProblem &problem = *chosen;
         EXPECT_GT(world->obstacles.size(), 0u);
         const PlanningContext sensed = problem.octreePlanningContext(world->collision);
-        ASSERT_TRUE(startAndGoalValid(sensed)) << sensed.describeCollision(sensed.pdef->getStartState(0));
 
         ompl::geometric::RRTConnect planner(sensed.si);
         planner.setProblemDefinition(sensed.pdef);

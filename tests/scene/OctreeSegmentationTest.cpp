@@ -62,6 +62,32 @@ namespace
         return (r.cwiseAbs() * object.extents);
     }
 
+    // One viewpoint (docs/results/sensing.md, "One viewpoint"): a table top in an arm's planning
+    // volume, much larger than the table, is one object. The cameras frame the obstacles; when
+    // they framed the volume the camera stood 6 m away and sampled the top every 3.6 cm, and the
+    // 2 cm octree held it as 39 unconnected objects, most of them strips.
+    TEST(OctreeSegmentation, ATableTopSeenFromOneSideIsOneObject)
+    {
+        const WorkspaceObject top = box({1.0, 0.0, 0.72}, {0.8, 1.2, 0.04});
+        Scene scene = sceneOf({top});
+        scene.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1.2, -1.2, -0.6), Eigen::Vector3d(1.8, 1.2, 1.6));
+        SensingParameters oneView; // the default 320 x 240 camera
+        oneView.viewpoints = 1;
+        oneView.camera.depthNoise = kNoise;
+        SegmentationParameters clusterAll; // the top is the lowest layer: no floor detection here
+        clusterAll.floor = FloorHandling::Keep;
+        const SensedScene sensed = senseAndSegment(scene, oneView, kResolution, clusterAll);
+        ASSERT_EQ(sensed.obstacles.size(), 1u);
+        const Eigen::Vector3d extents = extentsAlong(sensed.obstacles[0], top);
+        EXPECT_NEAR(extents.x(), 0.8, 2 * kResolution);
+        EXPECT_NEAR(extents.y(), 1.2, 2 * kResolution);
+        // The camera frames the table, not the volume: the same scan without the volume.
+        scene.bounds = Eigen::AlignedBox3d();
+        const std::vector<DepthScan> framed = senseScene(scene, oneView);
+        ASSERT_EQ(framed.size(), 1u);
+        EXPECT_EQ(framed[0].origin, sensed.scans[0].origin);
+    }
+
     TEST(OctreeSegmentation, TwoSeparateBoxesAreTwoObjectsMatchingTheTrueBoxes)
     {
         const WorkspaceObject a = box({0.3, 0.35, 0.3}, {0.2, 0.16, 0.24});

@@ -92,7 +92,7 @@ namespace ompl_portfolio
                                                     double elevation, const DepthCamera &camera);
 
     /// The scene's obstacles scanned from every viewpoint (sensedObstacles + viewpointsAround
-    /// around the obstacles' bounds joined with the scene's bounds). The camera's maximum range
-    /// is raised to cover the region from that distance if it is too short.
+    /// around the obstacles' bounds; the scene's bounds if it has no obstacle). The camera's
+    /// maximum range is raised to cover the region from that distance if it is too short.
     std::vector<DepthScan> senseScene(const Scene &scene, const SensingParameters &parameters);
 } // namespace ompl_portfolio

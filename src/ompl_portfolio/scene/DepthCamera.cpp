@@ -252,11 +252,20 @@ namespace ompl_portfolio
     std::vector<DepthScan> senseScene(const Scene &scene, const SensingParameters &parameters)
     {
         const std::vector<WorkspaceObject> obstacles = sensedObstacles(scene, parameters.planarHeight);
-        Eigen::AlignedBox3d region = scene.bounds;
-        if (scene.dimension == 2 && !region.isEmpty())
-            region.max().z() = std::max(region.max().z(), parameters.planarHeight);
+        // The cameras frame what they are to see, the obstacles; the scene's bounds only when
+        // there is none. An arm scene's bounds are the robot's planning volume (a Fetch's is
+        // 3 x 2.4 x 2.2 m, mostly empty): framing it put the cameras 6 m away, where one pixel
+        // spans 2 cm and one view samples a table top every 3.6 cm, so a 2 cm octree held it as
+        // unconnected strips (docs/results/sensing.md, "One viewpoint").
+        Eigen::AlignedBox3d region;
         for (const WorkspaceObject &object : obstacles)
             region.extend(worldBounds(object));
+        if (region.isEmpty())
+        {
+            region = scene.bounds;
+            if (scene.dimension == 2 && !region.isEmpty())
+                region.max().z() = std::max(region.max().z(), parameters.planarHeight);
+        }
         DepthCameraParameters cameraParameters = parameters.camera;
         const DepthCamera probe(cameraParameters);
         const std::vector<Eigen::Isometry3d> poses =
