@@ -9,6 +9,8 @@
 
 #include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using namespace ompl_portfolio;
 using test::describe;
@@ -59,9 +61,11 @@ namespace
         EXPECT_NE(picture.find(id), std::string::npos);
     }
 
-    /// Solved runs of `planner` (e.g. "geometric_Portfolio") in an ompl::tools::Benchmark log, or
-    /// -1 when the log has no such planner.
-    int solvedRuns(const std::string &log, const std::string &planner)
+    /// The values of the per-run property whose name starts with `property` (e.g. "solved ") of
+    /// `planner` (e.g. "geometric_Portfolio") in an ompl::tools::Benchmark log, one per run; empty
+    /// when the log has no such planner or property.
+    std::vector<std::string> runValues(const std::string &log, const std::string &planner,
+                                       const std::string &property)
     {
         std::istringstream in(log);
         std::string line;
@@ -69,27 +73,50 @@ namespace
         {
         }
         if (line != planner)
-            return -1;
+            return {};
         while (std::getline(in, line) && line.find(" properties for each run") == std::string::npos)
         {
         }
         const int properties = std::stoi(line);
-        int solvedColumn = -1;
+        int column = -1;
         for (int i = 0; i < properties && std::getline(in, line); ++i)
-            if (line.rfind("solved ", 0) == 0)
-                solvedColumn = i;
+            if (line.rfind(property, 0) == 0)
+                column = i;
         std::getline(in, line);
         const int runs = std::stoi(line);
-        int solved = 0;
-        for (int r = 0; r < runs && std::getline(in, line); ++r)
+        std::vector<std::string> values;
+        for (int r = 0; r < runs && column >= 0 && std::getline(in, line); ++r)
         {
             std::istringstream fields(line);
             std::string field;
             for (int i = 0; std::getline(fields, field, ';'); ++i)
-                if (i == solvedColumn && field.find('1') != std::string::npos)
-                    ++solved;
+                if (i == column)
+                    values.push_back(field.substr(field.find_first_not_of(' ') == std::string::npos
+                                                      ? field.size()
+                                                      : field.find_first_not_of(' ')));
         }
+        return values;
+    }
+
+    /// Solved runs of `planner` in a benchmark log, or -1 when the log has no such planner.
+    int solvedRuns(const std::string &log, const std::string &planner)
+    {
+        if (log.find("\n" + planner + "\n") == std::string::npos)
+            return -1;
+        int solved = 0;
+        for (const std::string &value : runValues(log, planner, "solved "))
+            solved += value.find('1') != std::string::npos;
         return solved;
+    }
+
+    /// The one `.log` that a benchmark wrote into `dir`.
+    std::string benchmarkLog(const std::string &dir)
+    {
+        std::string logPath;
+        for (const auto &entry : std::filesystem::directory_iterator(dir))
+            if (entry.path().extension() == ".log")
+                logPath = entry.path().string();
+        return logPath.empty() ? std::string() : test::readBytes(logPath);
     }
 
     // Issue 13: a MoveIt scene + request pair (the shipped one) runs through `benchmark`.
@@ -101,16 +128,65 @@ namespace
         const test::ProcessResult bench = runCli({"benchmark", cfg, "--run-count", "1", "--time-limit", "1",
                                                   "--out", dir.file("out"), "--seed", "3"});
         expectSuccess(bench);
-        std::string logPath;
-        for (const auto &entry : std::filesystem::directory_iterator(dir.file("out")))
-            if (entry.path().extension() == ".log")
-                logPath = entry.path().string();
-        ASSERT_FALSE(logPath.empty()) << describe(bench);
-        const std::string log = test::readBytes(logPath);
+        const std::string log = benchmarkLog(dir.file("out"));
+        ASSERT_FALSE(log.empty()) << describe(bench);
         EXPECT_NE(log.find("moveit_panda_table"), std::string::npos);
         EXPECT_NE(log.find("panda_table_scene.yaml"), std::string::npos); // the experiment's property
         EXPECT_GE(solvedRuns(log, "geometric_Portfolio"), 1) << log;
         EXPECT_GE(solvedRuns(log, "geometric_RRTConnect"), 1) << log;
+    }
+
+    // Issue 15: an arm problem whose obstacles are a .bt made by `sense` runs through `benchmark`.
+    TEST(ArmCommands, ShippedOctomapArmConfigRunsThroughBenchmark)
+    {
+        const std::string source = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/benchmark_configs/arm/";
+        const test::TempDirectory dir;
+        // The committed octree is what its documented command writes.
+        expectSuccess(runCli({"sense", source + "moveit_panda_table.cfg", "--resolution", "0.02", "--out",
+                              dir.file("maps")}));
+        EXPECT_EQ(test::readBytes(dir.file("maps/moveit_panda_table.bt")),
+                  test::readBytes(source + "octomap/moveit_panda_table.bt"));
+
+        const test::ProcessResult bench =
+            runCli({"benchmark", source + "moveit_panda_octomap.cfg", "--run-count", "1", "--time-limit", "5",
+                    "--out", dir.file("out"), "--seed", "3"});
+        expectSuccess(bench);
+        const std::string log = benchmarkLog(dir.file("out"));
+        ASSERT_FALSE(log.empty()) << describe(bench);
+        EXPECT_NE(log.find("moveit_panda_table.bt"), std::string::npos); // the experiment's property
+        EXPECT_EQ(log.find("panda_table_scene.yaml"), std::string::npos); // no planning scene
+        const std::vector<std::string> chosen = runValues(log, "geometric_Portfolio", "chosen planner ");
+        ASSERT_EQ(chosen.size(), 1u) << log;
+        EXPECT_FALSE(chosen[0].empty()) << log;
+        EXPECT_EQ(runValues(log, "geometric_Portfolio", "fallback BOOLEAN").size(), 1u) << log;
+        for (const char *planner : {"geometric_Portfolio", "geometric_RRTConnect", "geometric_BiTRRT"})
+            EXPECT_EQ(solvedRuns(log, planner), 1) << planner << "\n" << log;
+    }
+
+    TEST(ArmCommands, OctomapArmConfigErrorsNameTheLine)
+    {
+        const std::string source = std::string(OMPL_PORTFOLIO_SOURCE_DIR);
+        const test::TempDirectory dir;
+        const std::string head = "[problem]\nname = a\nurdf = panda/panda_arm.urdf\nsrdf = panda/panda_arm.srdf\n"
+                                 "moveit.request = " +
+                                 source + "/data/moveit/panda_table_request.yaml\n"; // lines 1-5
+        const std::string tail = "[planner]\nrrtconnect =\n";
+        auto run = [&](const std::string &name, const std::string &problem)
+        {
+            test::writeBytes(dir.file(name), head + problem + tail);
+            return runCli({"benchmark", dir.file(name), "--run-count", "1", "--time-limit", "0.1", "--out",
+                           dir.file(name + ".out")});
+        };
+        test::expectOneLineError(run("missing.cfg", "octomap = none.bt\n"),
+                                 {"missing.cfg:6: ", "none.bt"});
+        test::writeBytes(dir.file("zero.bt"), "# Octomap OcTree binary file\nid OcTree\nsize 0\nres 0\ndata\n");
+        test::expectOneLineError(run("zero.cfg", "octomap = zero.bt\n"), {"zero.cfg:6: ", "zero.bt", "resolution"});
+        test::expectOneLineError(run("world.cfg", "octomap = zero.bt\nworld = w.obj\n"),
+                                 {"world.cfg:7: ", "'world' cannot be combined with 'urdf'"});
+        test::expectOneLineError(run("planar.cfg", "octomap = zero.bt\nstart.x = 0\n"),
+                                 {"planar.cfg:7: ", "'start.x' cannot be combined with 'urdf'"});
+        test::expectOneLineError(run("filter.cfg", "octomap = zero.bt\noctomap.self_filter = 5\n"),
+                                 {"filter.cfg:7: ", "in [0, 1]"});
     }
 
     TEST(ArmCommands, BadGeneratorOptionsAndPlannerListsAreOneLineErrors)
