@@ -34,8 +34,13 @@ TEST_P(StateCheck, AllocatesNothingAfterWarmUp)
     scene[2].kind = CollisionShape::Kind::Sphere;
     scene[2].size = Eigen::Vector3d(0.1, 0.0, 0.0);
     scene[2].origin = Eigen::Isometry3d(Eigen::Translation3d(0.4, -0.3, 0.9));
-    auto checker = std::make_shared<const RobotCollisionChecker>(robot.model, robot.srdf.disabledCollisions,
-                                                                 scene, group.jointIndices());
+    // Allowed contacts (a MoveIt allowed collision matrix) take the masked loop: no allocation either.
+    const int lastLink = static_cast<int>(robot.model.links().size()) - 1;
+    const bool masked = name == "panda";
+    auto checker = std::make_shared<const RobotCollisionChecker>(
+        robot.model, robot.srdf.disabledCollisions, scene, group.jointIndices(), nullptr,
+        masked ? std::vector<std::pair<int, std::size_t>>{{lastLink, 0}, {lastLink, 2}}
+               : std::vector<std::pair<int, std::size_t>>{});
     auto space = std::make_shared<GroupStateSpace>(robot.model, group);
     auto si = std::make_shared<ompl::base::SpaceInformation>(space);
     si->setStateValidityChecker(

@@ -167,6 +167,44 @@ TEST(RobotCollisionChecker, AgreesWithBruteForceFclOnRandomConfigurations)
     }
 }
 
+TEST(RobotCollisionChecker, AllowedContactsSkipExactlyTheirLinkObstaclePairs)
+{
+    const test::ShippedRobot robot = test::loadShippedRobot("fetch");
+    const RobotModel &m = robot.model;
+    const auto scene = tableScene();
+    const std::vector<CollisionShape> withoutTop(scene.begin() + 1, scene.end());
+    // Every link allowed to touch the table top is the scene without it.
+    std::vector<std::pair<int, std::size_t>> everyLinkAndTop;
+    for (std::size_t l = 0; l < m.links().size(); ++l)
+        everyLinkAndTop.emplace_back(static_cast<int>(l), 0);
+    const RobotCollisionChecker allowed(m, robot.srdf.disabledCollisions, scene, {}, nullptr,
+                                        everyLinkAndTop);
+    const RobotCollisionChecker reference(m, robot.srdf.disabledCollisions, withoutTop);
+    const RobotCollisionChecker full(m, robot.srdf.disabledCollisions, scene);
+    SplitMix64 rng(15);
+    int differs = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        const auto q = randomConfiguration(m, rng);
+        ASSERT_EQ(allowed.inCollision(q), reference.inCollision(q)) << "sample " << i;
+        differs += full.inCollision(q) != reference.inCollision(q);
+    }
+    EXPECT_GT(differs, 20); // the table top matters in enough samples to tell
+
+    // One link's contact: the gripper inside a box touches it only through the gripper's shapes.
+    std::vector<double> q = robot.srdf.configuration(m, "ready", m.defaultConfiguration());
+    const int gripper = m.linkIndex("gripper_link");
+    const Eigen::Vector3d at =
+        m.forwardKinematics(q)[static_cast<std::size_t>(gripper)] * Eigen::Vector3d(-0.09, 0, 0);
+    const std::vector<CollisionShape> cube{box({0.02, 0.02, 0.02}, at)};
+    EXPECT_TRUE(RobotCollisionChecker(m, robot.srdf.disabledCollisions, cube).inCollision(q));
+    EXPECT_FALSE(RobotCollisionChecker(m, robot.srdf.disabledCollisions, cube, {}, nullptr, {{gripper, 0}})
+                     .inCollision(q));
+
+    EXPECT_THROW(RobotCollisionChecker(m, {}, cube, {}, nullptr, {{gripper, 1}}), Error);
+    EXPECT_THROW(RobotCollisionChecker(m, {}, cube, {}, nullptr, {{-1, 0}}), Error);
+}
+
 TEST(RobotCollisionChecker, ConcurrentChecksGiveTheSameAnswers)
 {
     const test::ShippedRobot panda = test::loadShippedRobot("panda");

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <fcl/geometry/collision_geometry.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -25,6 +26,9 @@ namespace ompl_portfolio::robot
     /// Self-collision skips: adjacent links (a link and its nearest ancestor that has geometry),
     /// the pairs given as disabled (an SRDF's `<disable_collisions>`), and links that no moving
     /// joint separates (they form one rigid body, so their relation never changes).
+    /// Scene skips: (link, obstacle) pairs given as allowed contacts (a MoveIt allowed collision
+    /// matrix); held as a per-shape obstacle mask built once, and a checker without any runs
+    /// the unmasked loop, so the common case pays nothing for them.
     ///
     /// The scene may also be (or hold) an occupancy octree, e.g. one built from depth scans
     /// (scene/Octree.h): every link shape whose world box meets the occupied voxels' bounds is
@@ -46,12 +50,15 @@ namespace ompl_portfolio::robot
         /// `obstacles`: scene shapes, `origin` = pose in the robot's root frame.
         /// `movingJoints`: joint indices that may change between checks (a planning group); empty
         /// means every movable joint. `octree`: an occupancy map in the robot's root frame checked
-        /// beside `obstacles` (none when null). Unknown link names in `disabledPairs` throw.
+        /// beside `obstacles` (none when null). `allowedContacts`: (link index, index into
+        /// `obstacles`) pairs not checked (the octree is checked as always). Unknown link names in
+        /// `disabledPairs` and indices out of range in `allowedContacts` throw.
         RobotCollisionChecker(RobotModel model,
                               const std::vector<std::pair<std::string, std::string>> &disabledPairs,
                               const std::vector<CollisionShape> &obstacles,
                               const std::vector<int> &movingJoints = {},
-                              std::shared_ptr<const OctreeCollisionModel> octree = nullptr);
+                              std::shared_ptr<const OctreeCollisionModel> octree = nullptr,
+                              const std::vector<std::pair<int, std::size_t>> &allowedContacts = {});
 
         /// True when the configuration (one value per model joint) is in self- or scene collision.
         bool inCollision(const double *jointValues) const;
@@ -106,6 +113,8 @@ namespace ompl_portfolio::robot
         struct Scratch;
         /// Forward kinematics, then every shape's pose and world box, into this thread's scratch.
         Scratch &placeShapes(const double *jointValues) const;
+        /// True when a robot shape meets an obstacle; `Masked` skips the allowed contacts.
+        template <bool Masked> bool touchesScene(const Scratch &s) const;
 
         RobotModel model_;
         std::vector<RobotShape> shapes_;
@@ -113,5 +122,7 @@ namespace ompl_portfolio::robot
         std::shared_ptr<const OctreeCollisionModel> octree_;
         std::vector<std::pair<int, int>> selfShapePairs_; ///< indices into shapes_
         std::vector<int> geometricParent_;                ///< per link: nearest ancestor with geometry, -1
+        /// [shape * obstacleCount + obstacle]: 1 = allowed contact, not checked; empty when none.
+        std::vector<std::uint8_t> allowedContact_;
     };
 } // namespace ompl_portfolio::robot

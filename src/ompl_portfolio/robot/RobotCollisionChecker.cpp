@@ -176,7 +176,8 @@ namespace ompl_portfolio::robot
     RobotCollisionChecker::RobotCollisionChecker(
         RobotModel model, const std::vector<std::pair<std::string, std::string>> &disabledPairs,
         const std::vector<CollisionShape> &obstacles, const std::vector<int> &movingJoints,
-        std::shared_ptr<const OctreeCollisionModel> octree)
+        std::shared_ptr<const OctreeCollisionModel> octree,
+        const std::vector<std::pair<int, std::size_t>> &allowedContacts)
         : model_(std::move(model)), octree_(std::move(octree))
     {
         const auto &links = model_.links();
@@ -233,6 +234,19 @@ namespace ompl_portfolio::robot
                     continue;
                 selfShapePairs_.emplace_back(static_cast<int>(s), static_cast<int>(t));
             }
+
+        for (const auto &[link, obstacle] : allowedContacts)
+        {
+            if (link < 0 || link >= static_cast<int>(links.size()) || obstacle >= obstacles_.size())
+                throw Error(model_.source() + ": RobotCollisionChecker: allowed contact (link " +
+                            std::to_string(link) + ", obstacle " + std::to_string(obstacle) +
+                            ") out of range");
+            if (allowedContact_.empty())
+                allowedContact_.assign(shapes_.size() * obstacles_.size(), 0);
+            for (std::size_t s = 0; s < shapes_.size(); ++s)
+                if (shapes_[s].link == link)
+                    allowedContact_[s * obstacles_.size() + obstacle] = 1;
+        }
     }
 
     bool RobotCollisionChecker::adjacent(int linkA, int linkB) const
@@ -313,20 +327,36 @@ namespace ompl_portfolio::robot
         return s;
     }
 
-    bool RobotCollisionChecker::inCollision(const double *jointValues) const
+    template <bool Masked> bool RobotCollisionChecker::touchesScene(const Scratch &s) const
     {
-        Scratch &s = placeShapes(jointValues);
-        const auto posed = [&s, this](std::size_t i)
-        { return PosedShape{shapes_[i].kind, &s.shapePoses[i], &shapes_[i].half, shapes_[i].geometry.get()}; };
-        // Scene first: in cluttered problems most invalid states touch the scene.
+        const std::size_t count = obstacles_.size();
         for (std::size_t i = 0; i < shapes_.size(); ++i)
         {
-            const PosedShape link = posed(i);
-            for (const auto &o : obstacles_)
+            const PosedShape link{shapes_[i].kind, &s.shapePoses[i], &shapes_[i].half,
+                                  shapes_[i].geometry.get()};
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                const SceneShape &o = obstacles_[k];
+                if constexpr (Masked)
+                    if (allowedContact_[i * count + k])
+                        continue;
                 if (s.shapeBoxes[i].intersects(o.box) &&
                     shapesIntersect(link, {o.kind, &o.origin, &o.half, o.geometry.get()}))
                     return true;
+            }
         }
+        return false;
+    }
+
+    bool RobotCollisionChecker::inCollision(const double *jointValues) const
+    {
+        Scratch &s = placeShapes(jointValues);
+        const auto posed = [&s, this](std::size_t i) {
+            return PosedShape{shapes_[i].kind, &s.shapePoses[i], &shapes_[i].half, shapes_[i].geometry.get()};
+        };
+        // Scene first: in cluttered problems most invalid states touch the scene.
+        if (allowedContact_.empty() ? touchesScene<false>(s) : touchesScene<true>(s))
+            return true;
         // The octree after the primitives: its traversal costs more than a GJK call.
         if (octree_)
         {
