@@ -41,20 +41,26 @@ namespace ompl_portfolio
     std::string resolveRobotFile(const std::string &path);
 
     /// Family "arm": a robot arm (URDF + SRDF) planning in the joint space of one group among
-    /// primitive obstacles (box, cylinder, sphere; poses in the robot's root frame), from a start
-    /// to a goal joint vector. Joints outside the group keep `baseValues` (default: zero clamped
-    /// into the limits). The scene is the paper's 3D workspace graph input: the obstacles and
-    /// the robot's links at the start (ArmSceneProvider).
+    /// obstacles (box, cylinder, sphere, triangle mesh; poses in the robot's root frame), from a
+    /// start to a goal joint vector. Joints outside the group keep `baseValues` (default: zero
+    /// clamped into the limits). The scene is the paper's 3D workspace graph input: the obstacles
+    /// and the robot's links at the start (ArmSceneProvider).
+    ///
+    /// `allowedCollisions` (a MoveIt allowed collision matrix, as armProblemFromMoveIt reads it):
+    /// name pairs whose contact is not checked, a link with a link (a self-collision pair on top
+    /// of the SRDF's disabled ones) or a link with an obstacle (every obstacle of that name).
     class ArmFamilyProblem final : public Problem
     {
     public:
         /// Throws Error for an empty id, an unknown group or joint, start/goal of the wrong size
-        /// or outside the joint limits.
+        /// or outside the joint limits, an allowed pair whose first name is not a link or whose
+        /// second is neither a link nor an obstacle.
         ArmFamilyProblem(std::string id, std::shared_ptr<const ArmRobot> robot, std::string group,
                          std::vector<std::pair<std::string, double>> baseValues,
                          std::vector<ArmObstacle> obstacles, std::vector<double> start,
                          std::vector<double> goal, std::optional<double> longestValidSegmentFraction = {},
-                         std::string generatorJson = "{}");
+                         std::string generatorJson = "{}",
+                         std::vector<std::pair<std::string, std::string>> allowedCollisions = {});
 
         static constexpr const char *kFamily = "arm";
 
@@ -71,6 +77,11 @@ namespace ompl_portfolio
         const std::vector<ArmObstacle> &obstacles() const { return obstacles_; }
         const std::vector<double> &start() const { return start_; }
         const std::vector<double> &goal() const { return goal_; }
+        /// (link, link or obstacle) name pairs not checked; see the class comment.
+        const std::vector<std::pair<std::string, std::string>> &allowedCollisions() const
+        {
+            return allowedCollisions_;
+        }
         /// Field `generator` of the line (a JSON object, compact).
         const std::string &generatorJson() const { return generatorJson_; }
 
@@ -107,6 +118,7 @@ namespace ompl_portfolio
         std::vector<double> start_, goal_;
         std::optional<double> longestValidSegmentFraction_;
         std::string generatorJson_;
+        std::vector<std::pair<std::string, std::string>> allowedCollisions_;
     };
 
     /// The obstacles of an arm problem as a depth sensor sees them, for planning from sensor data
@@ -121,9 +133,11 @@ namespace ompl_portfolio
                   const SegmentationParameters &segmentation = {});
 
     /// What an arm configuration collides with: "LINK and OBSTACLE" or "LINK and LINK" (self
-    /// collision) for the first colliding pair found by FCL, "" when collision-free. For error
-    /// messages and tests, not for planning (it allocates).
-    std::string describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
-                                     const std::vector<ArmObstacle> &obstacles,
-                                     const std::vector<double> &full);
+    /// collision) for the first colliding pair found by FCL, "" when collision-free; the pairs of
+    /// `allowedCollisions` (as ArmFamilyProblem's) are not contacts. For error messages and tests,
+    /// not for planning (it allocates).
+    std::string
+    describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
+                         const std::vector<ArmObstacle> &obstacles, const std::vector<double> &full,
+                         const std::vector<std::pair<std::string, std::string>> &allowedCollisions = {});
 } // namespace ompl_portfolio

@@ -5,26 +5,30 @@
 #include "ompl_portfolio/robot/RobotModel.h"
 #include "ompl_portfolio/scene/SceneProvider.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace ompl_portfolio
 {
-    /// A named collision primitive of an arm's scene, posed in the robot's root frame. The pose
-    /// keeps its quaternion as given, so a problem line reads back to the same bytes.
+    /// A named collision primitive or triangle mesh of an arm's scene, posed in the robot's root
+    /// frame. The pose keeps its quaternion as given, so a problem line reads back to the same bytes.
     struct ArmObstacle
     {
         std::string name;
         robot::CollisionShape::Kind kind{robot::CollisionShape::Kind::Box};
-        Eigen::Vector3d size{Eigen::Vector3d::Zero()}; ///< as robot::CollisionShape::size
+        Eigen::Vector3d size{Eigen::Vector3d::Zero()}; ///< as robot::CollisionShape::size (mesh: scale)
         Pose pose;
+        /// Kind::Mesh only: the triangles in the obstacle frame (checked exactly, FCL BVH).
+        std::shared_ptr<const TriangleMesh> mesh;
 
         /// The primitive with `origin` = the pose (root frame).
         robot::CollisionShape collisionShape() const;
     };
 
-    /// The bounding box of a collision primitive as a workspace object (centre pose, full
-    /// extents along its own axes).
+    /// The bounding box of a collision primitive or mesh as a workspace object (centre pose, full
+    /// extents along its own axes: for a mesh the box of its vertices in the obstacle frame, an
+    /// oriented box node of the scene graph).
     WorkspaceObject workspaceObjectOf(const ArmObstacle &obstacle);
 
     /// The paper's 3D workspace objects of an arm: one per obstacle, then one per robot link

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <set>
 
 #ifndef OMPL_PORTFOLIO_ROBOTS_DIR
 #define OMPL_PORTFOLIO_ROBOTS_DIR ""
@@ -61,9 +62,9 @@ namespace ompl_portfolio
             case robot::CollisionShape::Kind::Sphere:
                 return "sphere";
             case robot::CollisionShape::Kind::Mesh:
-                break;
+                return "mesh";
             }
-            throw Error("arm problem lines hold box, cylinder and sphere obstacles only, not meshes");
+            throw Error("arm problem: unknown obstacle shape");
         }
 
         ordered_json toJson(const Eigen::Vector3d &v)
@@ -76,7 +77,20 @@ namespace ompl_portfolio
             ordered_json j;
             j["name"] = obstacle.name;
             j["shape"] = shapeName(obstacle.kind);
-            if (obstacle.kind == robot::CollisionShape::Kind::Box)
+            if (obstacle.kind == robot::CollisionShape::Kind::Mesh)
+            {
+                if (!obstacle.mesh)
+                    throw Error("arm problem: mesh obstacle '" + obstacle.name + "' without triangles");
+                j["scale"] = toJson(obstacle.size);
+                ordered_json vertices = ordered_json::array(), triangles = ordered_json::array();
+                for (const Eigen::Vector3d &v : obstacle.mesh->vertices)
+                    vertices.push_back(toJson(v));
+                for (const auto &t : obstacle.mesh->triangles)
+                    triangles.push_back(ordered_json::array({t[0], t[1], t[2]}));
+                j["vertices"] = std::move(vertices);
+                j["triangles"] = std::move(triangles);
+            }
+            else if (obstacle.kind == robot::CollisionShape::Kind::Box)
                 j["size"] = toJson(obstacle.size);
             else
                 j["radius"] = obstacle.size.x();
@@ -94,6 +108,44 @@ namespace ompl_portfolio
             if (!(v > 0.0))
                 throw Error("field '" + path + key + "' must be positive");
             return v;
+        }
+
+        /// Vertices beyond this per mesh obstacle make a line too large to be a problem line.
+        constexpr std::size_t kMaxMeshVertices = 1'000'000;
+
+        /// `vertices` ([x, y, z] lists) and `triangles` ([a, b, c] vertex indices) of a mesh obstacle.
+        TriangleMesh meshFromJson(const ordered_json &j, const std::string &path)
+        {
+            const ordered_json &vertices = field(j, "vertices", path);
+            const ordered_json &triangles = field(j, "triangles", path);
+            if (!vertices.is_array() || !triangles.is_array() || triangles.empty())
+                throw Error("field '" + path + "vertices' and '" + path +
+                            "triangles' must be arrays, at least one triangle");
+            if (vertices.size() > kMaxMeshVertices || triangles.size() > 2 * kMaxMeshVertices)
+                throw Error("field '" + path + "vertices': more than " + std::to_string(kMaxMeshVertices) +
+                            " vertices or twice as many triangles");
+            TriangleMesh mesh;
+            for (std::size_t i = 0; i < vertices.size(); ++i)
+            {
+                const auto v = numbers(vertices[i], 3, path + "vertices[" + std::to_string(i) + "]");
+                mesh.vertices.emplace_back(v[0], v[1], v[2]);
+            }
+            for (std::size_t i = 0; i < triangles.size(); ++i)
+            {
+                const std::string where = path + "triangles[" + std::to_string(i) + "]";
+                const auto t = numbers(triangles[i], 3, where);
+                std::array<int, 3> triangle{};
+                for (int c = 0; c < 3; ++c)
+                {
+                    if (!(t[c] >= 0.0 && t[c] < static_cast<double>(vertices.size()) &&
+                          t[c] == std::floor(t[c])))
+                        throw Error("field '" + where + "' must hold vertex indices below " +
+                                    std::to_string(vertices.size()));
+                    triangle[c] = static_cast<int>(t[c]);
+                }
+                mesh.triangles.push_back(triangle);
+            }
+            return mesh;
         }
 
         ArmObstacle obstacleFromJson(const ordered_json &j, const std::string &path)
@@ -122,8 +174,18 @@ namespace ompl_portfolio
                 obstacle.kind = robot::CollisionShape::Kind::Sphere;
                 obstacle.size = Eigen::Vector3d(positive(j, "radius", path), 0.0, 0.0);
             }
+            else if (shape == "mesh")
+            {
+                obstacle.kind = robot::CollisionShape::Kind::Mesh;
+                obstacle.mesh = std::make_shared<const TriangleMesh>(meshFromJson(j, path));
+                const auto scale = numbers(field(j, "scale", path), 3, path + "scale");
+                obstacle.size = Eigen::Vector3d(scale[0], scale[1], scale[2]);
+                if (!(obstacle.size.cwiseAbs().minCoeff() > 0.0))
+                    throw Error("field '" + path + "scale' must hold non-zero factors");
+            }
             else
-                throw Error("field '" + path + "shape' must be \"box\", \"cylinder\" or \"sphere\"");
+                throw Error("field '" + path +
+                            "shape' must be \"box\", \"cylinder\", \"sphere\" or \"mesh\"");
             const auto p = numbers(field(j, "position", path), 3, path + "position");
             const auto q = numbers(field(j, "orientation", path), 4, path + "orientation");
             Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
@@ -160,6 +222,30 @@ namespace ompl_portfolio
                                 joint.name + "' [" + std::to_string(joint.lower) + ", " +
                                 std::to_string(joint.upper) + "]");
             }
+        }
+
+        /// An arm problem's allowed collisions as the checker takes them: the SRDF's disabled
+        /// pairs plus the allowed link - link pairs, and the allowed (link, obstacle index) contacts.
+        struct ArmAllowances
+        {
+            std::vector<std::pair<std::string, std::string>> disabledPairs;
+            std::vector<std::pair<int, std::size_t>> contacts;
+        };
+
+        ArmAllowances armAllowances(const robot::SemanticDescription &semantics,
+                                    const robot::RobotModel &model, const std::vector<ArmObstacle> &obstacles,
+                                    const std::vector<std::pair<std::string, std::string>> &allowedCollisions)
+        {
+            ArmAllowances result{semantics.disabledCollisions, {}};
+            for (const auto &[link, other] : allowedCollisions)
+            {
+                if (model.findLink(other) >= 0)
+                    result.disabledPairs.emplace_back(link, other);
+                for (std::size_t k = 0; k < obstacles.size(); ++k)
+                    if (obstacles[k].name == other)
+                        result.contacts.emplace_back(model.linkIndex(link), k);
+            }
+            return result;
         }
     } // namespace
 
@@ -224,13 +310,14 @@ namespace ompl_portfolio
                                        std::vector<ArmObstacle> obstacles, std::vector<double> start,
                                        std::vector<double> goal,
                                        std::optional<double> longestValidSegmentFraction,
-                                       std::string generatorJson)
+                                       std::string generatorJson,
+                                       std::vector<std::pair<std::string, std::string>> allowedCollisions)
         : id_(std::move(id)), robot_(std::move(robot)),
           group_(robot_ ? robot_->semantics.planningGroup(robot_->model, group)
                         : throw Error("arm problem: no robot")),
           baseValues_(std::move(baseValues)), obstacles_(std::move(obstacles)), start_(std::move(start)),
           goal_(std::move(goal)), longestValidSegmentFraction_(longestValidSegmentFraction),
-          generatorJson_(std::move(generatorJson))
+          generatorJson_(std::move(generatorJson)), allowedCollisions_(std::move(allowedCollisions))
     {
         if (id_.empty())
             throw Error("arm problem: empty id");
@@ -251,6 +338,19 @@ namespace ompl_portfolio
         }
         checkInLimits(model, group_, start_, "start");
         checkInLimits(model, group_, goal_, "goal");
+        for (std::size_t i = 0; i < allowedCollisions_.size(); ++i)
+        {
+            const auto &[first, second] = allowedCollisions_[i];
+            const std::string where = "field 'allowed_collisions[" + std::to_string(i) + "]': ";
+            if (model.findLink(first) < 0)
+                throw Error(where + "robot '" + model.name() + "' has no link '" + first + "'");
+            bool known = model.findLink(second) >= 0;
+            for (const ArmObstacle &obstacle : obstacles_)
+                known = known || obstacle.name == second;
+            if (!known)
+                throw Error(where + "'" + second + "' is neither a link of robot '" + model.name() +
+                            "' nor an obstacle");
+        }
         if (longestValidSegmentFraction_ &&
             !(*longestValidSegmentFraction_ > 0.0 && *longestValidSegmentFraction_ <= 1.0))
             throw Error("field 'longest_valid_segment_fraction' must be a number in (0, 1]");
@@ -292,8 +392,9 @@ namespace ompl_portfolio
         std::vector<robot::CollisionShape> shapes;
         for (const ArmObstacle &obstacle : obstacles)
             shapes.push_back(obstacle.collisionShape());
+        const ArmAllowances allowed = armAllowances(robot_->semantics, model, obstacles, allowedCollisions_);
         auto collision = std::make_shared<const robot::RobotCollisionChecker>(
-            model, robot_->semantics.disabledCollisions, shapes, group_.jointIndices(), std::move(octree));
+            model, allowed.disabledPairs, shapes, group_.jointIndices(), std::move(octree), allowed.contacts);
         auto checker = std::make_shared<CountingRobotValidityChecker>(si, collision, group_, base_);
         si->setStateValidityChecker(checker);
         si->setup();
@@ -311,13 +412,14 @@ namespace ompl_portfolio
         const std::vector<int> moving = group_.jointIndices();
         const robot::PlanningGroup group = group_;
         const std::vector<double> base = base_;
-        auto describe =
-            [robot, moving, obstacles, group, base, space, collision](const ompl::base::State *state)
+        const std::vector<std::pair<std::string, std::string>> allowedPairs = allowedCollisions_;
+        auto describe = [robot, moving, obstacles, group, base, space, collision,
+                         allowedPairs](const ompl::base::State *state)
         {
             std::vector<double> values(group.size()), full = base;
             space->copyToGroupValues(state, values.data());
             group.scatter(values.data(), full.data());
-            std::string what = describeArmCollision(*robot, moving, obstacles, full);
+            std::string what = describeArmCollision(*robot, moving, obstacles, full, allowedPairs);
             if (what.empty() && collision->octree())
             {
                 const std::string link = collision->linkInOctree(full);
@@ -366,6 +468,13 @@ namespace ompl_portfolio
         for (const ArmObstacle &obstacle : obstacles_)
             obstacles.push_back(obstacleToJson(obstacle));
         j["obstacles"] = std::move(obstacles);
+        if (!allowedCollisions_.empty())
+        {
+            ordered_json allowed = ordered_json::array();
+            for (const auto &[a, b] : allowedCollisions_)
+                allowed.push_back(ordered_json::array({a, b}));
+            j["allowed_collisions"] = std::move(allowed);
+        }
         j["start"] = start_;
         j["goal"] = goal_;
         if (longestValidSegmentFraction_)
@@ -411,6 +520,20 @@ namespace ompl_portfolio
         for (std::size_t i = 0; i < list.size(); ++i)
             obstacles.push_back(obstacleFromJson(list[i], "obstacles[" + std::to_string(i) + "]."));
 
+        std::vector<std::pair<std::string, std::string>> allowed;
+        if (j.contains("allowed_collisions"))
+        {
+            const ordered_json &pairs = j["allowed_collisions"];
+            if (!pairs.is_array())
+                throw Error("field 'allowed_collisions' must be an array of [name, name] pairs");
+            for (std::size_t i = 0; i < pairs.size(); ++i)
+            {
+                const ordered_json &pair = pairs[i];
+                if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+                    throw Error("field 'allowed_collisions[" + std::to_string(i) + "]' must be [name, name]");
+                allowed.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+            }
+        }
         std::optional<double> fraction;
         if (j.contains("longest_valid_segment_fraction"))
             fraction = number(j["longest_valid_segment_fraction"], "longest_valid_segment_fraction");
@@ -419,9 +542,9 @@ namespace ompl_portfolio
             throw Error("field 'generator' must be an object");
         try
         {
-            return std::make_shared<ArmFamilyProblem>(id, robot, group, std::move(baseValues),
-                                                      std::move(obstacles), jointVector(j, "start", 0),
-                                                      jointVector(j, "goal", 0), fraction, generator.dump());
+            return std::make_shared<ArmFamilyProblem>(
+                id, robot, group, std::move(baseValues), std::move(obstacles), jointVector(j, "start", 0),
+                jointVector(j, "goal", 0), fraction, generator.dump(), std::move(allowed));
         }
         catch (const Error &e)
         {
@@ -445,11 +568,14 @@ namespace ompl_portfolio
                                "sensed arm problem '" + problem.id() + "'");
     }
 
-    std::string describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
-                                     const std::vector<ArmObstacle> &obstacles,
-                                     const std::vector<double> &full)
+    std::string
+    describeArmCollision(const ArmRobot &robot, const std::vector<int> &movingJoints,
+                         const std::vector<ArmObstacle> &obstacles, const std::vector<double> &full,
+                         const std::vector<std::pair<std::string, std::string>> &allowedCollisions)
     {
         const robot::RobotModel &model = robot.model;
+        const ArmAllowances allowed = armAllowances(robot.semantics, model, obstacles, allowedCollisions);
+        std::set<std::pair<int, std::size_t>> skipped(allowed.contacts.begin(), allowed.contacts.end());
         const std::vector<Eigen::Isometry3d> poses = model.forwardKinematics(full);
         auto collide = [](const robot::CollisionShape &a, const Eigen::Isometry3d &poseA,
                           const robot::CollisionShape &b, const Eigen::Isometry3d &poseB)
@@ -462,15 +588,17 @@ namespace ompl_portfolio
         };
         for (std::size_t l = 0; l < model.links().size(); ++l)
             for (const robot::CollisionShape &shape : model.links()[l].shapes)
-                for (const ArmObstacle &obstacle : obstacles)
+                for (std::size_t k = 0; k < obstacles.size(); ++k)
                 {
+                    const ArmObstacle &obstacle = obstacles[k];
+                    if (skipped.count({static_cast<int>(l), k}))
+                        continue;
                     const robot::CollisionShape other = obstacle.collisionShape();
                     if (collide(shape, poses[l] * shape.origin, other, other.origin))
                         return model.links()[l].name + " and " + obstacle.name;
                 }
         std::vector<robot::CollisionShape> none;
-        const robot::RobotCollisionChecker checker(model, robot.semantics.disabledCollisions, none,
-                                                   movingJoints);
+        const robot::RobotCollisionChecker checker(model, allowed.disabledPairs, none, movingJoints);
         for (const auto &[first, second] : checker.selfCheckedLinkPairs())
             for (const robot::CollisionShape &a : model.links()[first].shapes)
                 for (const robot::CollisionShape &b : model.links()[second].shapes)

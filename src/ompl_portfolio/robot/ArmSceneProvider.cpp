@@ -30,6 +30,7 @@ namespace ompl_portfolio
         shape.kind = kind;
         shape.size = size;
         shape.origin = pose.isometry();
+        shape.mesh = mesh;
         return shape;
     }
 
@@ -39,7 +40,12 @@ namespace ompl_portfolio
         object.name = obstacle.name;
         object.kind = ObjectKind::Obstacle;
         object.pose = obstacle.pose;
-        object.extents = robot::RobotCollisionChecker::localBounds(obstacle.collisionShape()).sizes();
+        const Eigen::AlignedBox3d bounds =
+            robot::RobotCollisionChecker::localBounds(obstacle.collisionShape());
+        // A primitive is centred on its pose; a mesh's vertices need not be.
+        if (obstacle.kind == robot::CollisionShape::Kind::Mesh)
+            object.pose.position = obstacle.pose.isometry() * bounds.center();
+        object.extents = bounds.sizes();
         return object;
     }
 
