@@ -216,12 +216,48 @@ TEST(MoveItYaml, MalformedRequestsNameFileAndFieldPath)
 {
     EXPECT_EQ(requestError("group_name: arm\n"), "request.yaml: goal_constraints: no goal; give joint_constraints");
     EXPECT_EQ(requestError("goal_constraints: [{position_constraints: [{link_name: hand}]}]\n"),
-              "request.yaml: goal_constraints[0].position_constraints: pose goals are not supported yet; give "
-              "joint_constraints");
-    EXPECT_EQ(requestError("goal_constraints: [{orientation_constraints: [{link_name: hand}], joint_constraints: "
-                           "[{joint_name: j, position: 1}]}]\n"),
-              "request.yaml: goal_constraints[0].orientation_constraints: pose goals are not supported yet; give "
-              "joint_constraints");
+              "request.yaml: goal_constraints[0].position_constraints[0].constraint_region: missing (a "
+              "moveit_msgs/BoundingVolume of primitives)");
+    EXPECT_EQ(
+        requestError("goal_constraints: [{orientation_constraints: [{link_name: hand}], joint_constraints: "
+                     "[{joint_name: j, position: 1}]}]\n"),
+        "request.yaml: goal_constraints[0]: joint_constraints beside a pose goal (position_constraints / "
+        "orientation_constraints); give one or the other");
+    EXPECT_EQ(
+        requestError("goal_constraints: [{orientation_constraints: [{link_name: hand, orientation: [0, 0, 0, "
+                     "1], absolute_x_axis_tolerance: 0.1, absolute_y_axis_tolerance: 0.1, "
+                     "absolute_z_axis_tolerance: 0.1, parameterization: 1}]}]\n"),
+        "request.yaml: goal_constraints[0].orientation_constraints[0].parameterization: only "
+        "XYZ_EULER_ANGLES (0) is supported, not ROTATION_VECTOR (1)");
+    EXPECT_EQ(
+        requestError("goal_constraints: [{position_constraints: [{link_name: hand, target_point_offset: [0, "
+                     "0, 1], constraint_region: {primitives: [{type: box, dimensions: [1, 1, 1]}], "
+                     "primitive_poses: [{}]}}]}]\n"),
+        "request.yaml: goal_constraints[0].position_constraints[0].target_point_offset: needs an "
+        "orientation constraint");
+    {
+        // A pose goal as read: the link, frames, region and tolerances.
+        const MotionPlanRequest pose = motionPlanRequestFromYaml(
+            "goal_constraints:\n  - position_constraints:\n      - header: {frame_id: base}\n"
+            "        link_name: hand\n        target_point_offset: {x: 0, y: 0, z: 0.1}\n"
+            "        constraint_region:\n          primitives: [{type: sphere, dimensions: [0.02]}]\n"
+            "          primitive_poses: [{position: [0.5, 0, 0.4]}]\n"
+            "    orientation_constraints:\n      - {link_name: hand, orientation: [0, 0, 0, 1], "
+            "absolute_x_axis_tolerance: 0.1, absolute_y_axis_tolerance: 0.2, absolute_z_axis_tolerance: "
+            "0.3}\n",
+            "request.yaml");
+        ASSERT_TRUE(pose.poseGoal);
+        EXPECT_TRUE(pose.goalJoints.empty());
+        EXPECT_EQ(pose.poseGoal->link, "hand");
+        EXPECT_EQ(pose.poseGoal->positionFrame, "base");
+        EXPECT_EQ(pose.poseGoal->orientationFrame, "");
+        EXPECT_TRUE(pose.poseGoal->targetPointOffset.isApprox(Eigen::Vector3d(0, 0, 0.1)));
+        ASSERT_EQ(pose.poseGoal->region.size(), 1u);
+        EXPECT_EQ(pose.poseGoal->region[0].kind, CollisionShape::Kind::Sphere);
+        EXPECT_TRUE(pose.poseGoal->region[0].origin.translation().isApprox(Eigen::Vector3d(0.5, 0, 0.4)));
+        EXPECT_TRUE(pose.poseGoal->hasOrientation);
+        EXPECT_TRUE(pose.poseGoal->orientationTolerance.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+    }
     EXPECT_EQ(requestError("goal_constraints: [{joint_constraints: [{joint_name: j}]}]\n"),
               "request.yaml: goal_constraints[0].joint_constraints[0].position: missing");
     EXPECT_EQ(requestError("goal_constraints: [{joint_constraints: [{joint_name: j, position: 1}, {joint_name: j, "

@@ -250,6 +250,15 @@ namespace ompl_portfolio::robot
                 return t;
             }
 
+            /// std_msgs/Header: its frame_id ("" when absent); stamp and seq never matter here.
+            std::string frameId(const YAML::Node &node, const std::string &path)
+            {
+                if (!node.IsDefined() || node.IsNull())
+                    return "";
+                checkMap(node, path, {"frame_id"}, {{"stamp", nullptr}, {"seq", nullptr}});
+                return text(field(node, "frame_id"), at(path, "frame_id"));
+            }
+
             /// sensor_msgs/JointState: `name` and `position` lists of one length, names unique.
             std::vector<std::pair<std::string, double>> jointState(const YAML::Node &node, const std::string &path)
             {
@@ -441,28 +450,33 @@ namespace ompl_portfolio::robot
             reader.fail(path, "unknown operation (ADD, REMOVE, APPEND, MOVE or 0-3)");
         }
 
-        std::vector<std::pair<std::string, std::string>> allowedCollisions(Reader &reader, const YAML::Node &node,
-                                                                           const std::string &path)
+        MoveItAllowedCollisions allowedCollisions(Reader &reader, const YAML::Node &node,
+                                                  const std::string &path)
         {
-            std::vector<std::pair<std::string, std::string>> allowed;
+            MoveItAllowedCollisions acm;
             if (!node.IsDefined() || node.IsNull())
-                return allowed;
-            reader.checkMap(node, path, {"entry_names", "entry_values"},
-                            {{"default_entry_names", "default entries are not applied, ignored"},
-                             {"default_entry_values", nullptr}});
+                return acm;
+            reader.checkMap(node, path,
+                            {"entry_names", "entry_values", "default_entry_names", "default_entry_values"});
+            constexpr std::size_t kMaxEntries = 10000; // links and objects; the matrix has n * n values
             const YAML::Node names = Reader::field(node, "entry_names"), rows = Reader::field(node, "entry_values");
             const std::size_t n = reader.listSize(names, at(path, "entry_names"));
-            constexpr std::size_t kMaxEntries = 10000; // links and objects; the matrix has n * n values
             if (n > kMaxEntries)
                 reader.fail(at(path, "entry_names"), std::to_string(n) + " entries, more than " +
                                                          std::to_string(kMaxEntries));
             if (reader.listSize(rows, at(path, "entry_values")) != n)
                 reader.fail(at(path, "entry_values"),
                             std::to_string(rows.IsSequence() ? rows.size() : 0) + " rows for " + std::to_string(n) + " names");
-            std::vector<std::string> entryNames;
+            std::vector<std::string> &entryNames = acm.entryNames;
             for (std::size_t i = 0; i < n; ++i)
+            {
                 entryNames.push_back(reader.text(names[i], at(at(path, "entry_names"), i)));
-            std::vector<std::vector<bool>> matrix(n);
+                if (std::find(entryNames.begin(), entryNames.end() - 1, entryNames.back()) !=
+                    entryNames.end() - 1)
+                    reader.fail(at(at(path, "entry_names"), i), "'" + entryNames.back() + "' given twice");
+            }
+            std::vector<std::vector<bool>> &matrix = acm.entries;
+            matrix.resize(n);
             for (std::size_t i = 0; i < n; ++i)
             {
                 // A row is moveit_msgs/AllowedCollisionEntry {enabled: [...]} or the bare list.
@@ -480,11 +494,39 @@ namespace ompl_portfolio::robot
                 for (std::size_t k = 0; k < n; ++k)
                     matrix[i].push_back(reader.boolean(row[k], at(rowPath, k)));
             }
+            // MoveIt sets entry (i, k) and (k, i) from every row in turn: the later row wins.
+            std::size_t asymmetric = 0;
             for (std::size_t i = 0; i < n; ++i)
                 for (std::size_t k = i + 1; k < n; ++k)
-                    if (matrix[i][k] || matrix[k][i])
-                        allowed.emplace_back(entryNames[i], entryNames[k]);
-            return allowed;
+                {
+                    asymmetric += matrix[i][k] != matrix[k][i];
+                    matrix[i][k] = matrix[k][i];
+                }
+            if (asymmetric > 0)
+                reader.warn(
+                    at(path, "entry_values"),
+                    std::to_string(asymmetric) +
+                        " pair(s) differ between row and column; as MoveIt, the later row's value holds");
+
+            const YAML::Node defaultNames = Reader::field(node, "default_entry_names"),
+                             defaultValues = Reader::field(node, "default_entry_values");
+            const std::size_t d = reader.listSize(defaultNames, at(path, "default_entry_names"));
+            if (reader.listSize(defaultValues, at(path, "default_entry_values")) != d)
+                reader.fail(at(path, "default_entry_values"),
+                            std::to_string(defaultValues.IsSequence() ? defaultValues.size() : 0) +
+                                " values for " + std::to_string(d) + " default entry names");
+            for (std::size_t i = 0; i < d; ++i)
+            {
+                const std::string name = reader.text(defaultNames[i], at(at(path, "default_entry_names"), i));
+                const bool value = reader.boolean(defaultValues[i], at(at(path, "default_entry_values"), i));
+                auto same = std::find_if(acm.defaults.begin(), acm.defaults.end(),
+                                         [&](const auto &entry) { return entry.first == name; });
+                if (same != acm.defaults.end())
+                    same->second = value; // MoveIt's setDefaultEntry: the last one holds
+                else
+                    acm.defaults.emplace_back(name, value);
+            }
+            return acm;
         }
 
         void readWorld(Reader &reader, const YAML::Node &world, const std::string &path, MoveItPlanningScene &scene)
@@ -511,6 +553,8 @@ namespace ompl_portfolio::robot
                                  {"plane_poses", nullptr}});
                 MoveItCollisionObject result;
                 result.id = reader.text(Reader::field(object, "id"), at(objectPath, "id"));
+                result.field = objectPath;
+                result.frameId = reader.frameId(Reader::field(object, "header"), at(objectPath, "header"));
                 const int op = operation(reader, Reader::field(object, "operation"), at(objectPath, "operation"));
                 if (op != 0)
                 {
@@ -576,7 +620,137 @@ namespace ompl_portfolio::robot
                     return false;
             return true;
         }
+
+        /// The one constraint of a list (position_constraints or orientation_constraints), null when
+        /// the list is empty; more than one is an error.
+        YAML::Node singleConstraint(Reader &reader, const YAML::Node &goal, const char *key,
+                                    const std::string &path)
+        {
+            const YAML::Node list = Reader::field(goal, key);
+            const std::size_t count = reader.listSize(list, at(path, key));
+            if (count > 1)
+                reader.fail(at(path, key), std::to_string(count) +
+                                               " constraints; a pose goal has at most one position and one "
+                                               "orientation constraint");
+            return count == 0 ? YAML::Node(YAML::NodeType::Null) : YAML::Node(list[0]);
+        }
+
+        /// moveit_msgs/PositionConstraint and OrientationConstraint of one goal, for one link.
+        MoveItPoseGoal readPoseGoal(Reader &reader, const YAML::Node &goal, const std::string &goalPath)
+        {
+            MoveItPoseGoal pose;
+            pose.field = goalPath;
+            std::string linkPath;
+            const auto linkName = [&](const YAML::Node &node, const std::string &path)
+            {
+                const std::string name = reader.text(Reader::field(node, "link_name"), at(path, "link_name"));
+                if (name.empty())
+                    reader.fail(at(path, "link_name"), "missing (the link the pose goal is for)");
+                if (!pose.link.empty() && name != pose.link)
+                    reader.fail(at(path, "link_name"), "'" + name + "', but " + linkPath + " is '" +
+                                                           pose.link + "'; a pose goal is for one link");
+                pose.link = name;
+                linkPath = at(path, "link_name");
+            };
+
+            const std::string positionPath = at(at(goalPath, "position_constraints"), 0);
+            if (const YAML::Node position = singleConstraint(reader, goal, "position_constraints", goalPath);
+                !position.IsNull())
+            {
+                reader.checkMap(position, positionPath,
+                                {"header", "link_name", "target_point_offset", "constraint_region"},
+                                {{"weight", nullptr}});
+                linkName(position, positionPath);
+                pose.positionFrame =
+                    reader.frameId(Reader::field(position, "header"), at(positionPath, "header"));
+                if (const YAML::Node offset = Reader::field(position, "target_point_offset");
+                    !isEmpty(offset))
+                    pose.targetPointOffset = reader.vector3(offset, at(positionPath, "target_point_offset"));
+                const YAML::Node region = Reader::field(position, "constraint_region");
+                const std::string regionPath = at(positionPath, "constraint_region");
+                if (isEmpty(region))
+                    reader.fail(regionPath, "missing (a moveit_msgs/BoundingVolume of primitives)");
+                reader.checkMap(region, regionPath, {"primitives", "primitive_poses"},
+                                {{"meshes", nullptr}, {"mesh_poses", nullptr}});
+                if (!isEmpty(Reader::field(region, "meshes")))
+                    reader.fail(at(regionPath, "meshes"), "mesh regions are not supported; give primitives");
+                readShapes(reader, region, regionPath, "primitives", "primitive_poses",
+                           Eigen::Isometry3d::Identity(), pose.region);
+                if (pose.region.empty())
+                    reader.fail(at(regionPath, "primitives"),
+                                "no primitive (a box, sphere or cylinder around the target)");
+            }
+
+            const std::string orientationPath = at(at(goalPath, "orientation_constraints"), 0);
+            if (const YAML::Node orientation =
+                    singleConstraint(reader, goal, "orientation_constraints", goalPath);
+                !orientation.IsNull())
+            {
+                reader.checkMap(orientation, orientationPath,
+                                {"header", "link_name", "orientation", "absolute_x_axis_tolerance",
+                                 "absolute_y_axis_tolerance", "absolute_z_axis_tolerance",
+                                 "parameterization"},
+                                {{"weight", nullptr}});
+                linkName(orientation, orientationPath);
+                pose.hasOrientation = true;
+                pose.orientationFrame =
+                    reader.frameId(Reader::field(orientation, "header"), at(orientationPath, "header"));
+                const YAML::Node q = Reader::field(orientation, "orientation");
+                if (isEmpty(q))
+                    reader.fail(at(orientationPath, "orientation"),
+                                "missing (the link's target orientation)");
+                pose.orientation = reader.quaternion(q, at(orientationPath, "orientation"));
+                const char *axes[] = {"absolute_x_axis_tolerance", "absolute_y_axis_tolerance",
+                                      "absolute_z_axis_tolerance"};
+                for (int i = 0; i < 3; ++i)
+                {
+                    const YAML::Node t = Reader::field(orientation, axes[i]);
+                    if (!t.IsDefined())
+                        reader.fail(at(orientationPath, axes[i]), "missing (rad)");
+                    pose.orientationTolerance[i] = reader.number(t, at(orientationPath, axes[i]));
+                    if (!(pose.orientationTolerance[i] > 0.0))
+                        reader.fail(at(orientationPath, axes[i]), "must be positive");
+                }
+                if (const YAML::Node p = Reader::field(orientation, "parameterization"); p.IsDefined())
+                    if (reader.integer(p, at(orientationPath, "parameterization")) != 0)
+                        reader.fail(at(orientationPath, "parameterization"),
+                                    "only XYZ_EULER_ANGLES (0) is supported, not ROTATION_VECTOR (1)");
+            }
+            if (!pose.hasOrientation && !pose.targetPointOffset.isZero())
+                reader.fail(at(positionPath, "target_point_offset"), "needs an orientation constraint");
+            return pose;
+        }
     } // namespace
+
+    bool MoveItAllowedCollisions::allows(const std::string &a, const std::string &b) const
+    {
+        const auto index = [this](const std::string &name)
+        {
+            return static_cast<std::size_t>(std::find(entryNames.begin(), entryNames.end(), name) -
+                                            entryNames.begin());
+        };
+        if (const std::size_t i = index(a), k = index(b); i < entryNames.size() && k < entryNames.size())
+            return entries[i][k];
+        const auto entry = [&](const std::string &name) -> std::optional<bool>
+        {
+            for (const auto &[n, value] : defaults)
+                if (n == name)
+                    return value;
+            return std::nullopt;
+        };
+        const std::optional<bool> da = entry(a), db = entry(b);
+        if (da && db)
+            return *da && *db;
+        return da ? *da : db ? *db : false;
+    }
+
+    std::vector<std::string> MoveItAllowedCollisions::names() const
+    {
+        std::set<std::string> all(entryNames.begin(), entryNames.end());
+        for (const auto &entry : defaults)
+            all.insert(entry.first);
+        return {all.begin(), all.end()};
+    }
 
     MoveItPlanningScene planningSceneFromYaml(const std::string &text, const std::string &source)
     {
@@ -605,8 +779,15 @@ namespace ompl_portfolio::robot
                                     reader.robotState(Reader::field(root, "robot_state"), "robot_state");
                                 if (const YAML::Node world = Reader::field(root, "world"); !isEmpty(world))
                                     readWorld(reader, world, "world", scene);
-                                scene.allowedCollisions = allowedCollisions(
-                                    reader, Reader::field(root, "allowed_collision_matrix"), "allowed_collision_matrix");
+                                scene.allowedCollisionMatrix =
+                                    allowedCollisions(reader, Reader::field(root, "allowed_collision_matrix"),
+                                                      "allowed_collision_matrix");
+                                const MoveItAllowedCollisions &acm = scene.allowedCollisionMatrix;
+                                for (std::size_t i = 0; i < acm.entryNames.size(); ++i)
+                                    for (std::size_t k = i + 1; k < acm.entryNames.size(); ++k)
+                                        if (acm.entries[i][k])
+                                            scene.allowedCollisions.emplace_back(acm.entryNames[i],
+                                                                                 acm.entryNames[k]);
                                 return scene;
                             });
     }
@@ -666,19 +847,26 @@ namespace ompl_portfolio::robot
                     reader.warn("goal_constraints", std::to_string(goalCount) + " goals, only the first is used");
                 const std::string goalPath = at("goal_constraints", 0);
                 const YAML::Node goal = goals[0];
-                reader.checkMap(goal, goalPath, {"joint_constraints"},
-                                {{"name", nullptr},
-                                 {"position_constraints", nullptr},
-                                 {"orientation_constraints", nullptr},
-                                 {"visibility_constraints", "visibility constraints are not applied, ignored"}});
-                for (const char *pose : {"position_constraints", "orientation_constraints"})
-                    if (!isEmpty(Reader::field(goal, pose)))
-                        reader.fail(at(goalPath, pose), "pose goals are not supported yet; give joint_constraints");
+                reader.checkMap(
+                    goal, goalPath, {"joint_constraints", "position_constraints", "orientation_constraints"},
+                    {{"name", nullptr},
+                     {"visibility_constraints", "visibility constraints are not applied, ignored"}});
                 const YAML::Node joints = Reader::field(goal, "joint_constraints");
                 const std::string jointsPath = at(goalPath, "joint_constraints");
+                const bool poseGoal = !isEmpty(Reader::field(goal, "position_constraints")) ||
+                                      !isEmpty(Reader::field(goal, "orientation_constraints"));
+                if (poseGoal)
+                {
+                    if (!isEmpty(joints))
+                        reader.fail(goalPath, "joint_constraints beside a pose goal (position_constraints / "
+                                              "orientation_constraints); give one or the other");
+                    request.poseGoal = readPoseGoal(reader, goal, goalPath);
+                    return request;
+                }
                 const std::size_t jointCount = reader.listSize(joints, jointsPath);
                 if (jointCount == 0)
-                    reader.fail(jointsPath, "no joint constraints; give one per group joint");
+                    reader.fail(jointsPath,
+                                "no joint constraints; give one per group joint (or a pose goal)");
                 std::set<std::string> seen;
                 bool tolerant = false;
                 for (std::size_t i = 0; i < jointCount; ++i)
