@@ -17,16 +17,22 @@ namespace ompl_portfolio
     /// - start: the request's `start_state.joint_state` by joint name; a group joint it does not
     ///   name comes from the scene's `robot_state.joint_state`. Named joints outside the group
     ///   (scene first, request overriding) become the problem's base values.
-    /// - goal: `goal_constraints[0].joint_constraints` by joint name; every group joint needed.
-    /// - obstacles: every primitive of every collision object, named "ID" (one shape) or
-    ///   "ID/INDEX" (several), posed in the scene frame (taken to be the robot's root frame).
+    /// - goal: `goal_constraints[0].joint_constraints` by joint name, every group joint needed;
+    ///   or a pose goal (position + orientation constraint of one link), solved by seeded
+    ///   damped-least-squares IK with restarts into a collision-free joint goal within the
+    ///   constraints' tolerances (the winning attempt is named in a warning).
+    /// - obstacles: every primitive and mesh of every collision object, named "ID" (one shape) or
+    ///   "ID/INDEX" (several), posed in its `header.frame_id`: empty or the root link as written,
+    ///   another link by its pose at the start state; any other frame is an error.
+    /// - the allowed collision matrix as MoveIt applies it (entries, then default entries): allowed
+    ///   link pairs are not checked for self-collision (beside the SRDF's), allowed link - object
+    ///   pairs not at all (ArmFamilyProblem::allowedCollisions); names that are neither a link nor
+    ///   an object are named in a warning.
     ///
-    /// The allowed collision matrix cannot be applied (an arm problem's self-collision pairs are
-    /// its SRDF's; obstacles are always checked): its entries are named in a warning. Warnings of
-    /// both readers and of this function (joints the robot does not have, ignored ACM entries)
-    /// are appended to `warnings` when given. Throws Error with one line naming the file and
-    /// field: an unknown group, a group joint with no start or goal value, a mesh object (arm
-    /// problems hold primitive obstacles only), values outside the joint limits.
+    /// Warnings of both readers and of this function are appended to `warnings` when given.
+    /// Throws Error with one line naming the file and field: an unknown group or frame, a group
+    /// joint with no start or goal value, values outside the joint limits, a pose goal that IK
+    /// cannot reach collision-free (naming the link and target). docs/formats.md has the details.
     std::shared_ptr<const ArmFamilyProblem>
     armProblemFromMoveIt(const std::string &id, const std::string &urdf, const std::string &srdf,
                          const std::string &sceneYaml, const std::string &requestYaml,
