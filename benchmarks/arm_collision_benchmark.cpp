@@ -2,6 +2,9 @@
 // State checks per second of RobotCollisionChecker for the shipped Fetch and Panda against the
 // table_pick and bookshelf_tall scenes (sizes from MotionBenchMaker, see manipulation.md), on
 // uniformly random joint configurations; counter `colliding` is the share of invalid states.
+// `solve/...`: the share of RRTConnect's solve time spent in the state validity checker (counter
+// `check_share`; every motion check goes through it), over 50 seeded start/goal pairs of valid
+// random states, one solve each (5 s limit); the two clock reads per check are included in it.
 //
 //   cmake --build build --target bench_arm_collision && build/bin/bench_arm_collision
 #include "ompl_portfolio/core/SplitMix64.h"
@@ -12,6 +15,12 @@
 #include <benchmark/benchmark.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
 
 #include <cmath>
 #include <string>
@@ -94,10 +103,17 @@ namespace
         return {std::move(model), std::move(srdf)};
     }
 
-    /// Through the OMPL validity checker (state -> group values -> FK -> FCL), as a planner calls it.
-    /// `validOnly`: only collision-free states, the worst case (no early exit, every pair tested).
-    void checks(benchmark::State &state, const std::string &robot, const std::string &group,
-                std::vector<CollisionShape> (*scene)(), bool validOnly)
+    /// The robot's group in the scene: its checker and a space information whose validity checker
+    /// is a RobotValidityChecker over it (the other joints at "tucked" / "ready"), not set up yet.
+    struct Planning
+    {
+        std::shared_ptr<const RobotCollisionChecker> checker;
+        std::shared_ptr<GroupStateSpace> space;
+        ompl::base::SpaceInformationPtr si;
+    };
+
+    Planning planning(const std::string &robot, const std::string &group,
+                      std::vector<CollisionShape> (*scene)())
     {
         const Setup s = load(robot);
         const PlanningGroup g = s.srdf.planningGroup(s.model, group);
@@ -108,6 +124,15 @@ namespace
         const std::vector<double> base = s.srdf.configuration(s.model, robot == "fetch" ? "tucked" : "ready",
                                                               s.model.defaultConfiguration());
         si->setStateValidityChecker(std::make_shared<RobotValidityChecker>(si, checker, g, base));
+        return {checker, space, si};
+    }
+
+    /// Through the OMPL validity checker (state -> group values -> FK -> FCL), as a planner calls it.
+    /// `validOnly`: only collision-free states, the worst case (no early exit, every pair tested).
+    void checks(benchmark::State &state, const std::string &robot, const std::string &group,
+                std::vector<CollisionShape> (*scene)(), bool validOnly)
+    {
+        const auto [checker, space, si] = planning(robot, group, scene);
         si->setup();
         auto sampler = space->allocStateSampler();
         std::vector<ompl::base::State *> states(4096);
@@ -134,6 +159,84 @@ namespace
         state.counters["obstacles"] = static_cast<double>(checker->obstacleCount());
         state.counters["self_pairs"] = static_cast<double>(checker->selfCheckedLinkPairs().size());
     }
+
+    /// The wrapped checker's answers, with the time spent in them (one planner thread).
+    class TimedValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        TimedValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                             ompl::base::StateValidityCheckerPtr inner)
+            : ompl::base::StateValidityChecker(si), inner_(std::move(inner))
+        {
+        }
+        bool isValid(const ompl::base::State *state) const override
+        {
+            const auto start = std::chrono::steady_clock::now();
+            const bool valid = inner_->isValid(state);
+            elapsed += std::chrono::steady_clock::now() - start;
+            ++calls;
+            return valid;
+        }
+        mutable std::chrono::nanoseconds elapsed{0};
+        mutable std::uint64_t calls = 0;
+
+    private:
+        ompl::base::StateValidityCheckerPtr inner_;
+    };
+
+    /// Seeds OMPL's RNG before any planner or sampler exists, so start/goal pairs and solves repeat.
+    const bool kSeeded = []
+    {
+        ompl::RNG::setSeed(1);
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        return true;
+    }();
+
+    void solve(benchmark::State &state, const std::string &robot, const std::string &group,
+               std::vector<CollisionShape> (*scene)())
+    {
+        const auto [checker, space, si] = planning(robot, group, scene);
+        auto timed = std::make_shared<TimedValidityChecker>(si, si->getStateValidityChecker());
+        si->setStateValidityChecker(timed);
+        si->setup();
+        auto sampler = space->allocStateSampler();
+        constexpr int kPairs = 50;
+        std::vector<ompl::base::ScopedState<>> ends;
+        for (int i = 0; i < 2 * kPairs; ++i)
+        {
+            ends.emplace_back(si);
+            do
+                sampler->sampleUniform(ends.back().get());
+            while (!si->isValid(ends.back().get()));
+        }
+        std::chrono::nanoseconds solving{0}, checking{0};
+        std::uint64_t calls = 0;
+        int solved = 0, k = 0;
+        for (auto _ : state)
+        {
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            pdef->setStartAndGoalStates(ends[2 * k], ends[2 * k + 1]);
+            ompl::geometric::RRTConnect planner(si);
+            planner.setProblemDefinition(pdef);
+            planner.setup();
+            timed->elapsed = std::chrono::nanoseconds{0};
+            timed->calls = 0;
+            const auto start = std::chrono::steady_clock::now();
+            solved += planner.solve(ompl::base::timedPlannerTerminationCondition(5.0)) ==
+                      ompl::base::PlannerStatus::EXACT_SOLUTION;
+            solving += std::chrono::steady_clock::now() - start;
+            checking += timed->elapsed;
+            calls += timed->calls;
+            k = (k + 1) % kPairs;
+        }
+        state.counters["check_share"] =
+            static_cast<double>(checking.count()) / static_cast<double>(solving.count());
+        state.counters["checks_per_solve"] =
+            static_cast<double>(calls) / static_cast<double>(state.iterations());
+        state.counters["solve_ms"] =
+            1e-6 * static_cast<double>(solving.count()) / static_cast<double>(state.iterations());
+        state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
+    }
 } // namespace
 
 BENCHMARK_CAPTURE(checks, fetch_table_pick, std::string("fetch"), std::string("arm_with_torso"), tablePick,
@@ -146,5 +249,19 @@ BENCHMARK_CAPTURE(checks, panda_bookshelf_tall, std::string("panda"), std::strin
 BENCHMARK_CAPTURE(checks, fetch_table_pick_valid, std::string("fetch"), std::string("arm_with_torso"),
                   tablePick, true);
 BENCHMARK_CAPTURE(checks, panda_table_pick_valid, std::string("panda"), std::string("arm"), tablePick, true);
+
+BENCHMARK_CAPTURE(solve, fetch_table_pick, std::string("fetch"), std::string("arm_with_torso"), tablePick)
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(solve, fetch_bookshelf_tall, std::string("fetch"), std::string("arm_with_torso"),
+                  bookshelfTall)
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(solve, panda_table_pick, std::string("panda"), std::string("arm"), tablePick)
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(solve, panda_bookshelf_tall, std::string("panda"), std::string("arm"), bookshelfTall)
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -207,6 +207,14 @@ namespace
                   std::string::npos);
     }
 
+    /// A mesh obstacle of a problem line: a tetrahedron of 4 vertices and 4 triangles.
+    ordered_json tetrahedron()
+    {
+        return ordered_json::parse(R"({"name":"tet","shape":"mesh","scale":[1,1,1],
+            "vertices":[[0,0,0],[0.2,0,0],[0,0.2,0],[0,0,0.2]],"triangles":[[0,2,1],[0,1,3],[0,3,2],[1,2,3]],
+            "position":[2,0,0.5],"orientation":[1,0,0,0]})");
+    }
+
     TEST(ArmFamily, MalformedLinesAreOneLineErrorsNamingTheField)
     {
         const ordered_json good = ordered_json::parse(sampleProblems()[0]->toJsonLine());
@@ -243,11 +251,50 @@ namespace
             {[](ordered_json &j) { j["longest_valid_segment_fraction"] = 2.0; },
              "'longest_valid_segment_fraction'"},
             {[](ordered_json &j) { j["generator"] = "x"; }, "'generator'"},
+            // Mesh obstacles and allowed collisions (MoveIt imports).
+            {[](ordered_json &j) { j["obstacles"][0] = tetrahedron(); },
+             ""}, // valid: the checks below differ
+            {[](ordered_json &j)
+             {
+                 j["obstacles"][0] = tetrahedron();
+                 j["obstacles"][0]["triangles"][1][2] = 4;
+             },
+             "field 'obstacles[0].triangles[1]' must hold vertex indices below 4"},
+            {[](ordered_json &j)
+             {
+                 j["obstacles"][0] = tetrahedron();
+                 j["obstacles"][0]["scale"] = ordered_json::array({1, 0, 1});
+             },
+             "'obstacles[0].scale' must hold non-zero factors"},
+            {[](ordered_json &j)
+             {
+                 j["obstacles"][0] = tetrahedron();
+                 j["obstacles"][0]["triangles"] = ordered_json::array();
+             },
+             "at least one triangle"},
+            {[](ordered_json &j) {
+                 j["allowed_collisions"] =
+                     ordered_json::array({ordered_json::array({"base_link", "nothing"})});
+             },
+             "field 'allowed_collisions[0]': 'nothing' is neither a link of robot 'fetch_arm' nor an "
+             "obstacle"},
+            {[](ordered_json &j) {
+                 j["allowed_collisions"] = ordered_json::array({ordered_json::array({"hand", "base_link"})});
+             },
+             "field 'allowed_collisions[0]': robot 'fetch_arm' has no link 'hand'"},
+            {[](ordered_json &j) { j["allowed_collisions"] = ordered_json::array({"base_link"}); },
+             "field 'allowed_collisions[0]' must be [name, name]"},
         };
         for (const Case &c : cases)
         {
             ordered_json j = good;
             c.mutate(j);
+            if (c.expected.empty())
+            {
+                const std::string line = problemFromLine(j.dump())->toJsonLine();
+                EXPECT_EQ(problemFromLine(line)->toJsonLine(), line);
+                continue;
+            }
             const std::string message = errorOf([&] { problemFromLine(j.dump()); });
             EXPECT_NE(message.find(c.expected), std::string::npos) << message;
             EXPECT_EQ(message.find('\n'), std::string::npos) << message;
