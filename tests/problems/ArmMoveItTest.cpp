@@ -31,6 +31,19 @@ namespace
         "panda_joint5, panda_joint6, panda_joint7]\n"
         "    position: [0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398]\n";
 
+    /// The error of armProblemFromMoveIt for the Panda with these two files.
+    std::string problemError(const std::string &scene, const std::string &request)
+    {
+        return errorOf([&] { armProblemFromMoveIt("p", kUrdf, kSrdf, scene, request); });
+    }
+
+    /// `message` starts with `start` and names `part` somewhere.
+    void expectError(const std::string &message, const std::string &start, const std::string &part)
+    {
+        EXPECT_EQ(message.find(start), 0u) << message;
+        EXPECT_NE(message.find(part), std::string::npos) << message;
+    }
+
     TEST(ArmMoveIt, TheShippedSceneAndRequestAreOneArmProblem)
     {
         std::vector<std::string> warnings;
@@ -127,13 +140,12 @@ namespace
                          "world:\n  collision_objects:\n    - id: bowl\n      header: {frame_id: world}\n"
                          "      primitives: [{type: sphere, dimensions: [0.1]}]\n"
                          "      primitive_poses: [{position: [1, 0, 0], orientation: [0, 0, 0, 1]}]\n");
-        const std::string frame = errorOf([&] { armProblemFromMoveIt("p", kUrdf, kSrdf, scene, kRequest); });
-        EXPECT_EQ(frame.find(scene +
-                             ": world.collision_objects[0].header.frame_id: unknown frame 'world' (known: "
-                             "the root link 'panda_link0' or empty"),
-                  0u)
-            << frame;
-        EXPECT_NE(frame.find("panda_link8"), std::string::npos) << frame;
+        const std::string frame = problemError(scene, kRequest);
+        expectError(
+            frame,
+            scene + ": world.collision_objects[0].header.frame_id: unknown frame 'world' (known: the root "
+                    "link 'panda_link0' or empty",
+            "panda_link8");
         for (const std::string &message : {group, goal, frame})
             EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }
@@ -355,13 +367,10 @@ namespace
 
         // Out of reach: an error naming the link and the target.
         test::writeBytes(request, poseRequest(Eigen::Vector3d(3, 0, 0.5), rotation));
-        const std::string far = errorOf([&] { armProblemFromMoveIt("p", kUrdf, kSrdf, kScene, request); });
-        EXPECT_EQ(far.find(request +
-                           ": goal_constraints[0]: no collision-free inverse kinematics solution for link "
-                           "'panda_link8' at (3, 0, 0.5) with orientation"),
-                  0u)
-            << far;
-        EXPECT_NE(far.find("in 51 attempts"), std::string::npos) << far;
+        expectError(problemError(kScene, request),
+                    request + ": goal_constraints[0]: no collision-free inverse kinematics solution for link "
+                              "'panda_link8' at (3, 0, 0.5) with orientation",
+                    "in 51 attempts");
 
         // Malformed pose goals: one line naming the field.
         const auto error = [&](const std::string &text)
