@@ -10,6 +10,7 @@
 #include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 
+#include <ompl/util/Console.h>
 #include <sqlite3.h>
 
 #include <cmath>
@@ -21,6 +22,9 @@ namespace
 {
     std::string templateDatabase()
     {
+        // Inputs rename planners freely; the reader's warning about each unregistered name is no
+        // finding, and printing thousands of them would only slow the run.
+        ompl::msg::noOutputHandler();
         const std::string path = "/tmp/ompl_portfolio_fuzz_labels_" + std::to_string(::getpid()) + ".template.db";
         ::unlink(path.c_str());
         ompl_portfolio::LabelDatabase db(path, ompl_portfolio::LabelDatabase::Mode::Create);

@@ -9,6 +9,7 @@
 #include "support/TempDirectory.h"
 
 #include <gtest/gtest.h>
+#include <ompl/util/Console.h>
 
 #include <csignal>
 #include <cstring>
@@ -68,6 +69,7 @@ namespace
             EXPECT_EQ(db.runCount(), 0U);
             db.setMeta("note", "first");
             db.setMeta("note", "second");
+            db.setMeta("timeout_s", std::to_string(1.0)); // what label writes before its first run
             db.addProblems({recordOf(openProblem("p1")), recordOf(openProblem("p2"))});
             db.begin();
             db.insertRun(runOf("p1", "RRT", 0, RunStatus::Exact, 0.5));
@@ -484,6 +486,101 @@ namespace
         EXPECT_TRUE(contains(e, path)) << e;
         EXPECT_NE(e, "");
         EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+
+    TEST(LabelDatabaseValidation, PlannerNamesMustBeNamesAndOneLine)
+    {
+        std::string e = errorAfter("UPDATE runs SET planner = 'RRT Connect' WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "table 'runs', row 3 (problem 'p1', planner 'RRT Connect', run 1), column "
+                                "'planner': must be a planner name"))
+            << e;
+        e = errorAfter("UPDATE runs SET planner = 'RRT' || char(10) || 'x' WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "found 'RRT\\x0ax'")) << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+        // Keys are escaped too: a problem id with a line break stays on one line.
+        e = errorAfter("UPDATE problems SET problem_id = 'p' || char(10) || '2' WHERE problem_id = 'p2'");
+        EXPECT_TRUE(contains(e, "(problem 'p\\x0a2')")) << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+
+    /// Collects OMPL's warnings while alive.
+    class WarningCapture : public ompl::msg::OutputHandler
+    {
+    public:
+        WarningCapture() : previous_(ompl::msg::getOutputHandler()) { ompl::msg::useOutputHandler(this); }
+        ~WarningCapture() override { ompl::msg::useOutputHandler(previous_); }
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
+        {
+            if (level == ompl::msg::LOG_WARN)
+                warnings.push_back(text);
+        }
+        std::vector<std::string> warnings;
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+    };
+
+    TEST(LabelDatabaseValidation, AnUnregisteredPlannerWarnsOncePerDatabaseAndOpens)
+    {
+        // Labels of a plugin planner are read (info, merge, train, evaluate) without loading it.
+        const TempDirectory dir;
+        const std::string path = dir.file("plugin.db");
+        createDatabase(path, 3); // planner "A" is not registered
+        const WarningCapture capture;
+        EXPECT_EQ(openError(path, LabelDatabase::Mode::ReadOnly), "");
+        EXPECT_EQ(openError(path, LabelDatabase::Mode::ReadOnly), "");
+        ASSERT_EQ(capture.warnings.size(), 1U);
+        const std::string &w = capture.warnings.front();
+        EXPECT_TRUE(contains(w, "label database '" + path + "': table 'runs', row 1 (problem 'p1', run 0), column "
+                                "'planner': planner 'A' is not a registered planner (labels of a plugin planner: "
+                                "load it with --plugin"))
+            << w;
+        EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+    }
+
+    TEST(LabelDatabaseValidation, TimesNoRunCanTakeAreErrors)
+    {
+        // createDatabase: exact runs of 0.25, 0.5, 0.75 s with a 1 s limit (killed after 2 s).
+        std::string e = errorAfter("UPDATE runs SET cpu_s = 100 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "row 2 (problem 'p1', planner 'A', run 1), column 'cpu_s': is 100.0 s, more than "
+                                "the solving thread can use in its 0.5 s of wall time"))
+            << e;
+        e = errorAfter("UPDATE runs SET cpu_s = 0.9 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "column 'cpu_s'")) << e;
+        e = errorAfter("UPDATE runs SET status = 'killed', solved = 0, wall_s = 1e9, cpu_s = 0 WHERE run_index = 1");
+        EXPECT_TRUE(contains(e, "column 'wall_s': is 1000000000.0 s, longer than any run with a 1.0 s limit takes "
+                                "(killed after 2 s; at most 14 s accepted)"))
+            << e;
+        // Within the bounds: less CPU than wall time, and a kill recorded late on a loaded machine.
+        EXPECT_EQ(errorAfter("UPDATE runs SET cpu_s = 0.1 WHERE run_index = 1"), "");
+        EXPECT_EQ(errorAfter("UPDATE runs SET status = 'killed', solved = 0, wall_s = 3.5, cpu_s = 0 "
+                             "WHERE run_index = 1"),
+                  "");
+    }
+
+    TEST(LabelDatabaseValidation, RunsNeedTheMetaTimeout)
+    {
+        std::string e = errorAfter("DELETE FROM meta WHERE key = 'timeout_s'");
+        EXPECT_TRUE(contains(e, "': table 'meta', column 'key': no row 'timeout_s'")) << e;
+        // Without runs there is no limit to agree with yet (a database label has just created).
+        const TempDirectory dir;
+        const std::string path = dir.file("empty.db");
+        createDatabase(path, 0);
+        {
+            test::SqliteConnection raw(path, false);
+            raw.exec("DELETE FROM meta WHERE key = 'timeout_s'");
+        }
+        EXPECT_EQ(openError(path, LabelDatabase::Mode::ReadOnly), "");
+    }
+
+    TEST(LabelDatabaseValidation, TablesAndMetaKeysOfOthersAreAccepted)
+    {
+        // What SQLite's shell, DB Browser or a user's notes add beside our tables.
+        EXPECT_EQ(errorAfter("CREATE TABLE notes(text TEXT); INSERT INTO notes VALUES ('checked'); "
+                             "CREATE INDEX runs_by_planner ON runs(planner); "
+                             "CREATE VIEW solved AS SELECT * FROM runs WHERE solved = 1; ANALYZE; "
+                             "INSERT INTO meta VALUES ('labelled_by', 'a cluster')"),
+                  "");
     }
 
     TEST(LabelDatabaseValidation, MergeCopiesNoGarbage)

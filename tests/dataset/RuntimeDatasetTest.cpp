@@ -19,6 +19,7 @@ namespace
     {
         const std::string path = dir.file("labels.db");
         LabelDatabase db(path, LabelDatabase::Mode::Create);
+        db.setMeta("timeout_s", std::to_string(1.0));
         std::vector<Nav2dProblem> problems;
         for (std::uint64_t i = 0; i < 40; ++i)
             problems.push_back(Nav2dGenerator().generate(7, i));

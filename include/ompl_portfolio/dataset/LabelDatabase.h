@@ -32,6 +32,8 @@ namespace ompl_portfolio
     RunStatus runStatusFromString(const std::string &name);
     /// Timeout, Killed and Censored: the run used the whole budget without a solution.
     bool isTimeoutLike(RunStatus status);
+    /// When the labeller kills a run that ignores its limit: timeout_s + max(1 s, 50 % of it).
+    double killLimitSeconds(double timeoutSeconds);
 
     /// One measured (or censored) run of a planner on a problem.
     struct RunRecord
@@ -111,7 +113,10 @@ namespace ompl_portfolio
         /// The one validating reader of label databases, run on every open: PRAGMA integrity_check,
         /// the tables' columns, `meta` values, and every row of `problems` (types, fingerprint, the
         /// line parses and agrees with its id and family) and `runs` (types, ranges, status
-        /// vocabulary, solved iff exact, one timeout matching `meta`, a problem row for each run).
+        /// vocabulary, solved iff exact, one timeout matching `meta` (required once there are runs),
+        /// times no run can take, a problem row for each run, planner names). A well-formed planner
+        /// name that is not registered only warns (labels of a plugin planner not loaded here).
+        /// Tables and meta keys of others are left alone (SQLite tools add some).
         /// Throws Error("label database 'PATH': table 'T', row N (...), column 'C': what").
         void validate() const;
 

@@ -3,12 +3,16 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/core/Strings.h"
+#include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/problems/ProblemFamily.h"
 
 #include "SqliteStatement.h"
 
+#include <ompl/util/Console.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -16,6 +20,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <set>
 
 #include <fcntl.h>
@@ -48,6 +53,57 @@ namespace ompl_portfolio
             if (end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
                 return std::nullopt;
             return value;
+        }
+
+        /// `text` fit for a one-line message: control characters as \xHH, at most 40 bytes.
+        std::string printable(const std::string &text)
+        {
+            std::string out;
+            for (std::size_t i = 0; i < text.size(); ++i)
+            {
+                if (i == 40)
+                    return out + "...";
+                const auto c = static_cast<unsigned char>(text[i]);
+                if (c < 0x20 || c == 0x7f)
+                {
+                    static const char digits[] = "0123456789abcdef";
+                    out += std::string("\\x") + digits[c >> 4] + digits[c & 0xf];
+                }
+                else
+                    out += static_cast<char>(c);
+            }
+            return out;
+        }
+
+        /// Why `name` cannot be a planner's name ("" if it can): registry names are OMPL class
+        /// names or a plugin's, listed comma-separated in `children` and written into benchmark logs.
+        std::string plannerNameFault(const std::string &name)
+        {
+            const auto allowed = [](char c)
+            { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ':'; };
+            if (!name.empty() && name.size() <= 100 && std::isalpha(static_cast<unsigned char>(name.front())) &&
+                std::all_of(name.begin(), name.end(), allowed))
+                return "";
+            return "must be a planner name (a letter, then letters, digits, '_', '-', '.' or ':', at most 100), "
+                   "found '" +
+                   printable(name) + "'";
+        }
+
+        /// Warns once per process and (database, planner) about labels of a planner that is not
+        /// registered: accepted, since a plugin planner's labels are read (info, merge, train,
+        /// evaluate) without running it, but a typo should not pass unseen.
+        void warnUnregisteredPlanner(const std::string &path, const std::string &where, const std::string &planner)
+        {
+            static std::mutex mutex;
+            static std::set<std::pair<std::string, std::string>> warned;
+            {
+                const std::lock_guard<std::mutex> lock(mutex);
+                if (!warned.emplace(path, planner).second)
+                    return;
+            }
+            OMPL_WARN("%s: planner '%s' is not a registered planner (labels of a plugin planner: load it with "
+                      "--plugin to run it; known: %s)",
+                      where.c_str(), planner.c_str(), joined(plannerFactories().names()).c_str());
         }
 
         /// SQLite's message, saying plainly when the disk is full and which system error an I/O
@@ -90,9 +146,7 @@ namespace ompl_portfolio
                 if (sqlite3_column_type(statement_, i) == SQLITE_NULL)
                     return "NULL";
                 const unsigned char *t = sqlite3_column_text(statement_, i);
-                std::string text = t ? reinterpret_cast<const char *>(t) : "";
-                if (text.size() > 40)
-                    text = text.substr(0, 40) + "...";
+                const std::string text = printable(t ? reinterpret_cast<const char *>(t) : "");
                 return sqlite3_column_type(statement_, i) == SQLITE_TEXT ? "'" + text + "'" : text;
             }
 
@@ -181,6 +235,11 @@ namespace ompl_portfolio
     bool isTimeoutLike(RunStatus status)
     {
         return status == RunStatus::Timeout || status == RunStatus::Killed || status == RunStatus::Censored;
+    }
+
+    double killLimitSeconds(double timeoutSeconds)
+    {
+        return timeoutSeconds + std::max(1.0, 0.5 * timeoutSeconds);
     }
 
     LabelDatabase::LabelDatabase(const std::string &path, Mode mode) : path_(path)
@@ -569,7 +628,7 @@ namespace ompl_portfolio
             std::size_t number = 0;
             while (s.step())
             {
-                row.next(++number, "key '" + s.text(0) + "'");
+                row.next(++number, "key '" + printable(s.text(0)) + "'");
                 const std::string value = s.text(1);
                 if (s.text(0) == "timeout_s")
                 {
@@ -597,7 +656,7 @@ namespace ompl_portfolio
             {
                 row.next(++number, "");
                 const std::string id = row.text(0, "problem_id");
-                row.next(number, "problem '" + id + "'");
+                row.next(number, "problem '" + printable(id) + "'");
                 const std::string family = row.text(1, "family");
                 const std::string line = row.text(2, "line");
                 const std::string fingerprint = row.text(3, "fingerprint");
@@ -639,16 +698,24 @@ namespace ompl_portfolio
             row.next(++number, "");
             const std::string id = row.text(0, "problem_id");
             const std::string planner = row.text(1, "planner");
-            row.next(number, "problem '" + id + "', planner '" + planner + "', run " + row.found(2));
-            if (planner.empty())
-                row.fail("planner", "must be a planner name, found ''");
+            row.next(number, "problem '" + printable(id) + "', planner '" + printable(planner) + "', run " +
+                                 row.found(2));
+            if (!timeout)
+                throw Error(where + ": table 'meta', column 'key': no row 'timeout_s' (the per-run limit, "
+                                    "which label writes before its first run; required once there are runs)");
+            if (const std::string fault = plannerNameFault(planner); !fault.empty())
+                row.fail("planner", fault);
+            if (!plannerFactories().contains(planner))
+                warnUnregisteredPlanner(path_, where + ": table 'runs', row " + std::to_string(number) + " (problem '" +
+                                            printable(id) + "', run " + row.found(2) + "), column 'planner'",
+                                        planner);
             if (!problemIds.count(id))
                 row.fail("problem_id", "names no row of table 'problems' (an orphan run)");
             row.integer(2, "run_index", 0, std::numeric_limits<int>::max() - 1);
             row.integer(3, "seed", 0, std::numeric_limits<std::uint32_t>::max());
             const std::int64_t solved = row.integer(4, "solved", 0, 1);
             const double wall = row.real(5, "wall_s", 0.0);
-            row.real(6, "cpu_s", 0.0);
+            const double cpu = row.real(6, "cpu_s", 0.0);
             row.integer(7, "validity_checks", 0, std::numeric_limits<std::int64_t>::max());
             const std::string statusText = row.text(8, "status");
             RunStatus status;
@@ -666,6 +733,18 @@ namespace ompl_portfolio
             const double runLimit = row.real(9, "timeout_s", 0.0);
             if (!(runLimit > 0))
                 row.fail("timeout_s", "must be positive, found " + row.found(9));
+            // No run lasts beyond the labeller's kill limit by more than its polling delay; the
+            // margin (twice the limit, plus 10 s) keeps a heavily loaded labeller's kills valid.
+            const double longest = 2.0 * killLimitSeconds(runLimit) + 10.0;
+            if (wall > longest)
+                row.fail("wall_s", "is " + row.found(5) + " s, longer than any run with a " + row.found(9) +
+                                       " s limit takes (killed after " +
+                                       RowChecker::formatNumber(killLimitSeconds(runLimit)) + " s; at most " +
+                                       RowChecker::formatNumber(longest) + " s accepted)");
+            // cpu_s is the solving thread's CPU time: within its wall time, up to clock granularity.
+            if (cpu > longest || cpu > 1.1 * wall + 0.05)
+                row.fail("cpu_s", "is " + row.found(6) + " s, more than the solving thread can use in its " +
+                                      row.found(5) + " s of wall time (at most 1.1 x wall_s + 0.05 s)");
             if ((solved == 1) != (status == RunStatus::Exact))
                 row.fail("solved", "is " + std::to_string(solved) + " but status is '" + statusText +
                                        "' (solved is 1 exactly for 'exact')");

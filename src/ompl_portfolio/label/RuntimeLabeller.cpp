@@ -371,7 +371,7 @@ namespace ompl_portfolio
 
         // Planners that overrun their limit by this much are killed (they ignore the
         // termination condition); the run is recorded as "killed".
-        const double hardLimit = timeout + std::max(1.0, 0.5 * timeout);
+        const double hardLimit = killLimitSeconds(timeout);
         ProgressReporter progress(total, options.progress);
         std::size_t recorded = 0;
 

@@ -1,0 +1,1 @@
+UPDATE runs SET planner = 'RRT' || char(10) || 'x'
