@@ -518,6 +518,28 @@ TEST(BenchmarkExperiments, ProblemsCountBeyondTheFileIsAnError)
     EXPECT_EQ(experimentsOf(exact).size(), 1u);
 }
 
+TEST(BenchmarkExperiments, AMeshThatDoesNotLoadIsReportedAtItsLine)
+{
+    // Found by the .cfg mutation audit: these named the configuration but not the line.
+    test::TempDirectory dir;
+    std::filesystem::create_directories(dir.file("folder"));
+    const std::string pose = "start.x = 0\nstart.y = 0\nstart.theta = 0\ngoal.x = 1\ngoal.y = 1\ngoal.theta = 0\n"
+                             "volume.min.x = 0\nvolume.min.y = 0\nvolume.max.x = 2\nvolume.max.y = 2\n";
+    const auto errorFor = [&](const std::string &files)
+    {
+        const BenchmarkConfig config =
+            parseBenchmarkConfig("[problem]\nname = n\n" + files + pose + "[planner]\nrrt =\n", dir.file("bench.cfg"));
+        return errorOf([&] { experimentsOf(config); });
+    };
+    test::writeBytes(dir.file("robot.obj"), "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nf 1 2 3\n");
+    std::string e = errorFor("world = robot.obj\nrobot = missing.obj\n");
+    EXPECT_EQ(e.rfind(dir.file("bench.cfg") + ":4: ", 0), 0U) << e;
+    EXPECT_NE(e.find(dir.file("missing.obj")), std::string::npos) << e;
+    e = errorFor("world = folder\nrobot = robot.obj\n");
+    EXPECT_EQ(e.rfind(dir.file("bench.cfg") + ":3: ", 0), 0U) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
 TEST(BenchmarkExperiments, APortfolioModelIsFoundBesideTheConfigAndMustLoad)
 {
     test::TempDirectory dir;

@@ -84,6 +84,9 @@ namespace ompl_portfolio
         /// `octomap = FILE.bt` (or .ot): the obstacles are this occupancy octree instead of a
         /// world mesh (exclusive with `world`); resolved path, or empty.
         std::string octomap;
+        /// Lines of `robot`, `world` and `octomap` (0 if absent): the runner reports a file that
+        /// does not load at the line that names it.
+        std::size_t robotLine = 0, worldLine = 0, octomapLine = 0;
         CfgSpace space = CfgSpace::SE2; ///< meaningful for mesh problems only
         CfgPose start;
         CfgPose goal;

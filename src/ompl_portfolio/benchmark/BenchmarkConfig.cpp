@@ -712,9 +712,13 @@ namespace ompl_portfolio
                                   " (or 'problems = FILE.jsonl' for a problems file, or 'urdf', 'srdf', "
                                   "'moveit.scene' and 'moveit.request' for a MoveIt arm problem)");
                 p.robot = path(*robot, "robot");
+                p.robotLine = robot->line;
                 const Entry *world = find(problem_, "world");
                 if (world != nullptr)
+                {
                     p.world = path(*world, "world");
+                    p.worldLine = world->line;
+                }
                 if (const Entry *octomap = find(problem_, "octomap"))
                 {
                     if (world != nullptr)
@@ -722,6 +726,7 @@ namespace ompl_portfolio
                                  "'world' and 'octomap' are exclusive: the obstacles come from a mesh or an "
                                  "octree");
                     p.octomap = path(*octomap, "octomap");
+                    p.octomapLine = octomap->line;
                 }
 
                 // As OMPL.app: SE3 when start/goal carry z and an axis, SE2 when they carry

@@ -41,6 +41,19 @@ namespace ompl_portfolio
             return config.origin + ":" + std::to_string(line) + ": ";
         }
 
+        /// Where a mesh problem's load error belongs: the line of the file it names (`robot`,
+        /// `world` or `octomap`), else the configuration as a whole.
+        std::string meshErrorWhere(const BenchmarkConfig &config, const std::string &message)
+        {
+            const CfgProblem &p = config.problem;
+            for (const auto &[file, line] : {std::pair<const std::string *, std::size_t>{&p.robot, p.robotLine},
+                                             {&p.world, p.worldLine},
+                                             {&p.octomap, p.octomapLine}})
+                if (!file->empty() && line > 0 && message.find("'" + *file + "'") != std::string::npos)
+                    return at(config, line);
+            return config.origin + ": ";
+        }
+
         std::vector<ProblemPtr> selectedProblems(const BenchmarkConfig &config, const CfgProblemsFile &file)
         {
             std::vector<ProblemRecord> records;
@@ -158,7 +171,7 @@ namespace ompl_portfolio
             }
             catch (const Error &e)
             {
-                throw Error(config.origin + ": " + e.what());
+                throw Error(meshErrorWhere(config, e.what()) + e.what());
             }
         }
 
@@ -220,7 +233,7 @@ namespace ompl_portfolio
             }
             catch (const Error &e)
             {
-                throw Error(config.origin + ": " + e.what());
+                throw Error(meshErrorWhere(config, e.what()) + e.what());
             }
         }
 
