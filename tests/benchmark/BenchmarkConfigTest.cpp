@@ -421,6 +421,18 @@ problem.sampler = obstacle_based
         EXPECT_EQ(parseError(minimalProblem + "[planner]\nrrt=\n"), "");
     }
 
+    TEST(BenchmarkConfigErrors, BytesThatAreNotTextAreErrorsAtTheirLine)
+    {
+        // Found by the .cfg mutation audit: `rrt.name = \xff` ran the whole benchmark, then
+        // ompl_benchmark_statistics died of a UnicodeDecodeError on the log.
+        expectError(minimalProblem + "[planner]\nrrt=\nrrt.name = \xff\n", 12, "is not UTF-8 text: byte 0xff at column 12");
+        expectError(minimalProblem + "[planner]\nrrt=\nrrt.range = 1" + std::string(1, '\0') + "\n", 12,
+                    "byte 0x00 at column 14");
+        expectError("[problem]\nname = caf\xc3\n", 2, "byte 0xc3 at column 11");
+        // Well-formed UTF-8 and CRLF line ends are text.
+        EXPECT_EQ(parseError(minimalProblem + "[planner]\r\nrrt=\r\nrrt.name = caf\xc3\xa9\n"), "");
+    }
+
     TEST(BenchmarkConfig, UpstreamKeysThatDoNotApplyHereAreWarnings)
     {
         const BenchmarkConfig c =

@@ -210,6 +210,9 @@ TEST(MoveItYaml, MalformedScenesNameFileAndFieldPath)
     EXPECT_TRUE(planningSceneFromYaml("", "empty.yaml").objects.empty());
     EXPECT_NE(errorOf([] { readPlanningSceneYaml("/nonexistent/scene.yaml"); }).find("/nonexistent/scene.yaml"),
               std::string::npos);
+    // A directory in place of the file read as an empty scene (found by the .cfg mutation audit).
+    const std::string folderError = errorOf([] { readPlanningSceneYaml("/tmp"); });
+    EXPECT_NE(folderError.find("'/tmp': it is a directory"), std::string::npos) << folderError;
 }
 
 TEST(MoveItYaml, MalformedRequestsNameFileAndFieldPath)

@@ -85,6 +85,34 @@ namespace ompl_portfolio
     {
         namespace fs = std::filesystem;
 
+        /// The first byte of `line` that is not text (0-based), or npos: a control character other
+        /// than tab and carriage return, or a byte that is not part of well-formed UTF-8. Values go
+        /// into OMPL's logs, which ompl_benchmark_statistics decodes as UTF-8.
+        std::size_t firstNonText(const std::string &line)
+        {
+            for (std::size_t i = 0; i < line.size();)
+            {
+                const auto c = static_cast<unsigned char>(line[i]);
+                if (c < 0x80)
+                {
+                    if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+                        return i;
+                    ++i;
+                    continue;
+                }
+                const std::size_t length = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3
+                                                                   : c >= 0xf0 && c <= 0xf4 ? 4
+                                                                                            : 0;
+                if (length == 0 || i + length > line.size())
+                    return i;
+                for (std::size_t k = 1; k < length; ++k)
+                    if ((static_cast<unsigned char>(line[i + k]) & 0xc0) != 0x80)
+                        return i;
+                i += length;
+            }
+            return std::string::npos;
+        }
+
         const std::vector<std::string> problemKeys{"name",           "world",
                                                    "robot",          "start.x",
                                                    "start.y",        "start.z",
@@ -222,7 +250,15 @@ namespace ompl_portfolio
                     if (end == std::string::npos)
                         end = text.size();
                     ++number;
-                    handleLine(text.substr(begin, end - begin), number, section);
+                    const std::string line = text.substr(begin, end - begin);
+                    if (const std::size_t bad = firstNonText(line); bad != std::string::npos)
+                    {
+                        static const char digits[] = "0123456789abcdef";
+                        const auto byte = static_cast<unsigned char>(line[bad]);
+                        throw at(number, std::string("is not UTF-8 text: byte 0x") + digits[byte >> 4] +
+                                             digits[byte & 0xf] + " at column " + std::to_string(bad + 1));
+                    }
+                    handleLine(line, number, section);
                     begin = end + 1;
                 }
                 lastLine_ = std::max<std::size_t>(number, 1);

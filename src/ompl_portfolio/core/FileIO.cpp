@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -15,6 +16,9 @@ namespace ompl_portfolio
 {
     std::string readFile(const std::string &path, const std::string &what)
     {
+        std::error_code error;
+        if (std::filesystem::is_directory(path, error))
+            throw Error("cannot read " + what + " '" + path + "': it is a directory");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw Error("cannot read " + what + " '" + path + "': " + std::strerror(errno));
