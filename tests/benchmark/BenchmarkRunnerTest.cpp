@@ -173,6 +173,15 @@ TEST_F(BenchmarkRunnerTest, BadPlannerInstancesNameTheirLine)
                   }),
               "bench.cfg:13: invalid value 'far' for parameter range of RRT: Failed converting string to "
               "real number");
+    // Found by the .cfg mutation audit: OMPL's integer conversion stopped at the '.'.
+    EXPECT_EQ(errorOf(
+                  [&] {
+                      makeBenchmarkPlanner({"PRM", "", {{"max_nearest_neighbors", "1.5", "bench.cfg:15"}}, ""}, si,
+                                           scene);
+                  }),
+              "bench.cfg:15: invalid value '1.5' for parameter max_nearest_neighbors of PRM: it would be 1");
+    EXPECT_NO_THROW(makeBenchmarkPlanner({"PRM", "", {{"max_nearest_neighbors", "8", ""}}, ""}, si, scene));
+    EXPECT_NO_THROW(makeBenchmarkPlanner({"RRT", "", {{"range", "0.05", ""}}, ""}, si, scene));
     const std::string child = errorOf(
         [&] {
             makeBenchmarkPlanner({"Portfolio", "", {{"children", "RRT,Foo", "bench.cfg:14"}}, ""}, si, scene);

@@ -34,6 +34,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -361,6 +362,19 @@ namespace ompl_portfolio
                         " s, " + number(limits.memoryLimitMb) + " MB and " + joined(plannerNames) +
                         ": use another --out, or remove the log to run the experiment again");
         }
+
+        /// `text` as a number if all of it is one (finite), else nothing.
+        std::optional<double> numberIn(const std::string &text)
+        {
+            if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+                return std::nullopt;
+            char *end = nullptr;
+            errno = 0;
+            const double value = std::strtod(text.c_str(), &end);
+            if (end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
+                return std::nullopt;
+            return value;
+        }
     } // namespace
 
     ompl::base::PlannerPtr allocateBenchmarkPlanner(const std::string &type,
@@ -434,6 +448,15 @@ namespace ompl_portfolio
                 throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
                             " of " + instance.type + (why.empty() ? "" : ": " + why));
             }
+            // OMPL converts integers with std::stoul and friends, which stop at the first other
+            // character: "1.5" became 1 silently. A number must read back as the number given.
+            std::string stored;
+            const auto given = numberIn(parameter.value);
+            if (given && planner->params().getParam(parameter.name, stored))
+                if (const auto kept = numberIn(stored);
+                    kept && std::abs(*kept - *given) > 1e-9 * std::max(1.0, std::abs(*given)))
+                    throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
+                                " of " + instance.type + ": it would be " + stored);
         }
         return planner;
     }
