@@ -575,6 +575,11 @@ problem.sampler = obstacle_based
                     "'time_limit' must be a number, found 'fast'");
         expectError(minimalProblem + "[benchmark]\ntime_limit = -1\n[planner]\nrrt=\n", 11,
                     "must be positive");
+        // Found by the .cfg mutation audit: 1e308 s and 1e20 MB were taken as limits.
+        expectError(minimalProblem + "[benchmark]\ntime_limit = 1e308\n[planner]\nrrt=\n", 11,
+                    "'time_limit' must be at most 604800, found '1e308'");
+        expectError(minimalProblem + "[benchmark]\nmem_limit = 99999999999999999999\n[planner]\nrrt=\n", 11,
+                    "'mem_limit' must be at most 1000000000");
         expectError(minimalProblem + "[benchmark]\nrun_count = 2.5\n[planner]\nrrt=\n", 11,
                     "'run_count' must be a non-negative integer, found '2.5'");
         expectError(minimalProblem + "[benchmark]\nrun_count = 0\n[planner]\nrrt=\n", 11,

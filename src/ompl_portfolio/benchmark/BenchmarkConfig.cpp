@@ -845,10 +845,20 @@ namespace ompl_portfolio
             void finishBenchmark()
             {
                 CfgBenchmark &b = config_.benchmark;
+                // Upper bounds that no benchmark means (a week per run, a petabyte): beyond them a
+                // value is a typo or garbage, not a limit.
+                const auto bounded = [&](const Entry &e, const char *key, double most)
+                {
+                    const double value = positive(e, key);
+                    if (value > most)
+                        throw at(e.line, "'" + std::string(key) + "' must be at most " +
+                                             std::to_string(static_cast<long long>(most)) + ", found '" + e.value + "'");
+                    return value;
+                };
                 if (const Entry *e = find(benchmark_, "time_limit"))
-                    b.timeLimit = positive(*e, "time_limit");
+                    b.timeLimit = bounded(*e, "time_limit", 604800.0);
                 if (const Entry *e = find(benchmark_, "mem_limit"))
-                    b.memLimit = positive(*e, "mem_limit");
+                    b.memLimit = bounded(*e, "mem_limit", 1e9);
                 if (const Entry *e = find(benchmark_, "run_count"))
                 {
                     const std::size_t runs = count(*e, "run_count");
