@@ -4,6 +4,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
+#include "ompl_portfolio/core/Numbers.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/planning/RefusedParameter.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
@@ -363,18 +364,6 @@ namespace ompl_portfolio
                         ": use another --out, or remove the log to run the experiment again");
         }
 
-        /// `text` as a number if all of it is one (finite), else nothing.
-        std::optional<double> numberIn(const std::string &text)
-        {
-            if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-                return std::nullopt;
-            char *end = nullptr;
-            errno = 0;
-            const double value = std::strtod(text.c_str(), &end);
-            if (end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
-                return std::nullopt;
-            return value;
-        }
     } // namespace
 
     ompl::base::PlannerPtr allocateBenchmarkPlanner(const std::string &type,
@@ -451,9 +440,9 @@ namespace ompl_portfolio
             // OMPL converts integers with std::stoul and friends, which stop at the first other
             // character: "1.5" became 1 silently. A number must read back as the number given.
             std::string stored;
-            const auto given = numberIn(parameter.value);
+            const auto given = parseFiniteNumber(parameter.value);
             if (given && planner->params().getParam(parameter.name, stored))
-                if (const auto kept = numberIn(stored);
+                if (const auto kept = parseFiniteNumber(stored);
                     kept && std::abs(*kept - *given) > 1e-9 * std::max(1.0, std::abs(*given)))
                     throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
                                 " of " + instance.type + ": it would be " + stored);

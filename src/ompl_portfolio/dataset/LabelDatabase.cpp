@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/core/Numbers.h"
 #include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/problems/ProblemFamily.h"
@@ -39,20 +40,6 @@ namespace ompl_portfolio
         {
             struct stat st;
             return ::stat(path.c_str(), &st) == 0;
-        }
-
-        /// A meta or column value as a number: the whole text, finite (std::stod would accept
-        /// "1.5junk" and throw a bare "stod" on "junk").
-        std::optional<double> parseNumber(const std::string &text)
-        {
-            if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-                return std::nullopt;
-            char *end = nullptr;
-            errno = 0;
-            const double value = std::strtod(text.c_str(), &end);
-            if (end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
-                return std::nullopt;
-            return value;
         }
 
         /// `text` fit for a one-line message: control characters as \xHH, at most 40 bytes.
@@ -632,7 +619,7 @@ namespace ompl_portfolio
                 const std::string value = s.text(1);
                 if (s.text(0) == "timeout_s")
                 {
-                    timeout = parseNumber(value);
+                    timeout = parseFiniteNumber(value);
                     if (!timeout || !(*timeout > 0))
                         row.fail("value", "timeout_s must be a positive number of seconds, found '" + value + "'");
                 }
@@ -777,7 +764,8 @@ namespace ompl_portfolio
             LabelDatabase other(otherPath, Mode::ReadOnly);
             // validate() has checked both values parse.
             const auto ours = meta("timeout_s"), theirs = other.meta("timeout_s");
-            if (ours && theirs && std::abs(*parseNumber(*ours) - *parseNumber(*theirs)) > 1e-9)
+            if (ours && theirs &&
+                std::abs(*parseFiniteNumber(*ours) - *parseFiniteNumber(*theirs)) > 1e-9)
                 throw Error("cannot merge '" + otherPath + "' (timeout " + *theirs + " s) into '" + path_ +
                             "' (timeout " + *ours + " s)");
             const auto ourRule = meta("censor_after"), theirRule = other.meta("censor_after");
