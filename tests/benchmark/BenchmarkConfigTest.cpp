@@ -429,6 +429,8 @@ problem.sampler = obstacle_based
         expectError(minimalProblem + "[planner]\nrrt=\nrrt.range = 1" + std::string(1, '\0') + "\n", 12,
                     "byte 0x00 at column 14");
         expectError("[problem]\nname = caf\xc3\n", 2, "byte 0xc3 at column 11");
+        expectError("[problem]\nname = " + std::string(5000, 'x') + "\n", 2,
+                    "'name' must be at most 200 characters, found 5000");
         // Well-formed UTF-8 and CRLF line ends are text.
         EXPECT_EQ(parseError(minimalProblem + "[planner]\r\nrrt=\r\nrrt.name = caf\xc3\xa9\n"), "");
     }

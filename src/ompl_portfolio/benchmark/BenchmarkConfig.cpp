@@ -586,6 +586,11 @@ namespace ompl_portfolio
                     throw missing("name", "");
                 if (name->value.empty())
                     throw at(name->line, "'name' must not be empty");
+                // The name makes the log file names (found by the .cfg mutation audit: 5000
+                // characters ended in an internal "File name too long").
+                if (name->value.size() > 200)
+                    throw at(name->line, "'name' must be at most 200 characters, found " +
+                                             std::to_string(name->value.size()));
                 p.name = name->value;
 
                 if (const Entry *t = find(problem_, "threshold"))
