@@ -459,6 +459,20 @@ problem.sampler = obstacle_based
         EXPECT_EQ(parseError(minimalProblem + "[planner]\nrrt=\n"), "");
     }
 
+    TEST(BenchmarkConfigErrors, BytesThatAreNotTextAreErrorsAtTheirLine)
+    {
+        // Found by the .cfg mutation audit: `rrt.name = \xff` ran the whole benchmark, then
+        // ompl_benchmark_statistics died of a UnicodeDecodeError on the log.
+        expectError(minimalProblem + "[planner]\nrrt=\nrrt.name = \xff\n", 12, "is not UTF-8 text: byte 0xff at column 12");
+        expectError(minimalProblem + "[planner]\nrrt=\nrrt.range = 1" + std::string(1, '\0') + "\n", 12,
+                    "byte 0x00 at column 14");
+        expectError("[problem]\nname = caf\xc3\n", 2, "byte 0xc3 at column 11");
+        expectError("[problem]\nname = " + std::string(5000, 'x') + "\n", 2,
+                    "'name' must be at most 200 characters, found 5000");
+        // Well-formed UTF-8 and CRLF line ends are text.
+        EXPECT_EQ(parseError(minimalProblem + "[planner]\r\nrrt=\r\nrrt.name = caf\xc3\xa9\n"), "");
+    }
+
     TEST(BenchmarkConfig, UpstreamKeysThatDoNotApplyHereAreWarnings)
     {
         const BenchmarkConfig c =
@@ -601,6 +615,11 @@ problem.sampler = obstacle_based
                     "'time_limit' must be a number, found 'fast'");
         expectError(minimalProblem + "[benchmark]\ntime_limit = -1\n[planner]\nrrt=\n", 11,
                     "must be positive");
+        // Found by the .cfg mutation audit: 1e308 s and 1e20 MB were taken as limits.
+        expectError(minimalProblem + "[benchmark]\ntime_limit = 1e308\n[planner]\nrrt=\n", 11,
+                    "'time_limit' must be at most 604800, found '1e308'");
+        expectError(minimalProblem + "[benchmark]\nmem_limit = 99999999999999999999\n[planner]\nrrt=\n", 11,
+                    "'mem_limit' must be at most 1000000000");
         expectError(minimalProblem + "[benchmark]\nrun_count = 2.5\n[planner]\nrrt=\n", 11,
                     "'run_count' must be a non-negative integer, found '2.5'");
         expectError(minimalProblem + "[benchmark]\nrun_count = 0\n[planner]\nrrt=\n", 11,

@@ -174,6 +174,15 @@ TEST_F(BenchmarkRunnerTest, BadPlannerInstancesNameTheirLine)
                   }),
               "bench.cfg:13: invalid value 'far' for parameter range of RRT: Failed converting string to "
               "real number");
+    // Found by the .cfg mutation audit: OMPL's integer conversion stopped at the '.'.
+    EXPECT_EQ(errorOf(
+                  [&] {
+                      makeBenchmarkPlanner({"PRM", "", {{"max_nearest_neighbors", "1.5", "bench.cfg:15"}}, ""}, si,
+                                           scene);
+                  }),
+              "bench.cfg:15: invalid value '1.5' for parameter max_nearest_neighbors of PRM: it would be 1");
+    EXPECT_NO_THROW(makeBenchmarkPlanner({"PRM", "", {{"max_nearest_neighbors", "8", ""}}, ""}, si, scene));
+    EXPECT_NO_THROW(makeBenchmarkPlanner({"RRT", "", {{"range", "0.05", ""}}, ""}, si, scene));
     const std::string child = errorOf(
         [&] {
             makeBenchmarkPlanner({"Portfolio", "", {{"children", "RRT,Foo", "bench.cfg:14"}}, ""}, si, scene);
@@ -517,6 +526,28 @@ TEST(BenchmarkExperiments, ProblemsCountBeyondTheFileIsAnError)
         "[problem]\nname = n\nproblems = p.jsonl\nproblems.first = 1\nproblems.count = 1\n[planner]\nrrt =\n",
         dir.file("bench.cfg"));
     EXPECT_EQ(experimentsOf(exact).size(), 1u);
+}
+
+TEST(BenchmarkExperiments, AMeshThatDoesNotLoadIsReportedAtItsLine)
+{
+    // Found by the .cfg mutation audit: these named the configuration but not the line.
+    test::TempDirectory dir;
+    std::filesystem::create_directories(dir.file("folder"));
+    const std::string pose = "start.x = 0\nstart.y = 0\nstart.theta = 0\ngoal.x = 1\ngoal.y = 1\ngoal.theta = 0\n"
+                             "volume.min.x = 0\nvolume.min.y = 0\nvolume.max.x = 2\nvolume.max.y = 2\n";
+    const auto errorFor = [&](const std::string &files)
+    {
+        const BenchmarkConfig config =
+            parseBenchmarkConfig("[problem]\nname = n\n" + files + pose + "[planner]\nrrt =\n", dir.file("bench.cfg"));
+        return errorOf([&] { experimentsOf(config); });
+    };
+    test::writeBytes(dir.file("robot.obj"), "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nf 1 2 3\n");
+    std::string e = errorFor("world = robot.obj\nrobot = missing.obj\n");
+    EXPECT_EQ(e.rfind(dir.file("bench.cfg") + ":4: ", 0), 0U) << e;
+    EXPECT_NE(e.find(dir.file("missing.obj")), std::string::npos) << e;
+    e = errorFor("world = folder\nrobot = robot.obj\n");
+    EXPECT_EQ(e.rfind(dir.file("bench.cfg") + ":3: ", 0), 0U) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 TEST(BenchmarkExperiments, APortfolioModelIsFoundBesideTheConfigAndMustLoad)

@@ -5,6 +5,7 @@
 #include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/core/Hash.h"
+#include "ompl_portfolio/core/Numbers.h"
 #include "ompl_portfolio/planning/PlannerRegistry.h"
 #include "ompl_portfolio/planning/RefusedParameter.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
@@ -36,6 +37,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -364,6 +366,7 @@ namespace ompl_portfolio
                         " s, " + number(limits.memoryLimitMb) + " MB and " + joined(plannerNames) +
                         ": use another --out, or remove the log to run the experiment again");
         }
+
     } // namespace
 
     std::uint32_t pairedRunSeed(std::uint32_t base, const std::string &experiment, unsigned runIndex)
@@ -444,6 +447,15 @@ namespace ompl_portfolio
                 throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
                             " of " + instance.type + (why.empty() ? "" : ": " + why));
             }
+            // OMPL converts integers with std::stoul and friends, which stop at the first other
+            // character: "1.5" became 1 silently. A number must read back as the number given.
+            std::string stored;
+            const auto given = parseFiniteNumber(parameter.value);
+            if (given && planner->params().getParam(parameter.name, stored))
+                if (const auto kept = parseFiniteNumber(stored);
+                    kept && std::abs(*kept - *given) > 1e-9 * std::max(1.0, std::abs(*given)))
+                    throw Error(at + "invalid value '" + parameter.value + "' for parameter " + parameter.name +
+                                " of " + instance.type + ": it would be " + stored);
         }
         return planner;
     }
