@@ -81,6 +81,42 @@ add_custom_command(
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
   DEPENDS ${OMPL_PORTFOLIO_DEFAULT_MODEL} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the default model ${OMPL_PORTFOLIO_DEFAULT_MODEL}")
+# Further models compiled in beside the default (an arm model, say): the PortfolioPlanner picks
+# among them by the scene kinds and state space of their applicability records
+# (nn/ModelRegistry.h), so each must have one.
+set(OMPL_PORTFOLIO_COMPILED_MODELS "" CACHE STRING
+  "Further model files (;-separated, relative to the source tree) compiled in beside the default")
+set(compiled_model_sources "")
+set(compiled_model_declarations "")
+set(compiled_model_entries "")
+set(compiled_model_files "")
+set(compiled_model_index 0)
+foreach(model IN LISTS OMPL_PORTFOLIO_COMPILED_MODELS)
+  get_filename_component(model ${model} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+  if(NOT EXISTS ${model})
+    message(FATAL_ERROR "OMPL_PORTFOLIO_COMPILED_MODELS: ${model} does not exist")
+  endif()
+  file(READ ${model} model_text)
+  string(JSON model_record ERROR_VARIABLE model_error GET "${model_text}" applicability)
+  if(model_error)
+    message(FATAL_ERROR "OMPL_PORTFOLIO_COMPILED_MODELS: ${model} has no applicability section "
+      "(add one with `ompl_portfolio calibrate`), so it could not be chosen by scene kind")
+  endif()
+  get_filename_component(model_name ${model} NAME)
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/generated/CompiledModelText${compiled_model_index}.cpp)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${model} -DOUTPUT=${output}
+            -DFUNCTION=compiledModelText${compiled_model_index} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
+    DEPENDS ${model} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
+    COMMENT "Embedding the model ${model}")
+  list(APPEND compiled_model_sources ${output})
+  list(APPEND compiled_model_files ${model})
+  string(APPEND compiled_model_declarations "    const std::string &compiledModelText${compiled_model_index}();\n")
+  string(APPEND compiled_model_entries "            {\"${model_name}\", &compiledModelText${compiled_model_index}},\n")
+  math(EXPR compiled_model_index "${compiled_model_index} + 1")
+endforeach()
+configure_file(cmake/CompiledModels.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/CompiledModels.cpp @ONLY)
 
 # The runtime library is what a drop-in user links: scenes, graphs, model inference, the
 # PortfolioPlanner, RacePlanner, planner registry and scene providers; no SQLite, no trainers, no
@@ -133,6 +169,8 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/nn/DefaultModel.cpp
   src/ompl_portfolio/nn/ModelRegistry.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultModelText.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/CompiledModels.cpp
+  ${compiled_model_sources}
   src/ompl_portfolio/planning/PlannerRegistry.cpp
   src/ompl_portfolio/planning/PortfolioPlanner.cpp
   src/ompl_portfolio/planning/RacePlanner.cpp
@@ -233,8 +271,8 @@ install(TARGETS ompl_portfolio ompl_portfolio_tools EXPORT ompl_portfolioTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ompl_portfolio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ompl_portfolio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The default model is compiled into the library; the file is installed for reference and retraining.
-install(FILES ${OMPL_PORTFOLIO_DEFAULT_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_portfolio/models)
+# The compiled-in models' files are installed for reference and retraining.
+install(FILES ${OMPL_PORTFOLIO_DEFAULT_MODEL} ${compiled_model_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_portfolio/models)
 install(FILES cmake/FindOMPLTarget.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)
 install(EXPORT ompl_portfolioTargets NAMESPACE ompl_portfolio::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_portfolio)

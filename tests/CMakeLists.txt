@@ -77,6 +77,12 @@ if(NOT OMPL_PORTFOLIO_SANITIZE AND NOT OMPL_PORTFOLIO_SANITIZE_THREAD)
   set_tests_properties(PackageConsumer PROPERTIES TIMEOUT 300)
 endif()
 
+# OMPL_PORTFOLIO_COMPILED_MODELS refuses a model the registry could not choose, embeds one it can.
+add_test(NAME CompiledModelsConfigure
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/compiled_models_test
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/compiled_models_test.cmake)
+set_tests_properties(CompiledModelsConfigure PROPERTIES TIMEOUT 300)
+
 ompl_portfolio_add_test(test_baselines
   SOURCES nn/TreeModelTest.cpp baselines/SimpleBaselinesTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include "ompl_portfolio/graph/ProblemFeatures.h"
 #include "ompl_portfolio/nn/train/Calibration.h"
 #include "ompl_portfolio/nn/GnnModel.h"
+#include "ompl_portfolio/nn/DefaultModel.h"
 #include "ompl_portfolio/nn/ModelRegistry.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "ompl_portfolio/problems/ArmFamily.h"
@@ -176,6 +177,26 @@ namespace
         EXPECT_TRUE(registry.find("planar", "SE2") != nullptr);
         EXPECT_TRUE(registry.find("arm:nobody", "JointGroup") == nullptr);
     }
+    TEST(ModelRegistry, HoldsTheDefaultAndEveryFurtherCompiledInModelWithItsRecord)
+    {
+        std::vector<std::string> compiledOrigins;
+        for (const RegisteredModel &model : ModelRegistry::instance().models())
+            if (model.origin.rfind("the compiled-in", 0) == 0)
+            {
+                compiledOrigins.push_back(model.origin);
+                EXPECT_TRUE(model.applicability != nullptr) << model.origin;
+                EXPECT_TRUE(model.predictor != nullptr) << model.origin;
+            }
+        ASSERT_EQ(compiledOrigins.size(), 1 + compiledModels().size());
+        EXPECT_EQ(compiledOrigins.back(), "the compiled-in default model"); // the last resort, asked last
+        for (std::size_t i = 0; i < compiledModels().size(); ++i)
+        {
+            EXPECT_EQ(compiledOrigins[compiledModels().size() - 1 - i],
+                      "the compiled-in model " + compiledModels()[i].fileName);
+            EXPECT_FALSE(compiledModels()[i].text().empty());
+        }
+    }
+
     /// 24 generated arm problems (both robots) with made-up labels, split 16 / 8.
     struct ArmData
     {

@@ -59,6 +59,26 @@ TEST(SemanticDescription, ReadsGroupsStatesAndDisabledPairs)
     EXPECT_FALSE(fetch.srdf.virtualJoint.has_value()); // the shipped robots have none
 }
 
+TEST(SemanticDescription, AJointNamedTwiceInAGroupIsOneJointAsInMoveIt)
+{
+    // Found by fuzz_srdf: the same chain twice in one group was accepted here and then refused
+    // by PlanningGroup with a message naming the URDF, not the SRDF. MoveIt collects a group's
+    // joints into a set, so overlapping chains and a <joint> already in a chain are one joint.
+    const test::ShippedRobot panda = test::loadShippedRobot("panda");
+    const auto srdf = SemanticDescription::fromString(R"(<robot name="panda_arm">
+      <group name="twice"><chain base_link="panda_link0" tip_link="panda_link8"/><chain base_link="panda_link0" tip_link="panda_link8"/></group>
+      <group name="overlap"><chain base_link="panda_link0" tip_link="panda_link4"/><chain base_link="panda_link2" tip_link="panda_link8"/><joint name="panda_joint1"/></group>
+    </robot>)",
+                                                      "twice.srdf", panda.model);
+    const std::vector<std::string> arm = panda.srdf.groups.at(0).joints;
+    ASSERT_EQ(arm.size(), 7u);
+    for (const auto &group : srdf.groups)
+    {
+        EXPECT_EQ(group.joints, arm) << group.name;
+        EXPECT_EQ(srdf.planningGroup(panda.model, group.name).size(), 7u) << group.name;
+    }
+}
+
 TEST(SemanticDescription, ReadsVirtualJointTypesAsSrdfdomDoes)
 {
     const RobotModel model = test::loadShippedRobot("fetch").model;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace ompl_portfolio
 {
@@ -14,4 +15,15 @@ namespace ompl_portfolio
 
     /// The compiled-in model, parsed once per process and shared (predictors are thread-safe).
     std::shared_ptr<const RuntimePredictor> defaultPredictor();
+
+    /// A further model compiled in beside the default (CMake OMPL_PORTFOLIO_COMPILED_MODELS,
+    /// e.g. an arm model); each has an applicability record, checked when CMake configures.
+    struct CompiledModel
+    {
+        std::string fileName;           ///< the model file's name, e.g. "arm_gnn_regress.json"
+        const std::string &(*text)();   ///< its bytes, joined at first call
+    };
+
+    /// The further compiled-in models in the order CMake was given them; empty by default.
+    const std::vector<CompiledModel> &compiledModels();
 } // namespace ompl_portfolio

@@ -14,13 +14,14 @@ namespace ompl_portfolio
     /// from, and its applicability record, which says the scene kinds and state space it fits.
     struct RegisteredModel
     {
-        std::string origin; ///< "the compiled-in default model" or the file's path
+        std::string origin; ///< "the compiled-in default model", "the compiled-in model NAME" or the file's path
         std::shared_ptr<const RuntimePredictor> predictor;
         std::shared_ptr<const Applicability> applicability; ///< null: fits nothing but is the last resort
     };
 
-    /// Models by the kind of scene they fit. At first use it holds the compiled-in model(s)
-    /// and every model file named in the environment variable OMPL_PORTFOLIO_MODELS
+    /// Models by the kind of scene they fit. At first use it holds the compiled-in default,
+    /// the further compiled-in models (compiledModels(), nn/DefaultModel.h) and every model
+    /// file named in the environment variable OMPL_PORTFOLIO_MODELS
     /// (colon-separated paths, an installed arm model for instance); a file that does not load
     /// is left out with a warning naming it. Thread-safe.
     class ModelRegistry

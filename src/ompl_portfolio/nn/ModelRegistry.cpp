@@ -43,6 +43,23 @@ namespace ompl_portfolio
     ModelRegistry::ModelRegistry() : state_(std::make_shared<State>())
     {
         state_->models.push_back(registered(defaultModelText(), "the compiled-in default model"));
+        for (const CompiledModel &compiled : compiledModels())
+        {
+            // CMake refuses a compiled-in model without a record; a record that does not
+            // parse is still left out here rather than taking the process down.
+            const std::string origin = "the compiled-in model " + compiled.fileName;
+            try
+            {
+                std::shared_ptr<const RegisteredModel> model = registered(compiled.text(), origin);
+                if (!model->applicability)
+                    throw Error("it has no applicability record");
+                state_->models.insert(state_->models.begin(), std::move(model));
+            }
+            catch (const std::exception &e)
+            {
+                OMPL_ERROR("leaving out %s: %s", origin.c_str(), e.what());
+            }
+        }
         if (const char *paths = std::getenv("OMPL_PORTFOLIO_MODELS"))
         {
             std::stringstream list(paths);

@@ -5,6 +5,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -31,6 +32,14 @@ namespace ompl_portfolio::robot
                 throw fileError(source, static_cast<std::size_t>(e.GetLineNum()),
                                 std::string("<") + e.Name() + ">: link '" + link + "' not in robot '" +
                                     model.name() + "'");
+        }
+
+        /// A joint named twice in one group (two overlapping chains, a chain and a <joint>) is
+        /// one joint of the group, as MoveIt collects a group's joints into a set.
+        void addJoint(SemanticDescription::Group &group, std::string joint)
+        {
+            if (std::find(group.joints.begin(), group.joints.end(), joint) == group.joints.end())
+                group.joints.push_back(std::move(joint));
         }
 
         /// `<virtual_joint name= type= parent_frame= child_link=>`, checked against the model.
@@ -117,7 +126,7 @@ namespace ompl_portfolio::robot
                         try
                         {
                             for (auto &j : chainJoints(model, base, tip))
-                                group.joints.push_back(std::move(j));
+                                addJoint(group, std::move(j));
                         }
                         catch (const Error &)
                         {
@@ -135,7 +144,7 @@ namespace ompl_portfolio::robot
                                             "<joint>: joint '" + name + "' not in robot '" + model.name() +
                                                 "'");
                         if (model.joints()[j].movable())
-                            group.joints.push_back(name);
+                            addJoint(group, name);
                     }
                     else
                         throw fileError(source, static_cast<std::size_t>(c->GetLineNum()),
