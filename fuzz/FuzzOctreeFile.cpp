@@ -22,7 +22,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         [&]
         {
             ompl_portfolio::SegmentationParameters parameters;
-            parameters.maxVoxels = 100'000; // a huge pruned leaf is an Error, not a slow input
+            // A huge pruned leaf is an Error, not a slow input: at 100 000 voxels one 137-byte
+            // file took 17 s under ASan (0.25 s in Release) and tripped the 30 s timeout on a
+            // loaded core; the segmentation code reached is the same at 20 000.
+            parameters.maxVoxels = 20'000;
             ompl_portfolio::segmentOctree(*tree, parameters);
             const ompl_portfolio::OctreeCollisionModel model(tree);
             (void)model.resolution();
