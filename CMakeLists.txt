@@ -150,6 +150,7 @@ set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVER
 
 add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/problems/Nav2dProblem.cpp
+  src/ompl_portfolio/problems/Nav2dMirror.cpp
   src/ompl_portfolio/problems/Nav2dGenerator.cpp
   src/ompl_portfolio/problems/Nav2dSetup.cpp
   src/ompl_portfolio/problems/RigidBodyProblem.cpp

@@ -39,7 +39,8 @@ ompl_portfolio_add_test(test_geometry
   LIBRARIES fcl octomap)
 
 ompl_portfolio_add_test(test_problems
-  SOURCES problems/Nav2dGeneratorTest.cpp problems/Nav2dProblemTest.cpp problems/ProblemFileTest.cpp
+  SOURCES problems/Nav2dGeneratorTest.cpp problems/Nav2dProblemTest.cpp problems/Nav2dMirrorTest.cpp
+          problems/ProblemFileTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 
 ompl_portfolio_add_test(test_label

@@ -4,6 +4,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include <cmath>
+
 namespace ompl_portfolio
 {
     BlockValidityChecker::BlockValidityChecker(const ompl::base::SpaceInformationPtr &si,
@@ -28,6 +30,17 @@ namespace ompl_portfolio
         return true;
     }
 
+    namespace
+    {
+        /// Problem lines hold headings in (-pi, pi], OMPL's SO(2) bounds are [-pi, pi): the one
+        /// heading they disagree on, pi (e.g. the x mirror of 0), is OMPL's -pi. Every other value
+        /// goes to OMPL exactly as written (one outside both ranges stays an invalid start).
+        double omplHeading(double theta)
+        {
+            return theta == M_PI ? -M_PI : theta;
+        }
+    } // namespace
+
     Nav2dPlanningContext makePlanningContext(const Nav2dProblem &problem)
     {
         auto space = std::make_shared<ompl::base::SE2StateSpace>();
@@ -47,9 +60,9 @@ namespace ompl_portfolio
 
         ompl::base::ScopedState<ompl::base::SE2StateSpace> start(space), goal(space);
         start->setXY(problem.start.x, problem.start.y);
-        start->setYaw(problem.start.theta);
+        start->setYaw(omplHeading(problem.start.theta));
         goal->setXY(problem.goal.x, problem.goal.y);
-        goal->setYaw(problem.goal.theta);
+        goal->setYaw(omplHeading(problem.goal.theta));
         context.pdef = std::make_shared<ompl::base::ProblemDefinition>(context.si);
         context.pdef->setStartAndGoalStates(start, goal);
         return context;
