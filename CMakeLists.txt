@@ -174,6 +174,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/label/ShardCompleteness.cpp
   src/ompl_portfolio/label/ProblemProbe.cpp
   src/ompl_portfolio/nn/train/TrainingLoop.cpp
+  src/ompl_portfolio/nn/train/Augmentation.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
   src/ompl_portfolio/nn/train/FcTrainer.cpp
   src/ompl_portfolio/nn/train/TreeTrainer.cpp

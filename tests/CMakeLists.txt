@@ -63,7 +63,7 @@ ompl_portfolio_add_test(test_graph
   SOURCES graph/WorkspaceGraphTest.cpp)
 
 ompl_portfolio_add_test(test_nn
-  SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/FcNetworkTest.cpp
+  SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/AugmentationTest.cpp nn/FcNetworkTest.cpp
           nn/FcModelTest.cpp dataset/RuntimeDatasetTest.cpp nn/ApplicabilityTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 # Loads the shipped models/ files (old-format compatibility).

@@ -5,6 +5,7 @@
 #include "ompl_portfolio/nn/train/TreeTrainer.h"
 #include "ompl_portfolio/nn/train/FcTrainer.h"
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
+#include "ompl_portfolio/problems/Nav2dMirror.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -68,7 +69,7 @@ namespace ompl_portfolio::cli
         {
             std::string db, out, model{"gnn"}, task{"regress"}, edgeConv{"64,64/32,32"}, head{"64"},
                 aggregation{"mean"}, readout{"mean"}, globalFeatures{"auto"}, globalBranch{"32"},
-                schema{"auto"};
+                schema{"auto"}, augment{"none"};
             std::vector<std::string> planners;
             TrainOptions train;
             FcTrainOptions fc; ///< only its grid settings are read from the command line
@@ -118,6 +119,12 @@ namespace ompl_portfolio::cli
             ->capture_default_str();
         cmd->add_option("--grid-samples", o->fc.grid.samples, "fc: sample points per grid cell and axis")
             ->capture_default_str();
+        cmd->add_option("--augment", o->augment,
+                        "gnn, fc: extra training examples; mirror (nav2d only) adds the three mirror images "
+                        "of every training problem (about the workspace centre in x, in y, and both) with "
+                        "its labels; validation and test problems are never mirrored")
+            ->check(CLI::IsMember({"none", "mirror"}))
+            ->capture_default_str();
         cmd->add_option("--k", o->train.graph.k, "Neighbours per node")->capture_default_str();
         cmd->add_option("--epochs", o->train.epochs, "Maximum epochs")->capture_default_str();
         cmd->add_option("--batch", o->train.batchSize, "Graphs per mini-batch")->capture_default_str();
@@ -147,6 +154,10 @@ namespace ompl_portfolio::cli
                 if (branch.size() != 1)
                     throw Error("--global-branch must be one list of widths, e.g. 32 or 64,32");
                 options.globalBranch = branch[0];
+                options.augmentation = augmentationFromString(o->augment);
+                if (options.augmentation != Augmentation::None && o->model == "trees")
+                    throw Error("--augment is for --model gnn or fc: the trees' hand-made features do not "
+                                "change under a mirror");
                 options.onEpoch = [](const EpochReport &r)
                 {
                     std::printf("epoch %3d  train loss %.4f  val loss %.4f  val selected %.3f s  val "
@@ -159,6 +170,12 @@ namespace ompl_portfolio::cli
                 const RuntimeDataset dataset = loadDataset(db, o->planners);
                 if (dataset.problems.empty())
                     throw Error("label database '" + o->db + "' has no labelled problems for these planners");
+                if (options.augmentation == Augmentation::Mirror)
+                    for (const LabelledProblem &lp : dataset.problems)
+                        if (lp.problem->family() != "nav2d")
+                            throw Error("--augment mirror needs nav2d problems; label database '" + o->db +
+                                        "' holds problem '" + lp.problem->id() + "' of family '" +
+                                        lp.problem->family() + "'");
                 const Scene first = dataset.problems.front().problem->scene();
                 options.globalFeatures = o->globalFeatures == "auto"
                                              ? (first.robot ? GlobalFeatures::Joints : GlobalFeatures::None)
@@ -200,10 +217,15 @@ namespace ompl_portfolio::cli
                 }
                 const TrainResult result = trainGnn(dataset, options);
                 result.model.save(o->out);
-                std::printf(
-                    "trained on %zu problems (%zu validation, %zu test) in %.1f s, %.0f graphs/s; wrote %s\n",
-                    result.split.train.size(), result.split.validation.size(), result.split.test.size(),
-                    result.seconds, result.graphsPerSecond, o->out.c_str());
+                const std::string images =
+                    options.augmentation == Augmentation::Mirror
+                        ? " (+ " + std::to_string(kMirrors.size() * result.split.train.size()) +
+                              " mirror images)"
+                        : "";
+                std::printf("trained on %zu problems%s (%zu validation, %zu test) in %.1f s, %.0f graphs/s; "
+                            "wrote %s\n",
+                            result.split.train.size(), images.c_str(), result.split.validation.size(),
+                            result.split.test.size(), result.seconds, result.graphsPerSecond, o->out.c_str());
                 std::printf("held-out metrics: %s\n", result.model.metricsJson.c_str());
             });
     }

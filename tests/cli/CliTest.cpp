@@ -512,4 +512,25 @@ namespace
         expectSuccess(bench);
         EXPECT_TRUE(test::fileExists(dir.file("bench/benchmark.db"))) << describe(bench);
     }
+
+    TEST(Cli, MirrorAugmentationIsForNav2dNetworksOnly)
+    {
+        const TempDirectory dir;
+        const std::string problems = dir.file("se3.jsonl"), db = dir.file("se3.db");
+        expectSuccess(
+            runCli({"generate", "--family", "rigid-body", "--count", "2", "--seed", "3", "--out", problems}));
+        makeDatabase(db, problems);
+        expectFailureOnOneLine(runCli({"train", "--db", db, "--out", dir.file("m.json"), "--augment",
+                                       "mirror", "--epochs", "1"}),
+                               {"--augment mirror", "nav2d", "rigid-body", db});
+        EXPECT_FALSE(test::fileExists(dir.file("m.json")));
+
+        const Workspace nav2d;
+        expectFailureOnOneLine(runCli({"train", "--db", nav2d.db, "--out", dir.file("t.json"), "--model",
+                                       "trees", "--augment", "mirror"}),
+                               {"--augment", "trees"});
+        expectFailureOnOneLine(
+            runCli({"train", "--db", nav2d.db, "--out", dir.file("r.json"), "--augment", "rotate"}),
+            {"--augment", "rotate"});
+    }
 } // namespace

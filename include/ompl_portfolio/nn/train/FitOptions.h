@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/dataset/RuntimeDataset.h"
+#include "ompl_portfolio/nn/train/Augmentation.h"
 #include "ompl_portfolio/nn/PredictionTask.h"
 
 #include <cstdint>
@@ -39,6 +40,9 @@ namespace ompl_portfolio
         std::uint64_t splitSeed{kDefaultSplitSeed};
         double testFraction{kDefaultTestFraction};
         double validationFraction{kDefaultValidationFraction};
+        /// Extra examples made from the training problems only (augmentedExamples()); recorded in
+        /// the model's training record.
+        Augmentation augmentation{Augmentation::None};
         std::function<void(const EpochReport &)> onEpoch;
     };
 

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/nn/train/FcTrainer.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/nn/train/Augmentation.h"
 #include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 #include "ompl_portfolio/scene/OccupancyGrid.h"
 
@@ -35,17 +36,23 @@ namespace ompl_portfolio
             splitByProblem(dataset, options.splitSeed, options.testFraction, options.validationFraction);
         const DatasetSplit &split = result.split;
 
+        // What the network fits: the labelled problems plus, if asked, images of the training ones.
+        // Original indices keep their problems, so `split` still names the validation and test sides.
+        const AugmentedExamples augmented = augmentedExamples(dataset, split, options.augmentation);
+        const RuntimeDataset &examples = augmented.dataset;
+        const DatasetSplit &fitSplit = augmented.split;
+
         // Inputs of every problem, computed once; one row per problem.
-        const long problems = static_cast<long>(dataset.problems.size());
+        const long problems = static_cast<long>(examples.problems.size());
         Eigen::MatrixXf grids(problems, architecture.gridInputs), poses(problems, 6);
         for (long i = 0; i < problems; ++i)
         {
-            const Scene scene = dataset.problems[static_cast<std::size_t>(i)].problem->scene();
+            const Scene scene = examples.problems[static_cast<std::size_t>(i)].problem->scene();
             const std::vector<float> grid = occupancyGrid(scene, options.grid);
             grids.row(i) = Eigen::Map<const Eigen::RowVectorXf>(grid.data(), architecture.gridInputs);
             poses.row(i) = Eigen::Map<const Eigen::RowVectorXf>(normalisedStartGoal(scene).data(), 6);
         }
-        const training::Targets targets = training::fitTargets(dataset, split.train);
+        const training::Targets targets = training::fitTargets(examples, fitSplit.train);
         model.outputOffset = targets.offset;
         model.outputScale = targets.scale;
 
@@ -60,7 +67,7 @@ namespace ompl_portfolio
             return picked;
         };
         const training::Outcome outcome = training::fit(
-            dataset, split, options, targets, network.parameters(),
+            examples, fitSplit, options, targets, network.parameters(),
             [&](const std::vector<std::size_t> &indices, std::size_t begin, std::size_t end)
             { return network.forward(rows(grids, indices, begin, end), rows(poses, indices, begin, end)); },
             [&](const std::vector<std::size_t> &indices, std::size_t begin, std::size_t end,

@@ -2,6 +2,7 @@
 #include "ompl_portfolio/nn/train/GnnTrainer.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/nn/train/Augmentation.h"
 #include "ompl_portfolio/nn/train/HeldOutMetrics.h"
 
 #include "TrainingLoop.h"
@@ -51,9 +52,15 @@ namespace ompl_portfolio
         if (split.train.empty() || split.validation.empty())
             throw Error("too few problems for a train/validation split");
 
+        // What the network fits: the labelled problems plus, if asked, images of the training ones.
+        // Original indices keep their problems, so `split` still names the validation and test sides.
+        const AugmentedExamples augmented = augmentedExamples(dataset, split, options.augmentation);
+        const RuntimeDataset &examples = augmented.dataset;
+        const DatasetSplit &fitSplit = augmented.split;
+
         // Graphs, then node-feature standardisation fitted on the training split only.
         std::vector<WorkspaceGraph> graphs;
-        for (const LabelledProblem &lp : dataset.problems)
+        for (const LabelledProblem &lp : examples.problems)
         {
             try
             {
@@ -64,14 +71,14 @@ namespace ompl_portfolio
                 throw Error("problem '" + lp.problem->id() + "': " + e.what());
             }
         }
-        const training::Targets targets = training::fitTargets(dataset, split.train);
+        const training::Targets targets = training::fitTargets(examples, fitSplit.train);
         model.outputOffset = targets.offset;
         model.outputScale = targets.scale;
         {
             const int f = architecture.nodeFeatures;
             Eigen::VectorXd sum = Eigen::VectorXd::Zero(f), squares = Eigen::VectorXd::Zero(f);
             double nodes = 0;
-            for (std::size_t i : split.train)
+            for (std::size_t i : fitSplit.train)
             {
                 const Eigen::MatrixXd x = graphs[i].features.cast<double>();
                 sum += x.colwise().sum().transpose();
@@ -92,23 +99,23 @@ namespace ompl_portfolio
 
         // Global inputs, standardised the same way (per input, over the training problems).
         const int globalInputs = architecture.globalInputs;
-        std::vector<Eigen::VectorXf> globals(dataset.problems.size());
+        std::vector<Eigen::VectorXf> globals(examples.problems.size());
         if (globalInputs > 0)
         {
-            for (std::size_t i = 0; i < dataset.problems.size(); ++i)
+            for (std::size_t i = 0; i < examples.problems.size(); ++i)
             {
-                const std::vector<float> values = model.globalInputsOf(dataset.problems[i].problem->scene());
+                const std::vector<float> values = model.globalInputsOf(examples.problems[i].problem->scene());
                 globals[i] = Eigen::Map<const Eigen::VectorXf>(values.data(), globalInputs);
             }
             for (int c = 0; c < globalInputs; ++c)
             {
                 double sum = 0.0, squares = 0.0;
-                for (std::size_t i : split.train)
+                for (std::size_t i : fitSplit.train)
                 {
                     sum += globals[i][c];
                     squares += static_cast<double>(globals[i][c]) * globals[i][c];
                 }
-                const double n = static_cast<double>(split.train.size()), mean = sum / n,
+                const double n = static_cast<double>(fitSplit.train.size()), mean = sum / n,
                              var = squares / n - mean * mean;
                 model.globalMean[c] = static_cast<float>(mean);
                 model.globalScale[c] = static_cast<float>(var > 1e-12 ? std::sqrt(var) : 1.0);
@@ -128,7 +135,7 @@ namespace ompl_portfolio
             return batch;
         };
         const training::Outcome outcome = training::fit(
-            dataset, split, options, targets, network.parameters(),
+            examples, fitSplit, options, targets, network.parameters(),
             [&](const std::vector<std::size_t> &indices, std::size_t begin, std::size_t end)
             { return network.forward(batchOf(indices, begin, end)); },
             [&](const std::vector<std::size_t> &indices, std::size_t begin, std::size_t end,

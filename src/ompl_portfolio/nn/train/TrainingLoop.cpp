@@ -183,6 +183,7 @@ namespace ompl_portfolio::training
         };
 
         std::vector<std::size_t> order = split.train;
+        outcome.trainExamples = order.size();
         for (int epoch = 1; epoch <= options.epochs; ++epoch)
         {
             const auto epochStart = Clock::now();
@@ -254,6 +255,12 @@ namespace ompl_portfolio::training
         training["learning_rate"] = options.learningRate;
         training["relative_weight"] = options.relativeWeight;
         training["best_validation_loss"] = outcome.bestValidationLoss;
+        // Only when used, so a model trained without augmentation keeps the bytes it had before.
+        if (options.augmentation != Augmentation::None)
+        {
+            training["augment"] = toString(options.augmentation);
+            training["augmented_train_examples"] = outcome.trainExamples;
+        }
         return training;
     }
 } // namespace ompl_portfolio::training

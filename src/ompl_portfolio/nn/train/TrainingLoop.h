@@ -58,6 +58,7 @@ namespace ompl_portfolio::training
         /// Scores ("lower is faster") of the test problems with the best parameters.
         std::vector<std::vector<double>> testScores;
         std::size_t examplesSeen{0};
+        std::size_t trainExamples{0}; ///< training examples per epoch (problems plus augmented copies)
         double trainingSeconds{0.0}; ///< wall time of the optimisation steps only
     };
 
@@ -71,7 +72,8 @@ namespace ompl_portfolio::training
                 const Targets &targets, std::vector<float> &parameters, const ForwardRange &forward,
                 const BackwardRange &backward);
 
-    /// The model's "training" record: trainingRecord() plus the fit's settings and outcome.
+    /// The model's "training" record: trainingRecord() plus the fit's settings and outcome. `dataset`
+    /// and `split` are the labelled problems, not the augmented examples (Outcome::trainExamples).
     nlohmann::ordered_json fitRecord(const RuntimeDataset &dataset, const DatasetSplit &split,
                                      const FitOptions &options, const Outcome &outcome);
 } // namespace ompl_portfolio::training
