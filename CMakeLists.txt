@@ -186,6 +186,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
   src/ompl_portfolio/eval/Bootstrap.cpp
   src/ompl_portfolio/eval/PortfolioEvaluation.cpp
+  src/ompl_portfolio/eval/MirrorSymmetry.cpp
   src/ompl_portfolio/eval/SequenceSelection.cpp
   src/ompl_portfolio/eval/ExecutionResults.cpp
   src/ompl_portfolio/eval/SvgPlot.cpp

@@ -128,7 +128,7 @@ target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_
 
 ompl_portfolio_add_test(test_eval
   SOURCES dataset/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
-          eval/SequenceSelectionTest.cpp
+          eval/SequenceSelectionTest.cpp eval/MirrorSymmetryTest.cpp
           eval/ExecutionResultsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 

@@ -184,6 +184,7 @@ namespace ompl_portfolio::cli
                 single.source.clear();
                 single.table2Note = "one fixed planner, no opinion on problems";
                 methods.push_back(std::move(single));
+                std::vector<std::string> modelNames;
                 for (std::size_t m = 0; m < predictors.size(); ++m)
                 {
                     MethodScores scores = scoreWithPredictor(*predictors[m], records[m].path, dataset,
@@ -195,6 +196,7 @@ namespace ompl_portfolio::cli
                         scores.table2Note =
                             "a classifier: its scores (-log P(fastest)) rank planners within a "
                             "problem, not problems";
+                    modelNames.push_back(scores.name);
                     methods.push_back(std::move(scores));
                 }
                 const LeastObstaclesPredictor fewest(dataset.planners);
@@ -213,6 +215,14 @@ namespace ompl_portfolio::cli
                 EvaluationReport report =
                     evaluatePortfolio(dataset, split, std::move(methods), std::move(setup), options);
                 report.execution = std::move(execution);
+                // Only nav2d problems have mirror images; for other families the section is absent.
+                for (std::size_t m = 0; m < predictors.size(); ++m)
+                    if (std::optional<MirrorSymmetry> symmetry =
+                            mirrorSymmetry(*predictors[m], records[m].path, dataset, split.test))
+                    {
+                        symmetry->method = modelNames[m];
+                        report.symmetry.push_back(std::move(*symmetry));
+                    }
                 std::error_code ec;
                 std::filesystem::create_directories(o->out, ec);
                 if (ec)
@@ -236,6 +246,11 @@ namespace ompl_portfolio::cli
                         "%-24s total %8.3f s  with overhead %8.3f s  gap closed %6.3f  accuracy %.3f\n",
                         r.method.c_str(), r.totalSeconds, r.totalWithOverheadSeconds, r.gapClosed.value,
                         r.accuracy.value);
+                for (const MirrorSymmetry &r : report.symmetry)
+                    std::printf("mirrored %-15s choice changed %5.1f%%  largest score spread mean %.3f  "
+                                "median %.3f\n",
+                                r.method.c_str(), 100.0 * r.choiceChangedFraction(), r.meanLargestSpread,
+                                r.medianLargestSpread);
                 if (report.execution)
                     for (const ExecutionMethod &m : report.execution->methods)
                         std::printf("executed %-15s wall %8.3f s  CPU %8.3f s  solved %5.1f%%\n",

@@ -4,6 +4,7 @@
 #include "ompl_portfolio/eval/Bootstrap.h"
 #include "ompl_portfolio/eval/SequenceSelection.h"
 #include "ompl_portfolio/eval/ExecutionResults.h"
+#include "ompl_portfolio/eval/MirrorSymmetry.h"
 #include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
@@ -192,6 +193,9 @@ namespace ompl_portfolio
         std::vector<LabelledProblem> heldOut;
         /// Real runs from a benchmark (`evaluate --execution DIR`), if given.
         std::optional<ExecutionResults> execution;
+        /// Per model, how its predictions move under the mirror images of the held-out problems
+        /// (mirrorSymmetry); empty for data of other families than nav2d.
+        std::vector<MirrorSymmetry> symmetry;
     };
 
     /// Tables I, II and III for these methods.
@@ -203,7 +207,9 @@ namespace ompl_portfolio
     /// gap_closed, par10, mcp, accuracy, ...}}, "table2" {planner: {method: {total_s,
     /// ratio_to_oracle}}}, "table3" {method: {total_s, ratio_to_oracle, ...}} with "table3_setup"
     /// and "sequences" {length: {..., methods}}, and with real runs "execution" {method: {wall_s,
-    /// cpu_s, solved_fraction, ...}} and "execution_setup". NaN values are written as null.
+    /// cpu_s, solved_fraction, ...}} and "execution_setup", and for nav2d data "symmetry" {model:
+    /// {problems, choice_changed, choice_changed_fraction, largest_spread, spread {planner: {mean,
+    /// median}}}} with "symmetry_setup". NaN values are written as null.
     /// Documented in docs/formats.md.
     std::string evaluationJson(const EvaluationReport &report);
 

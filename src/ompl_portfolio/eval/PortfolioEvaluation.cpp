@@ -724,6 +724,37 @@ namespace ompl_portfolio
             j["execution"] = executionJson(*report.execution);
             j["execution_setup"] = executionSetupJson(*report.execution);
         }
+        if (!report.symmetry.empty())
+        {
+            nlohmann::ordered_json symmetry = nlohmann::ordered_json::object();
+            for (const MirrorSymmetry &r : report.symmetry)
+            {
+                nlohmann::ordered_json spread = nlohmann::ordered_json::object();
+                for (std::size_t p = 0; p < r.meanSpread.size() && p < s.planners.size(); ++p)
+                    spread[s.planners[p]] = {{"mean", number(r.meanSpread[p])},
+                                             {"median", number(r.medianSpread[p])}};
+                symmetry[r.method] = {
+                    {"source", r.source},
+                    {"score", r.predictsTime ? "log seconds" : "-log P(fastest)"},
+                    {"problems", r.problems},
+                    {"choice_changed", r.choiceChanged},
+                    {"choice_changed_fraction", number(r.choiceChangedFraction())},
+                    {"largest_spread",
+                     {{"mean", number(r.meanLargestSpread)}, {"median", number(r.medianLargestSpread)}}},
+                    {"spread", spread}};
+            }
+            j["symmetry"] = symmetry;
+            j["symmetry_setup"] = {
+                {"images", {"x", "y", "xy"}},
+                {"mirror", "about the workspace centre: x -> xMin + xMax - x (theta -> pi - theta), "
+                           "y -> yMin + yMax - y (theta -> -theta), both (theta -> theta + pi); start, goal "
+                           "and obstacles"},
+                {"choice_changed", "problems whose lowest-score planner differs between the problem and "
+                                   "at least one image"},
+                {"spread", "per problem and planner, max - min of the score over the four images; mean "
+                           "and median over the problems (largest_spread: of each problem's largest "
+                           "spread over the planners)"}};
+        }
         j["notes"] = s.notes;
         return j.dump(2);
     }
@@ -902,6 +933,8 @@ namespace ompl_portfolio
                 md << "- " << skip << "\n";
         }
         md << tampMarkdown(report);
+        if (!report.symmetry.empty())
+            md << "\n" << mirrorSymmetryMarkdown(report.symmetry, s.planners);
         if (report.execution)
             md << "\n" << executionMarkdown(*report.execution);
         md << "\n## Plots\n\n";
