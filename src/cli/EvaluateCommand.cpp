@@ -9,6 +9,7 @@
 #include "ompl_portfolio/eval/PortfolioEvaluation.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "ompl_portfolio/planning/RacePlanner.h"
+#include "ompl_portfolio/problems/Nav2dFamily.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -49,6 +50,7 @@ namespace ompl_portfolio::cli
             std::string table3Planner{"RRTConnect"};
             std::string split{"test"};
             std::string execution;
+            bool mirrorAverage{false};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -86,6 +88,10 @@ namespace ompl_portfolio::cli
             "--execution", o->execution,
             "Output directory of `ompl_portfolio benchmark` (holding benchmark.db) with real runs of "
             "the portfolio, its children and the race: adds the execution section");
+        cmd->add_flag("--mirror-average", o->mirrorAverage,
+                      "nav2d: also score each model made mirror-invariant by construction, the mean of "
+                      "its scores over the problem and its three mirror images (a row 'NAME (mirror "
+                      "mean)')");
         cmd->callback(
             [o]
             {
@@ -166,9 +172,16 @@ namespace ompl_portfolio::cli
                                 " --timing-repetitions " + std::to_string(o->repetitions) + " --resamples " +
                                 std::to_string(o->resamples) + " --table3-planner " + o->table3Planner +
                                 (o->split == "test" ? "" : " --split " + o->split) +
-                                (o->execution.empty() ? "" : " --execution " + o->execution);
+                                (o->execution.empty() ? "" : " --execution " + o->execution) +
+                                (o->mirrorAverage ? " --mirror-average" : "");
                 if (execution)
                     compareWithLabels(*execution, dataset, split.test);
+                if (o->mirrorAverage)
+                    for (std::size_t i : split.test)
+                        if (!asNav2d(*dataset.problems[i].problem))
+                            throw Error("--mirror-average needs nav2d problems; database '" + o->db +
+                                        "' holds problem '" + dataset.problems[i].problem->id() +
+                                        "' of family '" + dataset.problems[i].problem->family() + "'");
 
                 EvaluationOptions options;
                 options.seed = o->seed;
@@ -184,6 +197,9 @@ namespace ompl_portfolio::cli
                 single.source.clear();
                 single.table2Note = "one fixed planner, no opinion on problems";
                 methods.push_back(std::move(single));
+                // Every model row with its predictor, for the symmetry section.
+                std::vector<std::unique_ptr<MirrorAveragedPredictor>> averaged;
+                std::vector<std::pair<const RuntimePredictor *, std::size_t>> modelRows; // predictor, record
                 std::vector<std::string> modelNames;
                 for (std::size_t m = 0; m < predictors.size(); ++m)
                 {
@@ -197,7 +213,21 @@ namespace ompl_portfolio::cli
                             "a classifier: its scores (-log P(fastest)) rank planners within a "
                             "problem, not problems";
                     modelNames.push_back(scores.name);
+                    modelRows.emplace_back(predictors[m].get(), m);
+                    const std::string name = scores.name;
                     methods.push_back(std::move(scores));
+                    if (!o->mirrorAverage)
+                        continue;
+                    averaged.push_back(std::make_unique<MirrorAveragedPredictor>(*predictors[m]));
+                    MethodScores mean = scoreWithPredictor(*averaged.back(), records[m].path, dataset,
+                                                           split.test, o->repetitions);
+                    mean.name = name + " (mirror mean)";
+                    mean.kind = records[m].kind;
+                    mean.task = records[m].task;
+                    mean.table2Note = methods.back().table2Note;
+                    modelNames.push_back(mean.name);
+                    modelRows.emplace_back(averaged.back().get(), m);
+                    methods.push_back(std::move(mean));
                 }
                 const LeastObstaclesPredictor fewest(dataset.planners);
                 MethodScores least = scoreWithPredictor(fewest, "", dataset, split.test, o->repetitions);
@@ -216,11 +246,11 @@ namespace ompl_portfolio::cli
                     evaluatePortfolio(dataset, split, std::move(methods), std::move(setup), options);
                 report.execution = std::move(execution);
                 // Only nav2d problems have mirror images; for other families the section is absent.
-                for (std::size_t m = 0; m < predictors.size(); ++m)
-                    if (std::optional<MirrorSymmetry> symmetry =
-                            mirrorSymmetry(*predictors[m], records[m].path, dataset, split.test))
+                for (std::size_t row = 0; row < modelRows.size(); ++row)
+                    if (std::optional<MirrorSymmetry> symmetry = mirrorSymmetry(
+                            *modelRows[row].first, records[modelRows[row].second].path, dataset, split.test))
                     {
-                        symmetry->method = modelNames[m];
+                        symmetry->method = modelNames[row];
                         report.symmetry.push_back(std::move(*symmetry));
                     }
                 std::error_code ec;

@@ -341,3 +341,27 @@ TEST(EvaluateCommand, CommittedReportMatchesAFreshRun)
             EXPECT_DOUBLE_EQ(row[field].get<double>(), fresh["execution"][method][field].get<double>())
                 << method << " " << field;
 }
+
+// On nav2d data every model gets a symmetry row; --mirror-average adds the model averaged over
+// the mirror images, whose choices no mirror changes.
+TEST(EvaluateCommand, ReportsMirrorSymmetryAndAMirrorAveragedRow)
+{
+    TempDirectory dir;
+    const ProcessResult r =
+        runCli({"evaluate", "--db", kDb, "--models", kSource + "/models/nav2d_gnn_regress.json", "--out",
+                dir.file("v"), "--json", "--split", "validation", "--resamples", "20", "--timing-repetitions",
+                "1", "--mirror-average"});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("symmetry"));
+    const auto &model = j["symmetry"]["nav2d_gnn_regress"];
+    EXPECT_EQ(model["problems"].get<int>(), 164);
+    EXPECT_GT(model["largest_spread"]["mean"].get<double>(), 0.0);
+    const auto &averaged = j["symmetry"]["nav2d_gnn_regress (mirror mean)"];
+    EXPECT_EQ(averaged["choice_changed"].get<int>(), 0);
+    EXPECT_LT(averaged["largest_spread"]["mean"].get<double>(), 1e-5);
+    EXPECT_TRUE(j["table1"].contains("nav2d_gnn_regress (mirror mean)"));
+    EXPECT_NE(j["command"].get<std::string>().find("--mirror-average"), std::string::npos);
+    const std::string report = readFile(dir.file("v/report.md"), "report");
+    EXPECT_NE(report.find("## Mirror symmetry"), std::string::npos);
+}

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 using namespace ompl_portfolio;
 
 namespace
@@ -48,19 +50,23 @@ namespace
 
     /// Planner A's score is the start's x, B's the workspace centre's (0.45 for the default
     /// bounds): A is chosen left of the centre, B right of it, A on the centre (first on ties).
+    /// With `b`, B's score is that constant instead.
     class StartXPredictor final : public RuntimePredictor
     {
     public:
+        explicit StartXPredictor(std::optional<double> b = std::nullopt) : b_(b) {}
         const std::vector<std::string> &planners() const override { return planners_; }
         bool predictsTime() const override { return true; }
         std::vector<double> predict(const Scene &scene) const override
         {
             const WorkspaceObject &start = objectOfKind(scene, ObjectKind::StartPose);
-            return {start.pose.position.x(), 0.5 * (scene.bounds.min().x() + scene.bounds.max().x())};
+            return {start.pose.position.x(),
+                    b_.value_or(0.5 * (scene.bounds.min().x() + scene.bounds.max().x()))};
         }
 
     private:
         std::vector<std::string> planners_{"A", "B"};
+        std::optional<double> b_;
     };
 
     /// A problem of another family (only its family matters here).
@@ -197,4 +203,28 @@ TEST(MirrorSymmetry, ReportSectionsAppearOnlyWithRows)
     const std::string md = evaluationMarkdown(report);
     EXPECT_NE(md.find("## Mirror symmetry"), std::string::npos);
     EXPECT_NE(md.find("| x | 2 | 0.500 (1) |"), std::string::npos) << md;
+}
+
+TEST(MirrorAveragedPredictor, IsMirrorInvariantByConstruction)
+{
+    const RuntimeDataset d = startXDataset();
+    // B's 0.4 beats the mean of A's x and 0.9 - x (0.45) everywhere, though A wins left of 0.4.
+    const StartXPredictor x(0.4);
+    const MirrorAveragedPredictor averaged(x);
+    EXPECT_EQ(averaged.planners(), x.planners());
+    EXPECT_TRUE(averaged.predictsTime());
+    // The mean of x and 0.9 - x over the four images is the centre.
+    const std::vector<double> scores = averaged.predict(d.problems[0].problem->scene());
+    ASSERT_EQ(scores.size(), 2U);
+    EXPECT_NEAR(scores[0], 0.45, 1e-12);
+    EXPECT_NEAR(scores[1], 0.4, 1e-12);
+    ASSERT_EQ(mirrorSymmetry(x, "x.json", d, {0, 1, 2})->choiceChanged, 2U);
+    const std::optional<MirrorSymmetry> s = mirrorSymmetry(averaged, "x.json", d, {0, 1, 2});
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->choiceChanged, 0U);
+    EXPECT_NEAR(s->meanLargestSpread, 0.0, 1e-12);
+    // Not planar: an error, not a guess.
+    Scene spatial = d.problems[0].problem->scene();
+    spatial.dimension = 3;
+    EXPECT_THROW(averaged.predict(spatial), Error);
 }

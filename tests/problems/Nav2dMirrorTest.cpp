@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/problems/Nav2dMirror.h"
 
+#include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/Nav2dSetup.h"
@@ -192,4 +193,29 @@ TEST(Nav2dMirror, TheMirrorsOfASolvableProblemSolve)
         ASSERT_TRUE(context.pdef->getSolutionPath());
         EXPECT_TRUE(context.pdef->getSolutionPath()->check());
     }
+}
+
+TEST(Nav2dMirror, AMirroredSceneIsTheSceneOfTheMirroredProblem)
+{
+    for (const Nav2dProblem &problem : generatedProblems())
+        for (Mirror mirror : kMirrors)
+        {
+            const Scene expected = mirrored(problem, mirror).scene();
+            const Scene image = mirroredScene(problem.scene(), mirror);
+            ASSERT_EQ(image.objects.size(), expected.objects.size());
+            EXPECT_EQ(image.bounds.min(), expected.bounds.min());
+            EXPECT_EQ(image.bounds.max(), expected.bounds.max());
+            for (std::size_t i = 0; i < image.objects.size(); ++i)
+            {
+                const WorkspaceObject &a = image.objects[i], &b = expected.objects[i];
+                EXPECT_EQ(a.kind, b.kind);
+                EXPECT_EQ(a.extents, b.extents);
+                EXPECT_NEAR(a.pose.position.x(), b.pose.position.x(), 1e-12);
+                EXPECT_NEAR(a.pose.position.y(), b.pose.position.y(), 1e-12);
+                EXPECT_NEAR(std::remainder(a.pose.yaw() - b.pose.yaw(), 2.0 * M_PI), 0.0, 1e-12);
+            }
+        }
+    Scene spatial = generatedProblems().front().scene();
+    spatial.dimension = 3;
+    EXPECT_THROW(mirroredScene(spatial, Mirror::X), Error);
 }

@@ -41,6 +41,24 @@ namespace ompl_portfolio
                                                  const RuntimeDataset &dataset,
                                                  const std::vector<std::size_t> &problems);
 
+    /// A predictor that is mirror-invariant by construction: the mean of another predictor's scores
+    /// over a planar scene and its three mirror images (mirroredScene), so four predictions a
+    /// query. For a classifier the mean is of its -log P scores. `inner` must outlive it; predict()
+    /// throws Error for a scene that is not planar.
+    class MirrorAveragedPredictor final : public RuntimePredictor
+    {
+    public:
+        explicit MirrorAveragedPredictor(const RuntimePredictor &inner) : inner_(inner) {}
+
+        const std::vector<std::string> &planners() const override { return inner_.planners(); }
+        bool predictsTime() const override { return inner_.predictsTime(); }
+        std::vector<double> predict(const Scene &scene) const override;
+        std::string singleBestPlanner() const override { return inner_.singleBestPlanner(); }
+
+    private:
+        const RuntimePredictor &inner_;
+    };
+
     /// The report section: one row per model with the fraction of changed choices and, per planner,
     /// the mean / median spread. Empty for no rows.
     std::string mirrorSymmetryMarkdown(const std::vector<MirrorSymmetry> &rows,

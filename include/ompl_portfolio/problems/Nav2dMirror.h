@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/problems/Nav2dProblem.h"
+#include "ompl_portfolio/scene/Scene.h"
 
 #include <array>
 #include <string>
@@ -37,4 +38,10 @@ namespace ompl_portfolio
     /// "~mirror-xy" appended, or the suffix of an image already mirrored composed with this one
     /// (so mirroring twice about the same axes gives back the original id).
     Nav2dProblem mirrored(const Nav2dProblem &problem, Mirror mirror);
+
+    /// A planar scene (Scene::dimension 2, no robot) seen in the same mirror about the centre of its
+    /// bounds: every object's position and heading mirrored as mirroredPose() does, bounds, sizes,
+    /// kinds and names unchanged. The scene of a mirrored problem, up to the rounding of the heading
+    /// through the scene's quaternion. Throws Error for a 3D scene or an arm's.
+    Scene mirroredScene(const Scene &scene, Mirror mirror);
 } // namespace ompl_portfolio

@@ -108,6 +108,20 @@ namespace ompl_portfolio
         return result;
     }
 
+    std::vector<double> MirrorAveragedPredictor::predict(const Scene &scene) const
+    {
+        std::vector<double> sum = inner_.predict(scene);
+        for (Mirror mirror : kMirrors)
+        {
+            const std::vector<double> image = inner_.predict(mirroredScene(scene, mirror));
+            for (std::size_t p = 0; p < sum.size() && p < image.size(); ++p)
+                sum[p] += image[p];
+        }
+        for (double &s : sum)
+            s /= static_cast<double>(1 + kMirrors.size());
+        return sum;
+    }
+
     std::string mirrorSymmetryMarkdown(const std::vector<MirrorSymmetry> &rows,
                                        const std::vector<std::string> &planners)
     {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ompl_portfolio/problems/Nav2dMirror.h"
 
+#include "ompl_portfolio/core/Error.h"
+
 #include <cmath>
 #include <string_view>
 
@@ -97,6 +99,26 @@ namespace ompl_portfolio
             }
         }
         image.id = std::string(base) + std::string(kSuffixes[bits]);
+        return image;
+    }
+
+    Scene mirroredScene(const Scene &scene, Mirror mirror)
+    {
+        if (scene.dimension != 2 || scene.robot)
+            throw Error("only a planar scene has mirror images about its centre (this one is " +
+                        std::string(scene.robot ? "an arm's" : "3D") + ")");
+        Nav2dProblem frame; // only its bounds are read
+        frame.xMin = scene.bounds.min().x();
+        frame.xMax = scene.bounds.max().x();
+        frame.yMin = scene.bounds.min().y();
+        frame.yMax = scene.bounds.max().y();
+        Scene image = scene;
+        for (WorkspaceObject &object : image.objects)
+        {
+            const PlanarPose pose{object.pose.position.x(), object.pose.position.y(), object.pose.yaw()};
+            const PlanarPose mirroredPlanar = mirroredPose(frame, pose, mirror);
+            object.pose = Pose::planar(mirroredPlanar.x, mirroredPlanar.y, mirroredPlanar.theta);
+        }
         return image;
     }
 } // namespace ompl_portfolio
