@@ -188,6 +188,7 @@ set_target_properties(ompl_portfolio PROPERTIES VERSION ${PROJECT_VERSION} SOVER
 
 add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/problems/Nav2dProblem.cpp
+  src/ompl_portfolio/problems/Nav2dMirror.cpp
   src/ompl_portfolio/problems/Nav2dGenerator.cpp
   src/ompl_portfolio/problems/Nav2dSetup.cpp
   src/ompl_portfolio/problems/RigidBodyProblem.cpp
@@ -211,6 +212,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/label/ShardCompleteness.cpp
   src/ompl_portfolio/label/ProblemProbe.cpp
   src/ompl_portfolio/nn/train/TrainingLoop.cpp
+  src/ompl_portfolio/nn/train/Augmentation.cpp
   src/ompl_portfolio/nn/train/GnnTrainer.cpp
   src/ompl_portfolio/nn/train/FcTrainer.cpp
   src/ompl_portfolio/nn/train/TreeTrainer.cpp
@@ -222,6 +224,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
   src/ompl_portfolio/eval/Bootstrap.cpp
   src/ompl_portfolio/eval/PortfolioEvaluation.cpp
+  src/ompl_portfolio/eval/MirrorSymmetry.cpp
   src/ompl_portfolio/eval/SequenceSelection.cpp
   src/ompl_portfolio/eval/ExecutionResults.cpp
   src/ompl_portfolio/eval/SvgPlot.cpp

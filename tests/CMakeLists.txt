@@ -39,7 +39,8 @@ ompl_portfolio_add_test(test_geometry
   LIBRARIES fcl octomap)
 
 ompl_portfolio_add_test(test_problems
-  SOURCES problems/Nav2dGeneratorTest.cpp problems/Nav2dProblemTest.cpp problems/ProblemFileTest.cpp
+  SOURCES problems/Nav2dGeneratorTest.cpp problems/Nav2dProblemTest.cpp problems/Nav2dMirrorTest.cpp
+          problems/ProblemFileTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 
 ompl_portfolio_add_test(test_label
@@ -62,7 +63,7 @@ ompl_portfolio_add_test(test_graph
   SOURCES graph/WorkspaceGraphTest.cpp)
 
 ompl_portfolio_add_test(test_nn
-  SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/FcNetworkTest.cpp
+  SOURCES nn/GnnNetworkTest.cpp nn/GnnModelTest.cpp nn/EnsembleModelTest.cpp nn/GnnTrainerTest.cpp nn/AugmentationTest.cpp nn/FcNetworkTest.cpp
           nn/FcModelTest.cpp dataset/RuntimeDatasetTest.cpp nn/ApplicabilityTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 # Loads the shipped models/ files (old-format compatibility).
@@ -133,7 +134,7 @@ target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_
 
 ompl_portfolio_add_test(test_eval
   SOURCES dataset/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
-          eval/SequenceSelectionTest.cpp
+          eval/SequenceSelectionTest.cpp eval/MirrorSymmetryTest.cpp
           eval/ExecutionResultsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 
