@@ -207,6 +207,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/dataset/DatasetSummary.cpp
   src/ompl_portfolio/dataset/RuntimeDataset.cpp
   src/ompl_portfolio/dataset/SelectionMetrics.cpp
+  src/ompl_portfolio/dataset/Bootstrap.cpp
   src/ompl_portfolio/label/RuntimeLabeller.cpp
   src/ompl_portfolio/label/WorkerPool.cpp
   src/ompl_portfolio/label/ShardCompleteness.cpp
@@ -222,7 +223,6 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/benchmark/BenchmarkConfig.cpp
   src/ompl_portfolio/benchmark/BenchmarkExperiments.cpp
   src/ompl_portfolio/benchmark/BenchmarkRunner.cpp
-  src/ompl_portfolio/eval/Bootstrap.cpp
   src/ompl_portfolio/eval/PortfolioEvaluation.cpp
   src/ompl_portfolio/eval/MirrorSymmetry.cpp
   src/ompl_portfolio/eval/SequenceSelection.cpp

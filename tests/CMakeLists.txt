@@ -133,7 +133,7 @@ ompl_portfolio_add_test(test_mesh
 target_compile_definitions(test_mesh PRIVATE OMPL_PORTFOLIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 ompl_portfolio_add_test(test_eval
-  SOURCES dataset/SelectionMetricsTest.cpp eval/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
+  SOURCES dataset/SelectionMetricsTest.cpp dataset/BootstrapTest.cpp eval/PortfolioEvaluationTest.cpp
           eval/SequenceSelectionTest.cpp eval/MirrorSymmetryTest.cpp
           eval/ExecutionResultsTest.cpp
   LIBRARIES nlohmann_json::nlohmann_json)

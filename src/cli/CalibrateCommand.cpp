@@ -41,6 +41,13 @@ namespace ompl_portfolio::cli
                     c.record.featureNames.size(), c.record.trainProblems, c.record.validationProblems,
                     c.record.distanceThreshold, c.record.labelMinSeconds, c.record.labelMaxSeconds,
                     c.testOutside, c.testProblems);
+                std::printf("switch margin %s (prefer %s unless another planner is predicted more than that "
+                            "many times faster); validation totals (share of resamples beating never):",
+                            switchMarginText(c.record.switchMargin).c_str(), c.record.preferredPlanner.c_str());
+                for (std::size_t i = 0; i < c.record.switchMarginsTried.size(); ++i)
+                    std::printf(" %s: %.4g s (%.2f)%s", switchMarginText(c.record.switchMarginsTried[i]).c_str(),
+                                c.record.switchMarginTotals[i], c.record.switchMarginConfidence[i],
+                                i + 1 < c.record.switchMarginsTried.size() ? "," : "\n");
             });
     }
 } // namespace ompl_portfolio::cli

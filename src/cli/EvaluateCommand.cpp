@@ -216,6 +216,13 @@ namespace ompl_portfolio::cli
                     modelRows.emplace_back(predictors[m].get(), m);
                     const std::string name = scores.name;
                     methods.push_back(std::move(scores));
+                    Applicability record;
+                    if (applicabilityOfModel(readFile(records[m].path, "model"), records[m].path, record) &&
+                        !record.preferredPlanner.empty())
+                    {
+                        MethodScores calibrated = withCalibratedRanking(methods.back(), record, dataset.planners);
+                        methods.push_back(std::move(calibrated));
+                    }
                     if (!o->mirrorAverage)
                         continue;
                     averaged.push_back(std::make_unique<MirrorAveragedPredictor>(*predictors[m]));
@@ -224,7 +231,7 @@ namespace ompl_portfolio::cli
                     mean.name = name + " (mirror mean)";
                     mean.kind = records[m].kind;
                     mean.task = records[m].task;
-                    mean.table2Note = methods.back().table2Note;
+                    mean.table2Note = methods.back().table2Note; // the same for every row of the model
                     modelNames.push_back(mean.name);
                     modelRows.emplace_back(averaged.back().get(), m);
                     methods.push_back(std::move(mean));

@@ -69,21 +69,6 @@ namespace
         std::optional<double> b_;
     };
 
-    /// A problem of another family (only its family matters here).
-    class OtherFamilyProblem final : public Problem
-    {
-    public:
-        const std::string &id() const override { return id_; }
-        const std::string &family() const override { return family_; }
-        Scene scene() const override { return Scene{}; }
-        PlanningContext planningContext() const override { throw Error("not planned"); }
-        SceneProviderPtr sceneProvider() const override { return nullptr; }
-        std::string toJsonLine() const override { return "{}"; }
-
-    private:
-        std::string id_{"other"}, family_{"other-family"};
-    };
-
     /// Three nav2d problems whose start x is 0.2, 0.7 and 0.45 (the centre), with obstacles.
     RuntimeDataset startXDataset()
     {
@@ -148,7 +133,7 @@ TEST(MirrorSymmetry, IsAbsentForOtherFamiliesAndNoProblems)
     RuntimeDataset d = startXDataset();
     EXPECT_FALSE(mirrorSymmetry(StartXPredictor(), "x.json", d, {}));
     LabelledProblem other = d.problems.front();
-    other.problem = std::make_shared<OtherFamilyProblem>();
+    other.problem = std::make_shared<test::OtherFamilyProblem>("other");
     d.problems.push_back(other);
     EXPECT_FALSE(mirrorSymmetry(StartXPredictor(), "x.json", d, {0, 3}));
     EXPECT_TRUE(mirrorSymmetry(StartXPredictor(), "x.json", d, {0, 1}));

@@ -119,6 +119,27 @@ TEST(SelectionTable, HandComputedRow)
     EXPECT_DOUBLE_EQ(oracle.accuracy.value, 1.0);
 }
 
+TEST(SelectionTable, TheCalibratedRowKeepsTheSingleBestUnlessAnotherIsClearlyFaster)
+{
+    const RuntimeDataset d = handDataset();
+    // Log times: B predicted 1.65 x faster on p0, 20 x on p1, 1.5 x on p2.
+    MethodScores model = method("M", {{std::log(0.33), std::log(0.2)}, {std::log(2.0), std::log(0.1)},
+                                      {std::log(0.6), std::log(0.4)}, {0.0, 0.0}},
+                                0.05, true);
+    Applicability record;
+    record.preferredPlanner = "A";
+    record.switchMargin = 2.0;
+    record.labelMinSeconds = 0.001;
+    record.labelMaxSeconds = 1.0;
+    const MethodScores preferring = withCalibratedRanking(model, record, d.planners);
+    EXPECT_EQ(preferring.name, "M (calibrated, margin 2)");
+    EXPECT_FALSE(preferring.ranksProblems); // its scores are no longer times
+    const std::vector<MethodScores> methods{oracleScores(d, handSplit().test), model, preferring};
+    const SelectionTable t = selectionTable(d, handSplit(), methods, EvaluationOptions{});
+    EXPECT_NEAR(row(t, "M").totalSeconds, 0.1 + 0.6 + 0.4, 1e-12);               // B, B, B
+    EXPECT_NEAR(row(t, "M (calibrated, margin 2)").totalSeconds, 0.2 + 0.6 + 1.0, 1e-12); // A, B, A
+}
+
 TEST(SelectionTable, NoiseCeilingPicksByOneHalfAndScoresOnTheOther)
 {
     RuntimeDataset d = handDataset();

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 using namespace ompl_portfolio;
 
@@ -191,6 +192,139 @@ TEST(Applicability, TheSectionRoundTripsAndEveryBadFieldIsNamed)
               std::string::npos);
     EXPECT_NE(broken([](auto &d) { d["scene"] = "flat"; }).find("field 'applicability.scene'"),
               std::string::npos);
+}
+
+TEST(Applicability, ThePreferredPlannerRanksFirstWithinTheSwitchMargin)
+{
+    Applicability a;
+    const std::vector<std::string> planners{"RRT", "RRTConnect", "SBL"};
+    const auto ranked = [&](double margin, std::vector<double> seconds)
+    {
+        a.switchMargin = margin;
+        std::vector<double> scores;
+        for (double t : seconds)
+            scores.push_back(std::log(t));
+        a.rankingScores(scores, planners, true);
+        return rankingOf(scores);
+    };
+    using Order = std::vector<std::size_t>;
+    EXPECT_EQ(ranked(3.0, {0.1, 0.02, 0.05}), (Order{1, 2, 0})); // no preferred planner: as predicted
+    a.preferredPlanner = "SBL";
+    EXPECT_EQ(ranked(3.0, {0.1, 0.02, 0.05}), (Order{2, 1, 0})); // 2.5 x faster: not enough
+    EXPECT_EQ(ranked(2.0, {0.1, 0.02, 0.05}), (Order{1, 2, 0})); // beyond the margin
+    EXPECT_EQ(ranked(1.0, {0.1, 0.05, 0.05}), (Order{2, 1, 0})); // a tie keeps the preferred one
+    EXPECT_EQ(ranked(1.0, {0.1, 0.049, 0.05}), (Order{1, 2, 0}));
+    EXPECT_EQ(ranked(std::numeric_limits<double>::infinity(), {0.1, 1e-6, 9.0}), (Order{2, 1, 0}));
+    a.preferredPlanner = "KPIECE1"; // not among the planners: as predicted
+    EXPECT_EQ(ranked(3.0, {0.1, 0.02, 0.05}), (Order{1, 2, 0}));
+
+    // Expected timeout costs: RRTConnect fails 1 % of its runs at a 10 s limit, so 0.02 s
+    // predicted ranks as 0.12 s, behind SBL and RRT; a classifier's scores get no allowance.
+    a.preferredPlanner = "SBL";
+    a.labelMaxSeconds = 10.0;
+    a.unsolvedRunFraction = {{"RRTConnect", 0.01}, {"SBL", 0.0}};
+    EXPECT_EQ(ranked(1.0, {0.1, 0.02, 0.05}), (Order{2, 0, 1}));
+    std::vector<double> scores{0.0, -1.0, 1.0};
+    a.rankingScores(scores, planners, false);
+    EXPECT_EQ(rankingOf(scores), (Order{1, 0, 2}));
+}
+
+namespace
+{
+    /// Log-time predictions looked up by scene: a model whose every answer a test chooses.
+    class TablePredictor : public RuntimePredictor
+    {
+    public:
+        TablePredictor(std::vector<std::string> planners) : planners_(std::move(planners)) {}
+        void set(const Scene &scene, std::vector<double> seconds)
+        {
+            for (double &t : seconds)
+                t = std::log(t);
+            table_[sceneFingerprint(scene)] = std::move(seconds);
+        }
+        const std::vector<std::string> &planners() const override { return planners_; }
+        bool predictsTime() const override { return true; }
+        std::vector<double> predict(const Scene &scene) const override { return table_.at(sceneFingerprint(scene)); }
+
+    private:
+        std::vector<std::string> planners_;
+        std::map<std::uint64_t, std::vector<double>> table_;
+    };
+} // namespace
+
+TEST(Applicability, TheSwitchMarginIsChosenOnValidationAndOnlyWhereSwitchingClearlyPays)
+{
+    // RRT is the single best on the training split (RRTConnect's runs there take 1 s, solved).
+    Calibrated c = shared();
+    for (std::size_t i : c.split.train)
+        c.dataset.problems[i].solvedRuns[1] = 1;
+    TablePredictor model(c.dataset.planners);
+    for (std::size_t i : c.split.validation)
+        model.set(c.dataset.problems[i].problem->scene(), {0.02, 0.04}); // RRT 2 x faster
+    for (std::size_t i = 40; i < 45; ++i) // RRTConnect predicted 4 x faster, and wrongly
+        model.set(c.dataset.problems[i].problem->scene(), {0.02, 0.005});
+    chooseSwitchMargin(model, c.dataset, c.split, c.record);
+    EXPECT_EQ(c.record.preferredPlanner, "RRT");
+    EXPECT_EQ(c.record.unsolvedRunFraction, (std::map<std::string, double>{{"RRT", 0.0}, {"RRTConnect", 0.0}}));
+    EXPECT_EQ(c.record.switchMarginsTried, switchMarginCandidates());
+    ASSERT_EQ(c.record.switchMarginTotals.size(), switchMarginCandidates().size());
+    EXPECT_TRUE(std::isinf(c.record.switchMargin)); // 5 and 10 never switch either: no gain
+    EXPECT_NEAR(c.record.switchMarginTotals.front() - c.record.switchMarginTotals.back(),
+                5.0 - (0.041 + 0.042 + 0.043 + 0.044 + 0.045), 1e-9);
+    EXPECT_EQ(c.record.switchMarginConfidence.front(), 0.0);
+
+    // Now RRTConnect really is fast on those five problems: switching at up to 4 x pays.
+    for (std::size_t i = 40; i < 45; ++i)
+        c.dataset.problems[i].meanSeconds[1] = 1e-4;
+    chooseSwitchMargin(model, c.dataset, c.split, c.record);
+    EXPECT_EQ(c.record.switchMargin, 3.0); // 1 .. 3 tie: the largest of them
+    EXPECT_EQ(switchMarginText(c.record.switchMargin), "3");
+    EXPECT_GE(c.record.switchMarginConfidence[4], kSwitchConfidence); // margin 3
+    EXPECT_EQ(c.record.switchMarginConfidence[5], 0.0);               // margin 5: the same picks as never
+
+    // A lower total that rests on one problem is luck, not evidence: RRTConnect is fast on
+    // problem 40 only and a little slower than RRT on 41 .. 44; the total is still lower.
+    {
+        Calibrated lucky = c;
+        for (std::size_t i = 41; i < 45; ++i)
+            lucky.dataset.problems[i].meanSeconds[1] = 0.05;
+        chooseSwitchMargin(model, lucky.dataset, lucky.split, lucky.record);
+        EXPECT_LT(lucky.record.switchMarginTotals.front(), lucky.record.switchMarginTotals.back());
+        EXPECT_LT(lucky.record.switchMarginConfidence.front(), kSwitchConfidence);
+        EXPECT_TRUE(std::isinf(lucky.record.switchMargin));
+    }
+    // A planner that timed out in half its training runs carries 0.5 x 1 s of expected timeout
+    // cost: predicted 4 x faster is not fast enough, so no margin switches and none is chosen.
+    {
+        Calibrated risky = c;
+        for (std::size_t i = 0; i < 40; i += 2)
+            risky.dataset.problems[i].solvedRuns[1] = 0;
+        chooseSwitchMargin(model, risky.dataset, risky.split, risky.record);
+        EXPECT_EQ(risky.record.unsolvedRunFraction.at("RRTConnect"), 0.5);
+        EXPECT_EQ(risky.record.switchMarginTotals.front(), risky.record.switchMarginTotals.back());
+        EXPECT_TRUE(std::isinf(risky.record.switchMargin));
+    }
+
+    // The choice is part of the section and survives a round trip ("never" for infinity).
+    const Applicability read = Applicability::fromJsonText(c.record.toJsonText(), "m.json");
+    EXPECT_EQ(read.preferredPlanner, "RRT");
+    EXPECT_EQ(read.switchMargin, 3.0);
+    EXPECT_EQ(read.switchMarginsTried, switchMarginCandidates());
+    EXPECT_EQ(read.switchMarginTotals, c.record.switchMarginTotals);
+    EXPECT_EQ(read.switchMarginConfidence, c.record.switchMarginConfidence);
+    EXPECT_EQ(read.unsolvedRunFraction, c.record.unsolvedRunFraction);
+    EXPECT_NE(c.record.toJsonText().find("\"margin\":\"never\""), std::string::npos);
+    auto j = nlohmann::ordered_json::parse(c.record.toJsonText());
+    j["switch"]["margin"] = 0.5;
+    EXPECT_EQ(test::errorOf([&] { Applicability::fromJsonText(j.dump(), "m.json"); }),
+              "model 'm.json': field 'applicability.switch.margin' must be a number >= 1 or \"never\"");
+    j["switch"]["margin"] = 3;
+    j["switch"]["unsolved_run_fraction"]["RRT"] = 1.5;
+    EXPECT_EQ(test::errorOf([&] { Applicability::fromJsonText(j.dump(), "m.json"); }),
+              "model 'm.json': field 'applicability.switch.unsolved_run_fraction' must hold fractions in [0, 1] "
+              "('RRT')");
+    j.erase("switch"); // records made before the margin existed take every prediction as it is
+    EXPECT_EQ(Applicability::fromJsonText(j.dump(), "m.json").switchMargin, 1.0);
 }
 
 TEST(Applicability, AddedToAModelFileWithoutChangingItsPredictions)

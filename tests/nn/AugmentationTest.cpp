@@ -8,6 +8,8 @@
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
 #include "ompl_portfolio/problems/Nav2dMirror.h"
 
+#include "support/Problems.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -41,21 +43,6 @@ namespace
         }
         return d;
     }
-
-    /// A problem of another family (only its family matters here).
-    class OtherFamilyProblem final : public Problem
-    {
-    public:
-        const std::string &id() const override { return id_; }
-        const std::string &family() const override { return family_; }
-        Scene scene() const override { return Scene{}; }
-        PlanningContext planningContext() const override { throw Error("not planned"); }
-        SceneProviderPtr sceneProvider() const override { return nullptr; }
-        std::string toJsonLine() const override { return "{}"; }
-
-    private:
-        std::string id_{"elsewhere"}, family_{"other-family"};
-    };
 } // namespace
 
 TEST(Augmentation, NamesRoundTripAndUnknownNamesAreErrors)
@@ -150,7 +137,7 @@ TEST(Augmentation, MirrorOfAnotherFamilyIsAnErrorNamingTheProblem)
     RuntimeDataset d = generatedDataset(30);
     const DatasetSplit split = splitByProblem(d, 1);
     ASSERT_FALSE(split.train.empty());
-    d.problems[split.train.back()].problem = std::make_shared<OtherFamilyProblem>();
+    d.problems[split.train.back()].problem = std::make_shared<test::OtherFamilyProblem>("elsewhere");
     try
     {
         augmentedExamples(d, split, Augmentation::Mirror);

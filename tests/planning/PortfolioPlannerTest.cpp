@@ -590,6 +590,33 @@ TEST_F(PortfolioPlannerTest, PredictionsAreClampedToTheLabelRangeAndAbsurdOnesFa
         << refused.lastSelection().fallbackReason;
 }
 
+TEST_F(PortfolioPlannerTest, TheSwitchMarginKeepsThePreferredPlannerUnlessAnotherIsClearlyFaster)
+{
+    ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));
+    PortfolioPlanner probe(context.si);
+    probe.setup();
+    ASSERT_NE(probe.applicability(), nullptr);
+    auto record = std::make_shared<Applicability>(*probe.applicability());
+    record->preferredPlanner = "TRRT";
+    record->switchMargin = 3.0;
+    // RRTConnect is predicted 2 x faster than TRRT: within the margin, TRRT runs.
+    auto close = std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.05, 0.01, 0.02, 0.04});
+    PortfolioPlanner keeps(context.si, close);
+    keeps.setApplicability(record);
+    keeps.setProblemDefinition(context.pdef);
+    ASSERT_EQ(keeps.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(keeps.lastSelection().ranking, (std::vector<std::string>{"TRRT", "RRTConnect", "LazyRRT", "RRT"}));
+    EXPECT_NEAR(keeps.lastSelection().predictedSeconds.front(), 0.02, 1e-12); // the model's own time
+    // 4 x faster: beyond the margin, the prediction decides.
+    auto clear = std::make_shared<FixedPredictor>(paperPlanners(), std::vector<double>{0.05, 0.005, 0.02, 0.04});
+    PortfolioPlanner switches(context.si, clear);
+    switches.setApplicability(record);
+    context.pdef->clearSolutionPaths();
+    switches.setProblemDefinition(context.pdef);
+    ASSERT_EQ(switches.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(switches.lastSelection().ranking.front(), "RRTConnect");
+}
+
 TEST_F(PortfolioPlannerTest, ADecisionIsCachedPerSceneAndReportedAsSuch)
 {
     ScopedProvider provider("boxes", makeNav2dSceneProvider(problem));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/dataset/LabelDatabase.h"
 #include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/Nav2dGenerator.h"
@@ -13,6 +14,22 @@
 
 namespace ompl_portfolio::test
 {
+    /// A problem of a family nothing else knows: only its id and family matter.
+    class OtherFamilyProblem final : public Problem
+    {
+    public:
+        explicit OtherFamilyProblem(std::string id) : id_(std::move(id)) {}
+        const std::string &id() const override { return id_; }
+        const std::string &family() const override { return family_; }
+        Scene scene() const override { return Scene{}; }
+        PlanningContext planningContext() const override { throw Error("not planned"); }
+        SceneProviderPtr sceneProvider() const override { return nullptr; }
+        std::string toJsonLine() const override { return "{}"; }
+
+    private:
+        std::string id_, family_{"other-family"};
+    };
+
     /// A problem as the labeller sees it: the problem and its serialised line.
     inline ProblemRecord recordOf(const Nav2dProblem &problem)
     {

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include "ompl_portfolio/eval/Bootstrap.h"
+#include "ompl_portfolio/dataset/Bootstrap.h"
 #include "ompl_portfolio/eval/SequenceSelection.h"
 #include "ompl_portfolio/eval/ExecutionResults.h"
 #include "ompl_portfolio/eval/MirrorSymmetry.h"
 #include "ompl_portfolio/dataset/RuntimeDataset.h"
+#include "ompl_portfolio/nn/Applicability.h"
 #include "ompl_portfolio/nn/RuntimePredictor.h"
 
 #include <cstddef>
@@ -60,6 +61,13 @@ namespace ompl_portfolio
     MethodScores scoreWithPredictor(const RuntimePredictor &predictor, const std::string &origin,
                                     const RuntimeDataset &dataset, const std::vector<std::size_t> &problems,
                                     int repetitions);
+
+    /// `model`'s row as the PortfolioPlanner ranks it with `record`'s `switch` section (clamped,
+    /// then Applicability::rankingScores over `planners`, the dataset's; `model.ranksProblems`
+    /// says whether its scores are log times), named "NAME (calibrated, margin M)": what the
+    /// calibration changes on held-out problems.
+    MethodScores withCalibratedRanking(const MethodScores &model, const Applicability &record,
+                                       const std::vector<std::string> &planners);
 
     /// The oracle: true mean times as scores, no overhead.
     MethodScores oracleScores(const RuntimeDataset &dataset, const std::vector<std::size_t> &problems);

@@ -8,6 +8,7 @@
 #include <ompl/base/StateSpace.h>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,26 @@ namespace ompl_portfolio
         double clampMargin{1.5};
         /// A prediction more than absurdFactor x outside the label range is a fallback, not a choice.
         double absurdFactor{100.0};
+        /// The planner to run unless the model predicts another one clearly faster: the single
+        /// best planner of the training split. Empty: every prediction is taken as it is.
+        std::string preferredPlanner;
+        /// Another planner is chosen only if preferredPlanner's predicted time is more than
+        /// switchMargin x that planner's; 1 takes every prediction as it is, infinity never
+        /// switches. Chosen on the validation split by calibrateModel(): where runtimes are
+        /// heavy-tailed (arms), a confident wrong switch costs seconds and a right one saves
+        /// milliseconds.
+        double switchMargin{1.0};
+        /// Per planner, the fraction of its runs on the training split that were not solved
+        /// within the labelling limit (labelMaxSeconds). A log-time regressor predicts a problem's
+        /// typical time and cannot foresee rare timeouts, yet on easy problems (arms: medians of
+        /// milliseconds, 10 s limit) they make most of a planner's mean time; rankingScores() adds
+        /// each planner's expected timeout cost, fraction x labelMaxSeconds, to its predicted time.
+        /// Empty (no `switch` section): no allowance.
+        std::map<std::string, double> unsolvedRunFraction;
+        /// The margins calibrateModel() tried, the validation total (sum of the picks' mean
+        /// seconds) of each, and the fraction of bootstrap resamples in which it beats never
+        /// switching (chooseSwitchMargin(), nn/train/Calibration.h), for the report.
+        std::vector<double> switchMarginsTried, switchMarginTotals, switchMarginConfidence;
         /// The training data's fingerprint (as in the model's training record) and split sizes.
         std::string dataFingerprint;
         std::size_t trainProblems{0}, validationProblems{0};
@@ -70,11 +91,22 @@ namespace ompl_portfolio
         std::string clampLogSeconds(std::vector<double> &logSeconds,
                                     const std::vector<std::string> &planners) const;
 
+        /// What the PortfolioPlanner ranks by, from a model's (clamped) scores, one per entry of
+        /// `planners`, lower = faster: a time predictor's log seconds become the log of the
+        /// predicted time plus the planner's expected timeout cost (unsolvedRunFraction); then
+        /// preferredPlanner's score becomes the lowest if it is within log(switchMargin) of the
+        /// lowest. Without a `switch` section the scores stay as they are.
+        void rankingScores(std::vector<double> &scores, const std::vector<std::string> &planners,
+                           bool predictsTime) const;
+
         /// The section as compact JSON text (an object).
         std::string toJsonText() const;
         /// Reads the section; throws Error "model 'ORIGIN': field 'applicability.x' ...".
         static Applicability fromJsonText(const std::string &text, const std::string &origin);
     };
+
+    /// A switch margin as a reader sees it: "3", "1.25", or "never" for infinity.
+    std::string switchMarginText(double margin);
 
     /// "SE2", "SE3", "RealVector", ... for an OMPL state space type (ompl::base::StateSpaceType).
     std::string stateSpaceTypeName(int type);

@@ -7,6 +7,7 @@
 #include "ompl_portfolio/core/Strings.h"
 
 #include "../dataset/SqliteStatement.h"
+#include "ReportNumbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,21 +22,13 @@
 
 namespace ompl_portfolio
 {
+    using report::fixed;
     namespace
     {
         namespace fs = std::filesystem;
 
         /// ompl::tools::Benchmark names geometric planners "geometric_<name>".
         constexpr const char *kGeometricPrefix = "geometric_";
-
-        std::string fixed(double v, int digits)
-        {
-            if (!std::isfinite(v))
-                return "n/a";
-            char buffer[64];
-            std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-            return buffer;
-        }
 
         std::string firstLineOf(const std::string &path)
         {

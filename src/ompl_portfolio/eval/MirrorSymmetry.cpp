@@ -4,6 +4,7 @@
 #include "ompl_portfolio/eval/PortfolioEvaluation.h"
 #include "ompl_portfolio/problems/Nav2dFamily.h"
 #include "ompl_portfolio/problems/Nav2dMirror.h"
+#include "ReportNumbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,8 @@
 
 namespace ompl_portfolio
 {
+    using report::median;
+    using report::fixed;
     namespace
     {
         double mean(const std::vector<double> &values)
@@ -20,26 +23,6 @@ namespace ompl_portfolio
             for (double v : values)
                 sum += v;
             return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
-        }
-
-        double median(std::vector<double> values)
-        {
-            if (values.empty())
-                return 0.0;
-            std::sort(values.begin(), values.end());
-            const std::size_t mid = values.size() / 2;
-            return values.size() % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
-        }
-
-        std::string fixed(double v, int digits)
-        {
-            if (!std::isfinite(v))
-                return "n/a";
-            if (std::fabs(v) < 0.5 * std::pow(10.0, -digits))
-                v = 0.0; // no "-0.000"
-            char buffer[64];
-            std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-            return buffer;
         }
     } // namespace
 

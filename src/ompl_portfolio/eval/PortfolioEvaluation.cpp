@@ -13,6 +13,7 @@
 
 #include "../core/JsonNesting.h"
 #include "ExecutionJson.h"
+#include "ReportNumbers.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +27,8 @@
 
 namespace ompl_portfolio
 {
+    using report::median;
+    using report::fixed;
     namespace
     {
         /// Independent tie-breaking stream of one method in one table.
@@ -37,15 +40,6 @@ namespace ompl_portfolio
         double nanIfNone(const std::optional<double> &value)
         {
             return value ? *value : std::numeric_limits<double>::quiet_NaN();
-        }
-
-        double median(std::vector<double> values)
-        {
-            if (values.empty())
-                return 0.0;
-            std::sort(values.begin(), values.end());
-            const std::size_t mid = values.size() / 2;
-            return values.size() % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
         }
 
         void checkCoverage(const MethodScores &m, std::size_t problems, std::size_t planners)
@@ -165,6 +159,27 @@ namespace ompl_portfolio
             m.scores.push_back(std::move(scores));
             m.overheadSeconds.push_back(median(times));
         }
+        return m;
+    }
+
+    MethodScores withCalibratedRanking(const MethodScores &model, const Applicability &record,
+                                       const std::vector<std::string> &planners)
+    {
+        MethodScores m = model;
+        m.name = model.name + " (calibrated, margin " + switchMarginText(record.switchMargin) + ")";
+        for (std::vector<double> &scores : m.scores)
+        {
+            // The record's clamp first, as the PortfolioPlanner does; an absurd prediction (which
+            // the planner would not use) keeps its scores.
+            std::vector<double> clamped = scores;
+            if (!model.ranksProblems || record.clampLogSeconds(clamped, planners).empty())
+                scores = clamped;
+            record.rankingScores(scores, planners, model.ranksProblems);
+        }
+        // The ranking reorders planners within a problem; its scores are no longer times.
+        m.ranksProblems = false;
+        m.table2Note = "the model's row as the PortfolioPlanner ranks it: it changes picks within a problem, "
+                       "not predicted times (Table II: see the model's own row)";
         return m;
     }
 
@@ -532,17 +547,6 @@ namespace ompl_portfolio
                 if (m.name == name)
                     return 1e3 * median(m.overheadSeconds);
             return std::numeric_limits<double>::quiet_NaN();
-        }
-
-        std::string fixed(double v, int digits)
-        {
-            if (!std::isfinite(v))
-                return "n/a";
-            if (std::fabs(v) < 0.5 * std::pow(10.0, -digits))
-                v = 0.0; // no "-0.000"
-            char buffer[64];
-            std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-            return buffer;
         }
 
         std::string withInterval(const Estimate &e, int digits)

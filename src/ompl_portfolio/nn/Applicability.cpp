@@ -116,6 +116,11 @@ namespace ompl_portfolio
         };
     } // namespace
 
+    std::string switchMarginText(double margin)
+    {
+        return std::isinf(margin) ? std::string("never") : number(margin);
+    }
+
     std::string stateSpaceName(const ompl::base::StateSpace &space)
     {
         if (dynamic_cast<const robot::GroupStateSpace *>(&space))
@@ -213,6 +218,29 @@ namespace ompl_portfolio
         return {};
     }
 
+    void Applicability::rankingScores(std::vector<double> &scores, const std::vector<std::string> &planners,
+                                      bool predictsTime) const
+    {
+        if (preferredPlanner.empty() || scores.size() != planners.size())
+            return;
+        if (predictsTime)
+            for (std::size_t i = 0; i < scores.size(); ++i)
+            {
+                const auto fraction = unsolvedRunFraction.find(planners[i]);
+                if (fraction != unsolvedRunFraction.end())
+                    scores[i] = std::log(std::exp(scores[i]) + fraction->second * labelMaxSeconds);
+            }
+        const auto preferred = std::find(planners.begin(), planners.end(), preferredPlanner);
+        if (preferred == planners.end())
+            return;
+        const auto index = static_cast<std::size_t>(preferred - planners.begin());
+        const double lowest = *std::min_element(scores.begin(), scores.end());
+        // Comparing the difference with log(margin) keeps an infinite margin exact and the
+        // scores finite (Table II compares them across problems).
+        if (scores[index] - lowest <= std::log(switchMargin))
+            scores[index] = lowest - 1e-9 * std::max(1.0, std::abs(lowest));
+    }
+
     std::string Applicability::toJsonText() const
     {
         ordered_json j;
@@ -247,6 +275,23 @@ namespace ompl_portfolio
                        {"max_s", labelMaxSeconds},
                        {"clamp_margin", clampMargin},
                        {"absurd_factor", absurdFactor}};
+        if (!preferredPlanner.empty())
+        {
+            // JSON has no infinity: a margin that never switches is the word "never".
+            const auto margin = [](double m) { return std::isinf(m) ? ordered_json("never") : ordered_json(m); };
+            ordered_json tried = ordered_json::array();
+            for (std::size_t i = 0; i < switchMarginsTried.size() && i < switchMarginTotals.size() &&
+                                    i < switchMarginConfidence.size();
+                 ++i)
+                tried.push_back({{"margin", margin(switchMarginsTried[i])},
+                                 {"validation_total_s", switchMarginTotals[i]},
+                                 {"beats_never", switchMarginConfidence[i]}});
+            j["switch"] = {{"preferred_planner", preferredPlanner},
+                           {"margin", margin(switchMargin)},
+                           {"unsolved_run_fraction", unsolvedRunFraction},
+                           {"chosen_on", "validation"},
+                           {"tried", tried}};
+        }
         return j.dump();
     }
 
@@ -325,6 +370,42 @@ namespace ompl_portfolio
         a.labelMaxSeconds = r.real(l, "labels.", "max_s", a.labelMinSeconds, 1e9);
         a.clampMargin = r.real(l, "labels.", "clamp_margin", 1.0, 1e6);
         a.absurdFactor = r.real(l, "labels.", "absurd_factor", 1.0, 1e12);
+
+        // Optional (records made before it existed take every prediction as it is).
+        if (j.contains("switch"))
+        {
+            const ordered_json &s = r.at(j, "", "switch");
+            a.preferredPlanner = r.text(s, "switch.", "preferred_planner");
+            if (a.preferredPlanner.empty())
+                r.fail("switch.preferred_planner", "must name a planner");
+            const auto margin = [&](const ordered_json &v, const std::string &field)
+            {
+                if (v.is_string() && v.get<std::string>() == "never")
+                    return std::numeric_limits<double>::infinity();
+                if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 1.0)
+                    r.fail(field, "must be a number >= 1 or \"never\"");
+                return v.get<double>();
+            };
+            a.switchMargin = margin(r.at(s, "switch.", "margin"), "switch.margin");
+            const ordered_json &unsolved = r.at(s, "switch.", "unsolved_run_fraction");
+            if (!unsolved.is_object())
+                r.fail("switch.unsolved_run_fraction", "must be an object of planner: fraction");
+            for (const auto &[planner, fraction] : unsolved.items())
+            {
+                if (!fraction.is_number() || !(fraction.get<double>() >= 0.0 && fraction.get<double>() <= 1.0))
+                    r.fail("switch.unsolved_run_fraction", "must hold fractions in [0, 1] ('" + planner + "')");
+                a.unsolvedRunFraction[planner] = fraction.get<double>();
+            }
+            const ordered_json &tried = r.at(s, "switch.", "tried");
+            if (!tried.is_array())
+                r.fail("switch.tried", "must be an array");
+            for (const ordered_json &t : tried)
+            {
+                a.switchMarginsTried.push_back(margin(r.at(t, "switch.tried.", "margin"), "switch.tried.margin"));
+                a.switchMarginTotals.push_back(r.real(t, "switch.tried.", "validation_total_s", 0.0, 1e12));
+                a.switchMarginConfidence.push_back(r.real(t, "switch.tried.", "beats_never", 0.0, 1.0));
+            }
+        }
         return a;
     }
 

@@ -404,8 +404,15 @@ namespace ompl_portfolio
                 if (!absurd.empty())
                     throw Error(absurd);
             }
+            // The ranking counts each planner's expected timeout cost and may prefer the training
+            // split's single best planner (the record's `switch`); the predicted times stay the
+            // model's own (schedule slices use them).
+            std::vector<double> rankingScores = scores;
+            if (applicability)
+                applicability->rankingScores(rankingScores, modelPlanners, predictor->predictsTime());
             // Children the model does not know go last, in the order given.
             std::vector<double> childScores(childNames.size(), std::numeric_limits<double>::infinity());
+            std::vector<double> childRanking = childScores;
             for (std::size_t i = 0; i < childNames.size(); ++i)
             {
                 const std::size_t m = indexOf(modelPlanners, childNames[i]);
@@ -419,12 +426,13 @@ namespace ompl_portfolio
                         throw Error("the model predicted an absurd time " +
                                     ompl::toString(std::exp(scores[m])) + " s for " + childNames[i]);
                     childScores[i] = scores[m];
+                    childRanking[i] = rankingScores[m];
                 }
             }
             if (std::none_of(childScores.begin(), childScores.end(),
                              [](double v) { return std::isfinite(v); }))
                 throw Error("the model predicts none of the children (" + joinPlannerNames(childNames) + ")");
-            for (std::size_t i : rankingOf(childScores))
+            for (std::size_t i : rankingOf(childRanking))
             {
                 selection.ranking.push_back(childNames[i]);
                 selection.predictedSeconds.push_back(

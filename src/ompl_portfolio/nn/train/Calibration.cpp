@@ -2,6 +2,7 @@
 #include "ompl_portfolio/nn/train/Calibration.h"
 
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/dataset/Bootstrap.h"
 #include "ompl_portfolio/dataset/LabelDatabase.h"
 #include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/graph/ProblemFeatures.h"
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace ompl_portfolio
 {
@@ -126,6 +128,103 @@ namespace ompl_portfolio
         return a;
     }
 
+    const std::vector<double> &switchMarginCandidates()
+    {
+        static const std::vector<double> margins{1.0, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0,
+                                                 std::numeric_limits<double>::infinity()};
+        return margins;
+    }
+
+    void chooseSwitchMargin(const RuntimePredictor &predictor, const RuntimeDataset &dataset,
+                            const DatasetSplit &split, Applicability &record)
+    {
+        if (split.train.empty() || split.validation.empty())
+            throw Error("choosing the switch margin needs problems on the training and the validation split");
+        const std::vector<std::string> &own = predictor.planners();
+        record.preferredPlanner = dataset.planners.at(singleBestRanking(dataset, split.train).front());
+        record.unsolvedRunFraction.clear();
+        for (std::size_t d = 0; d < dataset.planners.size(); ++d)
+        {
+            double runs = 0.0, unsolved = 0.0;
+            for (std::size_t index : split.train)
+            {
+                runs += dataset.problems[index].runs[d];
+                unsolved += dataset.problems[index].runs[d] - dataset.problems[index].solvedRuns[d];
+            }
+            record.unsolvedRunFraction[dataset.planners[d]] = runs > 0.0 ? unsolved / runs : 0.0;
+        }
+        std::vector<std::size_t> column; // predictor score index -> dataset planner
+        for (const std::string &name : own)
+        {
+            const auto it = std::find(dataset.planners.begin(), dataset.planners.end(), name);
+            if (it == dataset.planners.end())
+                throw Error("the model predicts planner '" + name + "', which the label data does not have");
+            column.push_back(static_cast<std::size_t>(it - dataset.planners.begin()));
+        }
+        std::vector<std::vector<double>> predictions; // [validation problem][own planner]
+        for (std::size_t index : split.validation)
+        {
+            std::vector<double> scores = predictor.predict(dataset.problems[index].problem->scene());
+            if (predictor.predictsTime() && !record.clampLogSeconds(scores, own).empty())
+                scores.clear(); // the planner would not use it: counts as the preferred planner
+            predictions.push_back(std::move(scores));
+        }
+        const std::size_t preferred = static_cast<std::size_t>(
+            std::find(dataset.planners.begin(), dataset.planners.end(), record.preferredPlanner) -
+            dataset.planners.begin());
+        record.switchMarginsTried = switchMarginCandidates();
+        std::vector<std::vector<double>> picked; // [margin][validation problem]: the pick's mean time
+        for (double margin : record.switchMarginsTried)
+        {
+            record.switchMargin = margin;
+            std::vector<double> times;
+            for (std::size_t k = 0; k < split.validation.size(); ++k)
+            {
+                std::vector<double> ranking = predictions[k];
+                std::size_t pick = preferred;
+                if (!ranking.empty())
+                {
+                    record.rankingScores(ranking, own, predictor.predictsTime());
+                    pick = column[static_cast<std::size_t>(std::min_element(ranking.begin(), ranking.end()) -
+                                                           ranking.begin())];
+                }
+                times.push_back(dataset.problems[split.validation[k]].meanSeconds[pick]);
+            }
+            picked.push_back(std::move(times));
+        }
+        // Paired resamples of the validation problems: how often each margin's total is below
+        // the preferred planner's alone (the last candidate, which never switches).
+        const auto resamples = bootstrapResamples(split.validation.size(), kSwitchResamples, kSwitchSeed);
+        const std::vector<double> &never = picked.back();
+        record.switchMarginTotals.clear();
+        record.switchMarginConfidence.clear();
+        for (const std::vector<double> &times : picked)
+        {
+            record.switchMarginTotals.push_back(std::accumulate(times.begin(), times.end(), 0.0));
+            std::size_t below = 0;
+            for (const std::vector<std::size_t> &draw : resamples)
+            {
+                double difference = 0.0;
+                for (std::size_t k : draw)
+                    difference += times[k] - never[k];
+                below += difference < 0.0 ? 1 : 0;
+            }
+            record.switchMarginConfidence.push_back(static_cast<double>(below) /
+                                                    static_cast<double>(resamples.size()));
+        }
+        // The lowest total among the margins that beat never switching with confidence; a larger
+        // margin wins when its total is within 1 % of that (a switch must pay clearly).
+        double lowest = record.switchMarginTotals.back();
+        for (std::size_t i = 0; i < picked.size(); ++i)
+            if (record.switchMarginConfidence[i] >= kSwitchConfidence)
+                lowest = std::min(lowest, record.switchMarginTotals[i]);
+        record.switchMargin = record.switchMarginsTried.back();
+        for (std::size_t i = 0; i + 1 < picked.size(); ++i)
+            if (record.switchMarginConfidence[i] >= kSwitchConfidence &&
+                record.switchMarginTotals[i] <= 1.01 * lowest)
+                record.switchMargin = record.switchMarginsTried[i]; // the largest such
+    }
+
     Calibration calibrateModel(const std::string &modelText, const std::string &origin,
                                const LabelDatabase &db, const std::string &stateSpace)
     {
@@ -161,6 +260,7 @@ namespace ompl_portfolio
                 : stateSpaceName(
                       *dataset.problems[split.train.front()].problem->planningContext().si->getStateSpace());
         result.record = calibrateApplicability(dataset, split, space);
+        chooseSwitchMargin(*predictor, dataset, split, result.record);
         result.modelText = withApplicability(modelText, result.record, origin);
         predictorFromText(result.modelText, origin); // the written document must load as the same model
         result.testProblems = split.test.size();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "ompl_portfolio/eval/Bootstrap.h"
+#include "ompl_portfolio/dataset/Bootstrap.h"
 #include "ompl_portfolio/core/Error.h"
 
 #include <gtest/gtest.h>
