@@ -202,6 +202,7 @@ add_library(ompl_portfolio_tools SHARED
   src/ompl_portfolio/problems/ArmGenerator.cpp
   src/ompl_portfolio/problems/ArmPicture.cpp
   src/ompl_portfolio/problems/ArmMoveIt.cpp
+  src/ompl_portfolio/problems/SensedProblem.cpp
   src/ompl_portfolio/dataset/LabelDatabase.cpp
   src/ompl_portfolio/dataset/AslibScenario.cpp
   src/ompl_portfolio/dataset/DatasetSummary.cpp

@@ -10,6 +10,7 @@
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "ompl_portfolio/planning/RacePlanner.h"
 #include "ompl_portfolio/problems/Nav2dFamily.h"
+#include "ompl_portfolio/problems/SensedProblem.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -20,6 +21,34 @@ namespace ompl_portfolio::cli
 {
     namespace
     {
+        /// How many of `problems` (dataset indices) `record` puts outside (its own state space).
+        std::size_t countOutside(const Applicability &record, const RuntimeDataset &dataset,
+                                 const std::vector<std::size_t> &problems)
+        {
+            std::size_t outside = 0;
+            for (std::size_t i : problems)
+                outside += record.outsideReason(dataset.problems[i].problem->scene(), record.stateSpace).empty() ? 0 : 1;
+            return outside;
+        }
+
+        /// `row` as a PortfolioPlanner would pick: on the problems `record` puts outside, its
+        /// fallback planner (the model's single best) instead of the model's choice.
+        MethodScores withFallbackOutside(const MethodScores &row, const Applicability &record,
+                                         const std::string &fallback, const RuntimeDataset &dataset,
+                                         const std::vector<std::size_t> &problems)
+        {
+            MethodScores m = row;
+            m.name = row.name + " with fallback";
+            m.ranksProblems = false; // fallback rows hold ranks, not times
+            m.table2Note = "picks, not times: the model's row where the applicability record accepts the "
+                           "scene, the fallback planner where it does not";
+            for (std::size_t k = 0; k < problems.size(); ++k)
+                if (!record.outsideReason(dataset.problems[problems[k]].problem->scene(), record.stateSpace).empty())
+                    for (std::size_t p = 0; p < dataset.planners.size(); ++p)
+                        m.scores[k][p] = dataset.planners[p] == fallback ? -1.0 : 1.0;
+            return m;
+        }
+
         /// A row label for a model file: its stem, made unique.
         std::string uniqueName(const std::string &path, const std::vector<MethodScores> &methods)
         {
@@ -51,6 +80,7 @@ namespace ompl_portfolio::cli
             std::string split{"test"};
             std::string execution;
             bool mirrorAverage{false};
+            bool sensed{false};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -92,6 +122,11 @@ namespace ompl_portfolio::cli
                       "nav2d: also score each model made mirror-invariant by construction, the mean of "
                       "its scores over the problem and its three mirror images (a row 'NAME (mirror "
                       "mean)')");
+        cmd->add_flag("--sensed", o->sensed,
+                      "Also score each model on the held-out problems as a simulated depth camera sees "
+                      "them (3 viewpoints, 320 x 240, 2 mm noise, seed 1; octree and segmentation at their "
+                      "defaults, an arm's self filter): a row 'NAME (sensed)', picks scored with the true "
+                      "labels");
         cmd->callback(
             [o]
             {
@@ -173,7 +208,7 @@ namespace ompl_portfolio::cli
                                 std::to_string(o->resamples) + " --table3-planner " + o->table3Planner +
                                 (o->split == "test" ? "" : " --split " + o->split) +
                                 (o->execution.empty() ? "" : " --execution " + o->execution) +
-                                (o->mirrorAverage ? " --mirror-average" : "");
+                                (o->mirrorAverage ? " --mirror-average" : "") + (o->sensed ? " --sensed" : "");
                 if (execution)
                     compareWithLabels(*execution, dataset, split.test);
                 if (o->mirrorAverage)
@@ -197,6 +232,20 @@ namespace ompl_portfolio::cli
                 single.source.clear();
                 single.table2Note = "one fixed planner, no opinion on problems";
                 methods.push_back(std::move(single));
+                // The held-out problems as a depth sensor shows them (labels and planning unchanged).
+                std::optional<RuntimeDataset> sensed;
+                if (o->sensed)
+                {
+                    std::fprintf(stderr, "evaluate: sensing %zu held-out scenes\n", split.test.size());
+                    sensed = dataset;
+                    for (std::size_t i : split.test)
+                    {
+                        const ProblemPtr &problem = dataset.problems[i].problem;
+                        sensed->problems[i].problem =
+                            withSensedObstacles(problem, senseProblem(*problem, SensingParameters()).obstacles);
+                    }
+                }
+                std::vector<MethodScores> sensedRows, calibratedRows;
                 // Every model row with its predictor, for the symmetry section.
                 std::vector<std::unique_ptr<MirrorAveragedPredictor>> averaged;
                 std::vector<std::pair<const RuntimePredictor *, std::size_t>> modelRows; // predictor, record
@@ -214,15 +263,36 @@ namespace ompl_portfolio::cli
                             "problem, not problems";
                     modelNames.push_back(scores.name);
                     modelRows.emplace_back(predictors[m].get(), m);
-                    const std::string name = scores.name;
-                    methods.push_back(std::move(scores));
-                    Applicability record;
-                    if (applicabilityOfModel(readFile(records[m].path, "model"), records[m].path, record) &&
-                        !record.preferredPlanner.empty())
+                    const std::string name = scores.name, note = scores.table2Note;
+                    if (records[m].hasSwitch())
+                        calibratedRows.push_back(withCalibratedRanking(scores, records[m].applicability, dataset.planners));
+                    if (sensed)
                     {
-                        MethodScores calibrated = withCalibratedRanking(methods.back(), record, dataset.planners);
-                        methods.push_back(std::move(calibrated));
+                        MethodScores seen = scoreWithPredictor(*predictors[m], records[m].path, *sensed,
+                                                               split.test, o->repetitions);
+                        seen.name = name + " (sensed)";
+                        seen.kind = records[m].kind;
+                        seen.task = records[m].task;
+                        seen.table2Note = note;
+                        if (records[m].hasSwitch())
+                            calibratedRows.push_back(
+                                withCalibratedRanking(seen, records[m].applicability, dataset.planners));
+                        std::optional<MethodScores> safe;
+                        if (records[m].hasApplicability)
+                            safe = withFallbackOutside(seen, records[m].applicability,
+                                                       predictors[m]->singleBestPlanner(), *sensed, split.test);
+                        sensedRows.push_back(std::move(seen));
+                        if (safe)
+                            sensedRows.push_back(std::move(*safe));
+                        if (records[m].hasApplicability)
+                            setup.notes.push_back(
+                                std::to_string(countOutside(records[m].applicability, *sensed, split.test)) + " of " +
+                                                  std::to_string(split.test.size()) +
+                                                  " sensed scenes are outside the applicability record of '" +
+                                                  records[m].path + "' (a PortfolioPlanner falls back there; "
+                                                  "the sensed rows score the model's picks anyway)");
                     }
+                    methods.push_back(std::move(scores));
                     if (!o->mirrorAverage)
                         continue;
                     averaged.push_back(std::make_unique<MirrorAveragedPredictor>(*predictors[m]));
@@ -231,11 +301,15 @@ namespace ompl_portfolio::cli
                     mean.name = name + " (mirror mean)";
                     mean.kind = records[m].kind;
                     mean.task = records[m].task;
-                    mean.table2Note = methods.back().table2Note; // the same for every row of the model
+                    mean.table2Note = note;
                     modelNames.push_back(mean.name);
                     modelRows.emplace_back(averaged.back().get(), m);
                     methods.push_back(std::move(mean));
                 }
+                for (MethodScores &row : sensedRows)
+                    methods.push_back(std::move(row));
+                for (MethodScores &row : calibratedRows)
+                    methods.push_back(std::move(row));
                 const LeastObstaclesPredictor fewest(dataset.planners);
                 MethodScores least = scoreWithPredictor(fewest, "", dataset, split.test, o->repetitions);
                 least.name = "Least obstacles";

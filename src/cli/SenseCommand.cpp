@@ -5,6 +5,7 @@
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/problems/ArmMoveIt.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
+#include "ompl_portfolio/problems/SensedProblem.h"
 #include "ompl_portfolio/scene/Octree.h"
 #include "ompl_portfolio/scene/SensedScene.h"
 
@@ -135,18 +136,10 @@ namespace ompl_portfolio::cli
                 {
                     const Scene scene = problem->scene();
                     // An arm filters itself out of its scans (senseArmWorld's self filter).
-                    ScanFilter selfFilter;
-                    if (const auto *arm = dynamic_cast<const ArmFamilyProblem *>(problem.get()))
-                        selfFilter = [arm](std::vector<DepthScan> &scans)
-                        {
-                            robot::removeRobotPoints(scans, arm->robot().model,
-                                                     arm->fullConfiguration(arm->start()),
-                                                     robot::kDefaultSelfFilterPadding);
-                        };
-                    const SensedScene sensed = senseAndSegment(
-                        scene, sensing,
+                    const SensedScene sensed = senseProblem(
+                        *problem, sensing,
                         o->resolution > 0.0 ? std::optional<double>(o->resolution) : std::nullopt,
-                        segmentation, selfFilter);
+                        segmentation);
                     std::string name = problem->id();
                     for (char &c : name)
                         if (c == '/' || c == '\\')

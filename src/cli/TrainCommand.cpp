@@ -120,10 +120,12 @@ namespace ompl_portfolio::cli
         cmd->add_option("--grid-samples", o->fc.grid.samples, "fc: sample points per grid cell and axis")
             ->capture_default_str();
         cmd->add_option("--augment", o->augment,
-                        "gnn, fc: extra training examples; mirror (nav2d only) adds the three mirror images "
-                        "of every training problem (about the workspace centre in x, in y, and both) with "
-                        "its labels; validation and test problems are never mirrored")
-            ->check(CLI::IsMember({"none", "mirror"}))
+                        "gnn, fc: extra training examples, with the problem's labels; mirror (nav2d only) "
+                        "adds the three mirror images of every training problem (about the workspace centre "
+                        "in x, in y, and both); sensed adds every training problem as a simulated depth camera "
+                        "shows it (the obstacles segmented from an octree of its scans); mirror+sensed both; "
+                        "validation and test problems are never augmented")
+            ->check(CLI::IsMember({"none", "mirror", "sensed", "mirror+sensed"}))
             ->capture_default_str();
         cmd->add_option("--k", o->train.graph.k, "Neighbours per node")->capture_default_str();
         cmd->add_option("--epochs", o->train.epochs, "Maximum epochs")->capture_default_str();
@@ -156,8 +158,8 @@ namespace ompl_portfolio::cli
                 options.globalBranch = branch[0];
                 options.augmentation = augmentationFromString(o->augment);
                 if (options.augmentation != Augmentation::None && o->model == "trees")
-                    throw Error("--augment is for --model gnn or fc: the trees' hand-made features do not "
-                                "change under a mirror");
+                    throw Error("--augment is for --model gnn or fc, not trees (their trainer fits the problems as "
+                                "they are)");
                 options.onEpoch = [](const EpochReport &r)
                 {
                     std::printf("epoch %3d  train loss %.4f  val loss %.4f  val selected %.3f s  val "
@@ -170,10 +172,11 @@ namespace ompl_portfolio::cli
                 const RuntimeDataset dataset = loadDataset(db, o->planners);
                 if (dataset.problems.empty())
                     throw Error("label database '" + o->db + "' has no labelled problems for these planners");
-                if (options.augmentation == Augmentation::Mirror)
+                if (options.augmentation == Augmentation::Mirror ||
+                    options.augmentation == Augmentation::MirrorAndSensed)
                     for (const LabelledProblem &lp : dataset.problems)
                         if (lp.problem->family() != "nav2d")
-                            throw Error("--augment mirror needs nav2d problems; label database '" + o->db +
+                            throw Error("--augment " + o->augment + " needs nav2d problems; label database '" + o->db +
                                         "' holds problem '" + lp.problem->id() + "' of family '" +
                                         lp.problem->family() + "'");
                 const Scene first = dataset.problems.front().problem->scene();
@@ -218,10 +221,9 @@ namespace ompl_portfolio::cli
                 const TrainResult result = trainGnn(dataset, options);
                 result.model.save(o->out);
                 const std::string images =
-                    options.augmentation == Augmentation::Mirror
-                        ? " (+ " + std::to_string(kMirrors.size() * result.split.train.size()) +
-                              " mirror images)"
-                        : "";
+                    options.augmentation == Augmentation::None
+                        ? ""
+                        : " (" + std::string(toString(options.augmentation)) + " augmentation)";
                 std::printf("trained on %zu problems%s (%zu validation, %zu test) in %.1f s, %.0f graphs/s; "
                             "wrote %s\n",
                             result.split.train.size(), images.c_str(), result.split.validation.size(),

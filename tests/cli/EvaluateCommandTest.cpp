@@ -365,3 +365,20 @@ TEST(EvaluateCommand, ReportsMirrorSymmetryAndAMirrorAveragedRow)
     const std::string report = readFile(dir.file("v/report.md"), "report");
     EXPECT_NE(report.find("## Mirror symmetry"), std::string::npos);
 }
+
+// --sensed scores every model again on the held-out scenes as the depth camera sees them.
+TEST(EvaluateCommand, SensedRowsScoreThePredictionsFromSensedScenesWithTheTrueLabels)
+{
+    TempDirectory dir;
+    const std::string db = dir.file("small.db");
+    makeDatabase(db, 20, {"RRT", "RRTConnect", "TRRT", "LazyRRT"});
+    const ProcessResult r = runCli({"evaluate", "--db", db, "--models", kTrees, "--out", dir.file("s"), "--json",
+                                    "--resamples", "20", "--timing-repetitions", "1", "--sensed"});
+    ASSERT_TRUE(r.exited && r.exitCode == 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j["table1"].contains("nav2d_trees (sensed)")) << r.out;
+    EXPECT_EQ(j["table1"]["nav2d_trees (sensed)"]["total_s"].is_number(), true);
+    ASSERT_TRUE(j["table1"].contains("nav2d_trees (sensed) with fallback")) << r.out;
+    EXPECT_NE(j["command"].get<std::string>().find("--sensed"), std::string::npos);
+    EXPECT_NE(j.dump().find("sensed scenes are outside the applicability record of"), std::string::npos);
+}

@@ -51,6 +51,9 @@ TEST(Augmentation, NamesRoundTripAndUnknownNamesAreErrors)
     EXPECT_EQ(augmentationFromString("mirror"), Augmentation::Mirror);
     EXPECT_STREQ(toString(Augmentation::Mirror), "mirror");
     EXPECT_STREQ(toString(Augmentation::None), "none");
+    for (Augmentation a : {Augmentation::Sensed, Augmentation::MirrorAndSensed})
+        EXPECT_EQ(augmentationFromString(toString(a)), a);
+    EXPECT_STREQ(toString(Augmentation::MirrorAndSensed), "mirror+sensed");
     try
     {
         augmentationFromString("rotate");
@@ -60,6 +63,29 @@ TEST(Augmentation, NamesRoundTripAndUnknownNamesAreErrors)
     {
         EXPECT_NE(std::string(e.what()).find("'rotate'"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("mirror"), std::string::npos) << e.what();
+    }
+}
+
+// A sensed copy sees the segmented obstacles and keeps the labels and the true planning problem.
+TEST(Augmentation, SensedAddsEveryTrainingProblemAsTheCameraShowsIt)
+{
+    const RuntimeDataset d = generatedDataset(10);
+    const DatasetSplit split = splitByProblem(d, 1);
+    const AugmentedExamples e = augmentedExamples(d, split, Augmentation::MirrorAndSensed);
+    ASSERT_EQ(e.split.train.size(), 5 * split.train.size()); // the original, 3 images, 1 sensed copy
+    EXPECT_EQ(e.split.validation, split.validation);
+    EXPECT_EQ(e.split.test, split.test);
+    for (std::size_t k = 0; k < split.train.size(); ++k)
+    {
+        const LabelledProblem &original = d.problems[split.train[k]];
+        const LabelledProblem &seen = e.dataset.problems[e.split.train[split.train.size() + 4 * k + 3]];
+        EXPECT_EQ(seen.problem->id(), original.problem->id());
+        EXPECT_EQ(seen.meanSeconds, original.meanSeconds);
+        EXPECT_EQ(seen.problem->toJsonLine(), original.problem->toJsonLine());
+        EXPECT_NE(sceneFingerprint(seen.problem->scene()), sceneFingerprint(original.problem->scene()));
+        for (const WorkspaceObject &object : seen.problem->scene().objects)
+            if (object.kind == ObjectKind::Obstacle)
+                EXPECT_EQ(object.name.rfind("voxels/", 0), 0u) << object.name;
     }
 }
 

@@ -227,6 +227,11 @@ namespace
         EXPECT_EQ(sensed.count(ObjectKind::Obstacle), world->obstacles.size());
         EXPECT_EQ(sensed.count(ObjectKind::ActiveLink), truth.count(ObjectKind::ActiveLink));
         EXPECT_EQ(sensed.count(ObjectKind::InactiveLink), truth.count(ObjectKind::InactiveLink));
+        // Still an arm scene with its joint vectors, so an arm model fits it as it fits the truth.
+        ASSERT_TRUE(sensed.robot.has_value());
+        EXPECT_EQ(sceneKind(sensed), sceneKind(truth));
+        EXPECT_EQ(sensed.robot->start, truth.robot->start);
+        EXPECT_EQ(sensed.robot->goal, truth.robot->goal);
         for (const WorkspaceObject &object : sensed.objects)
             if (object.kind == ObjectKind::Obstacle)
             {

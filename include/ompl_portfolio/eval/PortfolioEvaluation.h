@@ -28,9 +28,15 @@ namespace ompl_portfolio
         double testFraction{0.0}, validationFraction{0.0};
         std::string dataFingerprint;
         std::vector<std::string> planners;
+        /// Its `applicability` section, if it has one (hasApplicability).
+        bool hasApplicability{false};
+        Applicability applicability;
+        /// The section has a `switch` (calibrated ranking: withCalibratedRanking).
+        bool hasSwitch() const { return hasApplicability && !applicability.preferredPlanner.empty(); }
     };
 
-    /// Read `path`'s record; throws Error naming the file and the missing or malformed field.
+    /// Read `path`'s record (and applicability section); throws Error naming the file and the
+    /// missing or malformed field.
     ModelRecord readModelRecord(const std::string &path);
 
     /// Throws Error (one line naming both files and both values) unless every record has the split

@@ -36,6 +36,11 @@ namespace ompl_portfolio
                                                        const SegmentationParameters &segmentation = {},
                                                        int dimension = 3);
 
+    /// `scene` with its obstacles replaced by `obstacles`, which go before the first GoalPose
+    /// object (after everything if there is none); dimension, bounds and an arm's robot query
+    /// (Scene::robot) are kept. What OctomapSceneProvider makes of its robot's scene.
+    Scene withObstacles(Scene scene, const std::vector<WorkspaceObject> &obstacles);
+
     /// The scene of a problem whose obstacles come from an octree: the moving objects come
     /// from `robot` (a provider for the same problems - e.g. a RigidBodySceneProvider with no
     /// obstacles gives the body at start and goal; an arm's provider its links), its obstacles

@@ -99,6 +99,7 @@ namespace ompl_portfolio
         r.validationFraction = t["validation_fraction"].get<double>();
         if (t.contains("data_fingerprint") && t["data_fingerprint"].is_string())
             r.dataFingerprint = t["data_fingerprint"].get<std::string>();
+        r.hasApplicability = applicabilityOfModel(text, path, r.applicability);
         return r;
     }
 

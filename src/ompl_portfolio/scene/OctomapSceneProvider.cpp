@@ -50,27 +50,30 @@ namespace ompl_portfolio
             throw Error("octomap scene provider: an octree world and a robot provider are required");
     }
 
-    Scene OctomapSceneProvider::sceneFor(const ompl::base::ProblemDefinition &pdef) const
+    Scene withObstacles(Scene scene, const std::vector<WorkspaceObject> &obstacles)
     {
-        Scene robot = robot_->sceneFor(pdef);
-        Scene scene;
-        scene.dimension = robot.dimension;
-        scene.bounds = robot.bounds;
+        std::vector<WorkspaceObject> objects;
         bool placed = false;
-        for (WorkspaceObject &object : robot.objects)
+        for (WorkspaceObject &object : scene.objects)
         {
             if (object.kind == ObjectKind::Obstacle)
                 continue;
             if (object.kind == ObjectKind::GoalPose && !placed)
             {
-                scene.objects.insert(scene.objects.end(), world_->obstacles.begin(), world_->obstacles.end());
+                objects.insert(objects.end(), obstacles.begin(), obstacles.end());
                 placed = true;
             }
-            scene.objects.push_back(std::move(object));
+            objects.push_back(std::move(object));
         }
         if (!placed)
-            scene.objects.insert(scene.objects.end(), world_->obstacles.begin(), world_->obstacles.end());
-        return scene;
+            objects.insert(objects.end(), obstacles.begin(), obstacles.end());
+        scene.objects = std::move(objects);
+        return scene; // dimension, bounds and an arm's robot query stay the robot's
+    }
+
+    Scene OctomapSceneProvider::sceneFor(const ompl::base::ProblemDefinition &pdef) const
+    {
+        return withObstacles(robot_->sceneFor(pdef), world_->obstacles);
     }
 
     void registerOctomapSceneProvider(std::shared_ptr<const OctomapSceneProvider> provider)
