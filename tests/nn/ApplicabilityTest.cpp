@@ -327,6 +327,36 @@ TEST(Applicability, TheSwitchMarginIsChosenOnValidationAndOnlyWhereSwitchingClea
     EXPECT_EQ(Applicability::fromJsonText(j.dump(), "m.json").switchMargin, 1.0);
 }
 
+// A model trained on sensed copies gets a record that knows sensed scenes.
+TEST(Applicability, CalibrationExamplesCarryTheTrainingAugmentationToTheValidationSideToo)
+{
+    Calibrated c;
+    for (std::size_t i = 0; i < 12; ++i)
+        c.dataset.problems.push_back(shared().dataset.problems[i]);
+    c.dataset.planners = shared().dataset.planners;
+    c.dataset.timeoutSeconds = 1.0;
+    c.split.train = {0, 1, 2, 3, 4, 5, 6, 7};
+    c.split.validation = {8, 9};
+    c.split.test = {10, 11};
+    const AugmentedExamples plain = calibrationExamples(c.dataset, c.split, Augmentation::None);
+    EXPECT_EQ(plain.split.train, c.split.train);
+    EXPECT_EQ(plain.split.validation, c.split.validation);
+    EXPECT_TRUE(plain.split.test.empty());
+
+    const AugmentedExamples sensed = calibrationExamples(c.dataset, c.split, Augmentation::Sensed);
+    ASSERT_EQ(sensed.split.train.size(), 16U);
+    ASSERT_EQ(sensed.split.validation.size(), 4U);
+    EXPECT_TRUE(sensed.split.test.empty());
+    const auto &copy = sensed.dataset.problems[sensed.split.validation[2]];
+    EXPECT_EQ(copy.problem->id(), c.dataset.problems[8].problem->id());
+    EXPECT_NE(sceneFingerprint(copy.problem->scene()), sceneFingerprint(c.dataset.problems[8].problem->scene()));
+    // Every example, sensed or not, is inside the record made from them.
+    const Applicability record = calibrateApplicability(sensed.dataset, sensed.split);
+    EXPECT_EQ(record.trainProblems, 16U);
+    for (std::size_t i : sensed.split.validation)
+        EXPECT_EQ(record.outsideReason(sensed.dataset.problems[i].problem->scene(), "SE2"), "") << i;
+}
+
 TEST(Applicability, AddedToAModelFileWithoutChangingItsPredictions)
 {
     const GnnModel model = smallModel();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ompl_portfolio/nn/Applicability.h"
+#include "ompl_portfolio/nn/train/Augmentation.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +23,14 @@ namespace ompl_portfolio
                                          const std::string &stateSpace = "SE2");
 
     class RuntimePredictor;
+
+    /// The examples an applicability record of a model trained with `augmentation` is
+    /// calibrated on: its training examples (augmentedExamples) and the validation problems with
+    /// the same augmentation's copies, so a scene like those the model was trained on (a sensed
+    /// scene, for Augmentation::Sensed) is inside. The split's test side is left out. For
+    /// Augmentation::None, `dataset` and `split` without the test side.
+    AugmentedExamples calibrationExamples(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                          Augmentation augmentation);
 
     /// The margins chooseSwitchMargin() tries (the last, infinity, never switches).
     const std::vector<double> &switchMarginCandidates();
@@ -58,7 +67,8 @@ namespace ompl_portfolio
     /// Adds an applicability record to a trained model (any kind) without touching its weights:
     /// reloads the model's training data from `db` (its planners; the data fingerprint must match
     /// the model's training record), re-makes the model's split (its seed and fractions) and
-    /// calibrates on it (calibrateApplicability(), then chooseSwitchMargin()). An empty `stateSpace` is the training problems' own (stateSpaceName()).
+    /// calibrates on it: calibrateApplicability() on calibrationExamples() of the model's
+    /// `training.augment` (none if absent), then chooseSwitchMargin() on the problems as they are. An empty `stateSpace` is the training problems' own (stateSpaceName()).
     /// Throws Error naming the model or the database.
     Calibration calibrateModel(const std::string &modelText, const std::string &origin,
                                const LabelDatabase &db, const std::string &stateSpace = "");

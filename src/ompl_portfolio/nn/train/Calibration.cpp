@@ -128,6 +128,26 @@ namespace ompl_portfolio
         return a;
     }
 
+    AugmentedExamples calibrationExamples(const RuntimeDataset &dataset, const DatasetSplit &split,
+                                          Augmentation augmentation)
+    {
+        AugmentedExamples examples = augmentedExamples(dataset, split, augmentation);
+        examples.split.test.clear();
+        if (augmentation == Augmentation::None)
+            return examples;
+        // The validation problems' copies: made as training copies of a split whose training side
+        // is the validation side, then appended after the training copies.
+        DatasetSplit validationAsTrain;
+        validationAsTrain.train = split.validation;
+        const AugmentedExamples copies = augmentedExamples(dataset, validationAsTrain, augmentation);
+        for (std::size_t k = split.validation.size(); k < copies.split.train.size(); ++k)
+        {
+            examples.split.validation.push_back(examples.dataset.problems.size());
+            examples.dataset.problems.push_back(copies.dataset.problems[copies.split.train[k]]);
+        }
+        return examples;
+    }
+
     const std::vector<double> &switchMarginCandidates()
     {
         static const std::vector<double> margins{1.0, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0,
@@ -259,7 +279,11 @@ namespace ompl_portfolio
                 ? stateSpace
                 : stateSpaceName(
                       *dataset.problems[split.train.front()].problem->planningContext().si->getStateSpace());
-        result.record = calibrateApplicability(dataset, split, space);
+        Augmentation augmentation = Augmentation::None;
+        if (training.contains("augment"))
+            augmentation = augmentationFromString(r.string(training, "augment", "training."));
+        const AugmentedExamples examples = calibrationExamples(dataset, split, augmentation);
+        result.record = calibrateApplicability(examples.dataset, examples.split, space);
         chooseSwitchMargin(*predictor, dataset, split, result.record);
         result.modelText = withApplicability(modelText, result.record, origin);
         predictorFromText(result.modelText, origin); // the written document must load as the same model
