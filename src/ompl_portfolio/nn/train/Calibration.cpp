@@ -281,7 +281,17 @@ namespace ompl_portfolio
                       *dataset.problems[split.train.front()].problem->planningContext().si->getStateSpace());
         Augmentation augmentation = Augmentation::None;
         if (training.contains("augment"))
-            augmentation = augmentationFromString(r.string(training, "augment", "training."));
+        {
+            const std::string name = r.string(training, "augment", "training.");
+            try
+            {
+                augmentation = augmentationFromString(name);
+            }
+            catch (const Error &e)
+            {
+                r.fail(std::string("field 'training.augment': ") + e.what());
+            }
+        }
         const AugmentedExamples examples = calibrationExamples(dataset, split, augmentation);
         result.record = calibrateApplicability(examples.dataset, examples.split, space);
         chooseSwitchMargin(*predictor, dataset, split, result.record);
