@@ -84,7 +84,9 @@ add_custom_command(
 # Further models compiled in beside the default (an arm model, say): the PortfolioPlanner picks
 # among them by the scene kinds and state space of their applicability records
 # (nn/ModelRegistry.h), so each must have one.
-set(OMPL_PORTFOLIO_COMPILED_MODELS "" CACHE STRING
+# The default compiles in the arm model (Fetch arm and Panda, data/arm/labels.db). A build
+# directory configured before keeps its cached value: pass -DOMPL_PORTFOLIO_COMPILED_MODELS=...
+set(OMPL_PORTFOLIO_COMPILED_MODELS "models/arm_gnn_regress.json" CACHE STRING
   "Further model files (;-separated, relative to the source tree) compiled in beside the default")
 set(compiled_model_sources "")
 set(compiled_model_declarations "")

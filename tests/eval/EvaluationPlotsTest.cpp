@@ -5,9 +5,12 @@
 #include "support/Problems.h"
 #include "support/XmlCheck.h"
 
+#include <nlohmann/json.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 using namespace ompl_portfolio;
 using test::occurrences;
@@ -54,9 +57,13 @@ namespace
 
     /// The regressor picks B everywhere: right on p0 (saves 0.1 s against the SBS) and p2 (saves
     /// 0.6 s), wrong on p1 (regret 0.3 s). The classifier, listed first, always picks A.
-    EvaluationReport handReport()
+    /// `families` empty: the nav2d problems as they are; else problem i's line names scene family
+    /// families[i] (as arm problem lines do).
+    EvaluationReport handReport(const std::vector<std::string> &families = {})
     {
-        const RuntimeDataset d = handDataset();
+        RuntimeDataset d = handDataset();
+        for (std::size_t i = 0; i < families.size(); ++i)
+            d.problems[i].problem = std::make_shared<test::InSceneFamily>(d.problems[i].problem, families[i]);
         DatasetSplit split;
         split.train = {4, 5};
         split.test = {0, 1, 2, 3};
@@ -166,4 +173,50 @@ TEST(EvaluationPlots, RejectsInconsistentReports)
     r.table1.rows[0].picks.pop_back();
     EXPECT_THROW(evaluationPlots(r), Error);
     EXPECT_EQ(fileNamePart("GNN #2 (a/b).json"), "GNN__2__a_b_.json");
+}
+
+TEST(EvaluationBySceneFamily, TableIPerFamilyAndOneDrawingPerFamily)
+{
+    // Held-out p0, p1 in "shelf", p2 in "table" (p3 unsolvable); the SBS is A for both families.
+    const EvaluationReport r = handReport({"shelf", "shelf", "table", "table", "shelf", "table"});
+    const std::vector<FamilySelection> families = selectionByFamily(r);
+    ASSERT_EQ(families.size(), 2U);
+    EXPECT_EQ(families[0].family, "shelf");
+    EXPECT_EQ(families[0].problems, 2U);
+    EXPECT_NEAR(families[0].sbsSeconds, 0.5, 1e-12);
+    EXPECT_NEAR(families[0].oracleSeconds, 0.4, 1e-12);
+    EXPECT_NEAR(families[0].totalSeconds[2], 0.7, 1e-12) << "the GNN picks B on both";
+    EXPECT_NEAR(families[0].gapClosed[2], -2.0, 1e-9);
+    EXPECT_EQ(families[1].family, "table");
+    EXPECT_NEAR(families[1].gapClosed[2], 1.0, 1e-9);
+    EXPECT_NEAR(families[1].gapClosed[1], 1.0, 1e-9) << "the oracle";
+
+    const std::string md = evaluationMarkdown(r);
+    EXPECT_NE(md.find("## Table I by scene family"), std::string::npos) << md;
+    EXPECT_NE(md.find("| method | shelf | table | all |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| gnn | -2.000 | 1.000 | "), std::string::npos) << md;
+    const auto j = nlohmann::json::parse(evaluationJson(r));
+    EXPECT_NEAR(j["table1_by_scene_family"]["shelf"]["methods"]["gnn"]["gap_closed"].get<double>(), -2.0,
+                1e-9);
+    EXPECT_EQ(j["table1_by_scene_family"]["table"]["problems"].get<int>(), 1);
+
+    // Per family, the problem where the GNN's pick and the SBS differ most: p1 (0.6 against 0.3,
+    // a wrong pick) and p2, the table's only one.
+    const std::vector<IllustrativeProblem> chosen = familyProblems(r, 2);
+    ASSERT_EQ(chosen.size(), 2U);
+    EXPECT_EQ(chosen[0].solvable, 1U);
+    EXPECT_FALSE(chosen[0].right);
+    EXPECT_EQ(chosen[1].solvable, 2U);
+    EXPECT_TRUE(chosen[1].right);
+    const std::vector<EvaluationPlot> plots = evaluationPlots(r);
+    const std::string &drawn = plotNamed(plots, "scene_families.svg").svg;
+    EXPECT_EQ(xmlProblem(drawn), "");
+    EXPECT_NE(drawn.find(">p1: wrong (picks B)</text>"), std::string::npos);
+    EXPECT_NE(drawn.find(">p2: right (picks B)</text>"), std::string::npos);
+    EXPECT_NE(md.find("![scene_families.svg](scene_families.svg)"), std::string::npos);
+
+    // One family (or none, nav2d): no breakdown, no drawing.
+    EXPECT_TRUE(selectionByFamily(handReport({"shelf", "shelf", "shelf", "shelf"})).empty());
+    EXPECT_TRUE(familyProblems(handReport(), 2).empty());
+    EXPECT_EQ(evaluationMarkdown(handReport()).find("by scene family"), std::string::npos);
 }

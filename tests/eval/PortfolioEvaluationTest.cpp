@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 
 using namespace ompl_portfolio;
 
@@ -123,8 +125,11 @@ TEST(SelectionTable, TheCalibratedRowKeepsTheSingleBestUnlessAnotherIsClearlyFas
 {
     const RuntimeDataset d = handDataset();
     // Log times: B predicted 1.65 x faster on p0, 20 x on p1, 1.5 x on p2.
-    MethodScores model = method("M", {{std::log(0.33), std::log(0.2)}, {std::log(2.0), std::log(0.1)},
-                                      {std::log(0.6), std::log(0.4)}, {0.0, 0.0}},
+    MethodScores model = method("M",
+                                {{std::log(0.33), std::log(0.2)},
+                                 {std::log(2.0), std::log(0.1)},
+                                 {std::log(0.6), std::log(0.4)},
+                                 {0.0, 0.0}},
                                 0.05, true);
     Applicability record;
     record.preferredPlanner = "A";
@@ -136,7 +141,7 @@ TEST(SelectionTable, TheCalibratedRowKeepsTheSingleBestUnlessAnotherIsClearlyFas
     EXPECT_FALSE(preferring.ranksProblems); // its scores are no longer times
     const std::vector<MethodScores> methods{oracleScores(d, handSplit().test), model, preferring};
     const SelectionTable t = selectionTable(d, handSplit(), methods, EvaluationOptions{});
-    EXPECT_NEAR(row(t, "M").totalSeconds, 0.1 + 0.6 + 0.4, 1e-12);               // B, B, B
+    EXPECT_NEAR(row(t, "M").totalSeconds, 0.1 + 0.6 + 0.4, 1e-12);                        // B, B, B
     EXPECT_NEAR(row(t, "M (calibrated, margin 2)").totalSeconds, 0.2 + 0.6 + 1.0, 1e-12); // A, B, A
 }
 
@@ -168,7 +173,8 @@ TEST(SelectionTable, NoiseCeilingPicksByOneHalfAndScoresOnTheOther)
     EXPECT_LE(m.fractionOfCeiling.interval.low, m.fractionOfCeiling.interval.high);
     // A covered problem without halves leaves the table without a ceiling.
     d.problems[1].secondHalfSeconds.clear();
-    EXPECT_TRUE(std::isnan(selectionTable(d, handSplit(), {handMethod()}, EvaluationOptions{}).noiseCeiling.value));
+    EXPECT_TRUE(
+        std::isnan(selectionTable(d, handSplit(), {handMethod()}, EvaluationOptions{}).noiseCeiling.value));
 }
 
 TEST(SelectionTable, SingleBestClosesNothingAndPaysPar10ForItsTimeouts)
@@ -436,8 +442,8 @@ TEST(TampTable, JsonAndMarkdown)
     DatasetSplit split;
     split.train = {0, 1};
     split.test = kTampTest;
-    const EvaluationReport report = evaluatePortfolio(
-        d, split, {oracleScores(d, kTampTest), tampRegressor()}, EvaluationSetup{}, options);
+    const EvaluationReport report = evaluatePortfolio(d, split, {oracleScores(d, kTampTest), tampRegressor()},
+                                                      EvaluationSetup{}, options);
     const auto j = nlohmann::json::parse(evaluationJson(report));
     EXPECT_NEAR(j["table3"]["Oracle"]["total_s"].get<double>(), 0.6, 1e-12);
     EXPECT_NEAR(j["table3"]["regressor"]["total_s"].get<double>(), 1.5, 1e-12);
@@ -454,4 +460,41 @@ TEST(TampTable, JsonAndMarkdown)
     EXPECT_NE(md.find("## Table III"), std::string::npos);
     EXPECT_NE(md.find("| regressor | 1.500 (2.50) |"), std::string::npos) << md;
     EXPECT_NE(md.find("p6"), std::string::npos) << "the problem in no cell is named";
+}
+
+TEST(TampTable, ProblemsOfFamiliesWithoutCellsAreCountedAndAnAllArmSplitSaysNotApplicable)
+{
+    RuntimeDataset d = tampDataset();
+    LabelledProblem other;
+    other.problem = std::make_shared<test::OtherFamilyProblem>("arm-like");
+    other.meanSeconds = {1.0, 1.0};
+    other.solvedRuns = {10, 10};
+    other.runs = {10, 10};
+    d.problems.push_back(other);
+    EvaluationOptions options;
+    options.table3Planner = "B";
+    options.table2Iterations = 10;
+    std::vector<std::size_t> test = kTampTest;
+    test.push_back(7);
+    const TampTable mixed = tampTable(d, test, {oracleScores(d, test)}, options);
+    EXPECT_EQ(mixed.problemsWithoutCell, std::vector<std::string>{"p6"})
+        << "a cell-less family is not 'no cell'";
+    EXPECT_EQ(mixed.otherFamilies, (std::map<std::string, std::size_t>{{"other-family", 1}}));
+    EXPECT_NEAR(mixed.triples.totalSeconds[0], 0.6, 1e-12) << "the nav2d problems still make the table";
+
+    DatasetSplit split;
+    split.train = {0, 1};
+    split.test = {7};
+    const EvaluationReport report =
+        evaluatePortfolio(d, split, {oracleScores(d, split.test)}, EvaluationSetup{}, options);
+    const auto j = nlohmann::json::parse(evaluationJson(report));
+    EXPECT_EQ(j["table3_setup"]["problems_of_other_families"]["other-family"].get<int>(), 1);
+    EXPECT_EQ(j["table3_setup"]["feasible_conditions"].get<int>(), 0);
+    const std::string md = evaluationMarkdown(report);
+    EXPECT_NE(
+        md.find("Not applicable: a sequence is a chain of moves between nav2d workspace cells, and none "
+                "of the 1 held-out problems is a nav2d problem (other-family 1)."),
+        std::string::npos)
+        << md;
+    EXPECT_EQ(md.find("| length 3, triple enumeration"), std::string::npos) << "no empty tables";
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // What the arm predictor reads from an arm problem (Scene::robot, the arm's hand-made features,
 // the joint branch's inputs) and what the PortfolioPlanner does with an arm no model knows.
+#include "ompl_portfolio/core/Strings.h"
 #include "ompl_portfolio/dataset/RuntimeDataset.h"
 #include "ompl_portfolio/graph/ProblemFeatures.h"
 #include "ompl_portfolio/nn/train/Calibration.h"
@@ -9,6 +10,7 @@
 #include "ompl_portfolio/nn/ModelRegistry.h"
 #include "ompl_portfolio/planning/PortfolioPlanner.h"
 #include "ompl_portfolio/problems/ArmFamily.h"
+#include "ompl_portfolio/problems/ArmMoveIt.h"
 #include "ompl_portfolio/problems/ProblemFamily.h"
 #include "ompl_portfolio/robot/ArmSceneProvider.h"
 #include "support/ErrorOf.h"
@@ -145,9 +147,16 @@ namespace
 
     TEST(ArmPredictionInputs, PortfolioFallsBackNamingTheRobotNoModelKnows)
     {
-        const ArmFamilyProblem &arm = armProblem(0);
-        if (ModelRegistry::instance().find(sceneKind(arm.scene()), "JointGroup"))
-            GTEST_SKIP() << "an arm model for this robot is registered";
+        // A user's own robot (the test robot boxbot, which no model is trained on) next to a box.
+        const std::string robots = std::string(OMPL_PORTFOLIO_SOURCE_DIR) + "/tests/data/robots/";
+        const ProblemPtr problem = problemFromLine(
+            R"({"format":"ompl_portfolio.problem/1","id":"boxbot-0","family":"arm","robot":{"urdf":")" +
+            robots + R"(boxbot.urdf","srdf":")" + robots +
+            R"(boxbot.srdf"},"group":"arm","obstacles":[{"name":"crate","shape":"box","size":[0.2,0.2,0.2],)"
+            R"("position":[-0.6,0,0.3],"orientation":[1,0,0,0]}],"start":[0,0,0,0],"goal":[1,0.5,0.5,0],"generator":{}})");
+        const auto &arm = dynamic_cast<const ArmFamilyProblem &>(*problem);
+        ASSERT_EQ(sceneKind(arm.scene()), "arm:boxbot");
+        ASSERT_TRUE(ModelRegistry::instance().find("arm:boxbot", "JointGroup") == nullptr);
         const PlanningContext context = arm.planningContext();
         auto planner = std::make_shared<PortfolioPlanner>(context.si);
         planner->setSceneProvider(arm.sceneProvider());
@@ -155,9 +164,7 @@ namespace
         planner->setup();
         planner->solve(ompl::base::IterationTerminationCondition(50));
         const std::string &reason = planner->lastSelection().fallbackReason;
-        EXPECT_NE(
-            reason.find("no registered model fits arm:" + arm.robot().model.name() + " scenes in JointGroup"),
-            std::string::npos)
+        EXPECT_NE(reason.find("no registered model fits arm:boxbot scenes in JointGroup"), std::string::npos)
             << reason;
         EXPECT_NE(reason.find("the compiled-in default model: planar in SE2"), std::string::npos) << reason;
     }
@@ -298,6 +305,40 @@ namespace
         planarPlanner.setup();
         EXPECT_NE(planarPlanner.getChildren(), "SBL,BiEST");
         planarPlanner.solve(ompl::base::IterationTerminationCondition(50));
+        EXPECT_EQ(planarPlanner.lastSelection().fallbackReason, "");
+        EXPECT_EQ(ModelRegistry::instance().forSpace("SE2")->origin, "the compiled-in default model");
+    }
+
+    // Issue 14's user story: a MoveIt scene + request of a user's own (the shipped Panda at a
+    // table with clutter) planned through the public API with the compiled-in arm model, and a
+    // planar problem with the planar model, in one process.
+    TEST(ModelRegistry, CompiledInArmModelPlansAMoveItProblemBesideThePlanarModel)
+    {
+        const std::string source = OMPL_PORTFOLIO_SOURCE_DIR;
+        const auto problem =
+            armProblemFromMoveIt("panda_table_clutter", "panda/panda_arm.urdf", "panda/panda_arm.srdf",
+                                 source + "/data/moveit/panda_table_clutter_scene.yaml",
+                                 source + "/data/moveit/panda_table_request.yaml");
+        const auto model = ModelRegistry::instance().find(sceneKind(problem->scene()), "JointGroup");
+        if (model == nullptr || model->origin.rfind("the compiled-in model ", 0) != 0)
+            GTEST_SKIP() << "built without a compiled-in Panda model (OMPL_PORTFOLIO_COMPILED_MODELS)";
+        const PlanningContext arm = problem->planningContext();
+        PortfolioPlanner armPlanner(arm.si);
+        armPlanner.setSceneProvider(problem->sceneProvider());
+        armPlanner.setProblemDefinition(arm.pdef);
+        armPlanner.setup();
+        EXPECT_EQ(armPlanner.getChildren(), joined(model->predictor->planners(), ","));
+        EXPECT_EQ(armPlanner.solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(armPlanner.lastSelection().fallbackReason, "");
+        EXPECT_TRUE(std::isfinite(armPlanner.lastSelection().predictedSeconds.front()));
+
+        const ProblemPtr planarProblem = problemFamilies().get("nav2d").generate(7, 0);
+        const PlanningContext planar = planarProblem->planningContext();
+        PortfolioPlanner planarPlanner(planar.si);
+        planarPlanner.setSceneProvider(planarProblem->sceneProvider());
+        planarPlanner.setProblemDefinition(planar.pdef);
+        planarPlanner.setup();
+        EXPECT_EQ(planarPlanner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
         EXPECT_EQ(planarPlanner.lastSelection().fallbackReason, "");
         EXPECT_EQ(ModelRegistry::instance().forSpace("SE2")->origin, "the compiled-in default model");
     }

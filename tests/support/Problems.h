@@ -30,6 +30,30 @@ namespace ompl_portfolio::test
         std::string id_, family_{"other-family"};
     };
 
+    /// `inner` with a problem line that names a scene family (field `generator.scene`), as the arm
+    /// generator's lines do; everything else is inner's.
+    class InSceneFamily final : public Problem
+    {
+    public:
+        InSceneFamily(ProblemPtr inner, std::string sceneFamily)
+            : inner_(std::move(inner)), sceneFamily_(std::move(sceneFamily))
+        {
+        }
+        const std::string &id() const override { return inner_->id(); }
+        const std::string &family() const override { return inner_->family(); }
+        Scene scene() const override { return inner_->scene(); }
+        PlanningContext planningContext() const override { return inner_->planningContext(); }
+        SceneProviderPtr sceneProvider() const override { return inner_->sceneProvider(); }
+        std::string toJsonLine() const override
+        {
+            return R"({"id":")" + id() + R"(","generator":{"scene":")" + sceneFamily_ + R"("}})";
+        }
+
+    private:
+        ProblemPtr inner_;
+        std::string sceneFamily_;
+    };
+
     /// A problem as the labeller sees it: the problem and its serialised line.
     inline ProblemRecord recordOf(const Nav2dProblem &problem)
     {

@@ -13,6 +13,10 @@ namespace ompl_portfolio
     /// A problem's time for a planner is its mean over runs with unsolved runs counted as the
     /// timeout. SBS and oracle totals are over the solved problems (at least one exact solution
     /// by some planner); unsolved problems are counted apart, as in algorithm-selection practice.
+    /// Field `generator.scene` of a problem line (the arm family's "bookshelf_tall", ...), "" when
+    /// the line has none (nav2d, rigid bodies, hand-written problems).
+    std::string sceneFamilyOfLine(const std::string &problemLine);
+
     /// Winners and totals of the problems of one scene family (field `generator.scene` of their
     /// problem lines, e.g. the arm family's "bookshelf_tall"), counted as DatasetSummary counts.
     struct SceneFamilySummary

@@ -26,7 +26,9 @@ namespace ompl_portfolio
     ///    log); each curve ends at the method's Table I total;
     ///  - winners.svg: per planner, how often it is fastest (labels) and how often each method
     ///    picks it, on the solvable held-out problems;
-    ///  - problems.svg: illustrativeProblems() drawn, with true times and every method's pick.
+    ///  - problems.svg: illustrativeProblems() drawn, with true times and every method's pick;
+    ///  - scene_families.svg (data of two or more scene families, e.g. arms): familyProblems()
+    ///    drawn the same way.
     std::vector<EvaluationPlot> evaluationPlots(const EvaluationReport &report);
 
     /// The Table I row the problem drawings illustrate: the first GNN regressor, else the first
@@ -45,6 +47,11 @@ namespace ompl_portfolio
     /// largest regret (pick - best) first; ties by problem id.
     std::vector<IllustrativeProblem> illustrativeProblems(const EvaluationReport &report, std::size_t row,
                                                           std::size_t perKind = 2);
+
+    /// One solvable held-out problem per scene family (selectionByFamily()'s order): the one where
+    /// Table I row `row`'s pick and the SBS differ most in true mean time; ties by problem id.
+    /// Empty for data of fewer than two scene families.
+    std::vector<IllustrativeProblem> familyProblems(const EvaluationReport &report, std::size_t row);
 
     /// `name` as a file name part: letters, digits, '.', '-' and '_' kept, anything else '_'.
     std::string fileNamePart(const std::string &name);

@@ -100,7 +100,7 @@ namespace ompl_portfolio
         /// gapClosed / SelectionTable::noiseCeiling (NaN without a ceiling); the interval is over
         /// the same resamples as both.
         Estimate fractionOfCeiling;
-        std::vector<std::size_t> picks;       ///< [SelectionTable::solvable entry] the chosen planner
+        std::vector<std::size_t> picks; ///< [SelectionTable::solvable entry] the chosen planner
     };
 
     /// Table I: one row per method, over the held-out problems some planner solves.
@@ -109,7 +109,7 @@ namespace ompl_portfolio
         std::vector<SelectionRow> rows;
         std::string sbsPlanner;            ///< lowest total on the *training* split
         double sbsSeconds{0.0};            ///< its total on the solvable held-out problems
-        double oracleSeconds{0.0};            ///< per-problem best, same problems
+        double oracleSeconds{0.0};         ///< per-problem best, same problems
         std::size_t solvableProblems{0};   ///< problems the table covers
         std::vector<std::string> unsolved; ///< ids of held-out problems no planner solved (excluded)
         std::vector<std::size_t> solvable; ///< positions in split.test of the problems covered
@@ -211,6 +211,23 @@ namespace ompl_portfolio
         /// (mirrorSymmetry); empty for data of other families than nav2d.
         std::vector<MirrorSymmetry> symmetry;
     };
+
+    /// Table I on the solvable held-out problems of one scene family (sceneFamilyOfLine() of a
+    /// problem's line: the arm family's table_pick, box, ...): the SBS's (Table I's, the training
+    /// split's single best) and the oracle's totals there, and each Table I row's.
+    struct FamilySelection
+    {
+        std::string family;
+        std::size_t problems{0};
+        double sbsSeconds{0.0}, oracleSeconds{0.0};
+        std::vector<double> totalSeconds; ///< [Table I row]
+        /// [Table I row] (SBS - total) / (SBS - oracle); NaN where the SBS is the oracle throughout.
+        std::vector<double> gapClosed;
+    };
+
+    /// One entry per scene family, in name order; empty when the solvable held-out problems come
+    /// from fewer than two scene families (nav2d has none).
+    std::vector<FamilySelection> selectionByFamily(const EvaluationReport &report);
 
     /// Tables I, II and III for these methods.
     EvaluationReport evaluatePortfolio(const RuntimeDataset &dataset, const DatasetSplit &split,

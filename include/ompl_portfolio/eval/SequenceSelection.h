@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -157,9 +158,12 @@ namespace ompl_portfolio
         std::string planner; ///< whose true times are summed
         std::size_t heldOutProblems{0};
         std::vector<std::string> problemsWithoutCell; ///< ids of problems with a start or goal in no cell
-        std::vector<std::string> skipped;             ///< "method: reason" for methods left out
-        SequenceTable triples;                        ///< TripleEnumeration, length 3
-        std::vector<SequenceTable> shortestPaths;     ///< ShortestPath, one per requested length
+        /// Families of held-out problems that have no workspace cells (all but nav2d), with how
+        /// many problems of each were left out.
+        std::map<std::string, std::size_t> otherFamilies;
+        std::vector<std::string> skipped;         ///< "method: reason" for methods left out
+        SequenceTable triples;                    ///< TripleEnumeration, length 3
+        std::vector<SequenceTable> shortestPaths; ///< ShortestPath, one per requested length
         /// Whether the shortest-path search of length 3 made exactly the enumeration's picks;
         /// std::nullopt if length 3 was not requested.
         std::optional<bool> shortestPathMatchesTriples;

@@ -9,18 +9,14 @@
 
 namespace ompl_portfolio
 {
-    namespace
+    std::string sceneFamilyOfLine(const std::string &problemLine)
     {
-        /// Field `generator.scene` of a problem line, "" when it has none.
-        std::string sceneFamilyOf(const std::string &line)
-        {
-            const auto j = nlohmann::json::parse(line, nullptr, false);
-            if (!j.is_object() || !j.contains("generator") || !j["generator"].is_object())
-                return "";
-            const auto &g = j["generator"];
-            return g.contains("scene") && g["scene"].is_string() ? g["scene"].get<std::string>() : "";
-        }
-    } // namespace
+        const auto j = nlohmann::json::parse(problemLine, nullptr, false);
+        if (!j.is_object() || !j.contains("generator") || !j["generator"].is_object())
+            return "";
+        const auto &g = j["generator"];
+        return g.contains("scene") && g["scene"].is_string() ? g["scene"].get<std::string>() : "";
+    }
 
     std::string SceneFamilySummary::sbs() const
     {
@@ -68,7 +64,7 @@ namespace ompl_portfolio
 
         std::map<std::string, std::string> sceneOf; // problem id -> scene family
         for (const ProblemRecord &record : db.problems())
-            if (std::string scene = sceneFamilyOf(record.line); !scene.empty())
+            if (std::string scene = sceneFamilyOfLine(record.line); !scene.empty())
                 sceneOf[record.problem->id()] = std::move(scene);
 
         int minRuns = std::numeric_limits<int>::max();

@@ -3,6 +3,7 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Svg.h"
+#include "ompl_portfolio/dataset/DatasetSummary.h"
 #include "ompl_portfolio/eval/SvgPlot.h"
 #include "ompl_portfolio/scene/SceneSvg.h"
 
@@ -10,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 namespace ompl_portfolio
@@ -170,11 +172,14 @@ namespace ompl_portfolio
                     plot.svg(820.0, 440.0)};
         }
 
-        EvaluationPlot problemDrawings(const EvaluationReport &report, std::size_t row)
+        /// `chosen` drawn from above, two per row, each with its true times and every method's
+        /// pick (row `row`'s in bold).
+        EvaluationPlot problemDrawings(const EvaluationReport &report, std::size_t row,
+                                       const std::vector<IllustrativeProblem> &chosen,
+                                       const std::string &title, EvaluationPlot plot)
         {
             const SelectionTable &t = report.table1;
             const std::vector<std::string> &planners = plannersOf(report);
-            const std::vector<IllustrativeProblem> chosen = illustrativeProblems(report, row);
             std::vector<std::size_t> shownRows;
             for (std::size_t r = 0; r < t.rows.size(); ++r)
                 if (t.rows[r].kind != "oracle")
@@ -187,8 +192,7 @@ namespace ompl_portfolio
             const std::size_t columns = 2, panels = std::max<std::size_t>(chosen.size(), 1);
             const std::size_t panelRows = (panels + columns - 1) / columns;
             SvgWriter svg(panelWidth * columns, 36.0 + panelHeight * panelRows);
-            svg.text(panelWidth * columns / 2, 24.0,
-                     "Held-out problems where " + t.rows[row].method + " is right and where it is wrong",
+            svg.text(panelWidth * columns / 2, 24.0, title,
                      SvgTextStyle{15.0, TextAnchor::Middle, "#000000", true});
             if (chosen.empty())
                 svg.text(panelWidth * columns / 2, 60.0, "no solvable held-out problem",
@@ -234,12 +238,8 @@ namespace ompl_portfolio
                         SvgTextStyle{10.5, TextAnchor::Start, r == row ? "#000000" : "#444444", r == row});
                 }
             }
-            return {
-                "problems.svg",
-                "Held-out problems where " + t.rows[row].method +
-                    " picks a fastest planner (largest saving against the SBS first) and where it does not "
-                    "(largest regret first), with the true mean times and every method's pick.",
-                svg.document()};
+            plot.svg = svg.document();
+            return plot;
         }
     } // namespace
 
@@ -307,6 +307,47 @@ namespace ompl_portfolio
         return chosen;
     }
 
+    std::vector<IllustrativeProblem> familyProblems(const EvaluationReport &report, std::size_t row)
+    {
+        requireConsistent(report);
+        const SelectionTable &t = report.table1;
+        if (row >= t.rows.size())
+            throw Error("evaluation plots: no Table I row " + std::to_string(row));
+        const std::vector<FamilySelection> families = selectionByFamily(report);
+        if (families.empty())
+            return {};
+        const std::vector<std::string> &planners = plannersOf(report);
+        const auto sbs = static_cast<std::size_t>(std::find(planners.begin(), planners.end(), t.sbsPlanner) -
+                                                  planners.begin()); // checked above
+        struct Candidate
+        {
+            double difference{-1.0};
+            std::string id;
+            std::size_t j{0};
+        };
+        std::map<std::string, Candidate> best; // family -> problem
+        for (std::size_t j = 0; j < t.solvable.size(); ++j)
+        {
+            const LabelledProblem &lp = solvableProblem(report, j);
+            std::string family = sceneFamilyOfLine(lp.problem->toJsonLine());
+            if (family.empty())
+                family = "(no scene family)";
+            const double difference =
+                std::fabs(lp.meanSeconds.at(t.rows[row].picks[j]) - lp.meanSeconds.at(sbs));
+            Candidate &c = best[family];
+            if (difference > c.difference || (difference == c.difference && lp.problem->id() < c.id))
+                c = {difference, lp.problem->id(), j};
+        }
+        std::vector<IllustrativeProblem> chosen;
+        for (const FamilySelection &f : families)
+        {
+            const std::size_t j = best.at(f.family).j;
+            const LabelledProblem &lp = solvableProblem(report, j);
+            chosen.push_back({j, lp.meanSeconds.at(t.rows[row].picks[j]) == bestTime(lp)});
+        }
+        return chosen;
+    }
+
     std::vector<EvaluationPlot> evaluationPlots(const EvaluationReport &report)
     {
         requireConsistent(report);
@@ -327,7 +368,27 @@ namespace ompl_portfolio
             plots.push_back(cumulativeRuntime(report));
             plots.push_back(winners(report));
             if (const auto row = illustratedMethod(report))
-                plots.push_back(problemDrawings(report, *row));
+            {
+                const std::string &method = report.table1.rows[*row].method;
+                plots.push_back(problemDrawings(
+                    report, *row, illustrativeProblems(report, *row),
+                    "Held-out problems where " + method + " is right and where it is wrong",
+                    {"problems.svg",
+                     "Held-out problems where " + method +
+                         " picks a fastest planner (largest saving against the SBS first) and where it does "
+                         "not (largest regret first), with the true mean times and every method's pick.",
+                     ""}));
+                if (const std::vector<IllustrativeProblem> families = familyProblems(report, *row);
+                    !families.empty())
+                    plots.push_back(problemDrawings(
+                        report, *row, families,
+                        "One held-out problem per scene family: " + method + "'s pick",
+                        {"scene_families.svg",
+                         "One held-out problem per scene family, the one where " + method +
+                             "'s pick and the SBS differ most, with the true mean times and every method's "
+                             "pick.",
+                         ""}));
+            }
         }
         return plots;
     }

@@ -9,6 +9,7 @@
 #include "ompl_portfolio/core/SplitMix64.h"
 #include "ompl_portfolio/eval/EvaluationPlots.h"
 #include "ompl_portfolio/problems/Nav2dFamily.h"
+#include "ompl_portfolio/dataset/DatasetSummary.h"
 #include "ompl_portfolio/dataset/SelectionMetrics.h"
 
 #include "../core/JsonNesting.h"
@@ -21,14 +22,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
 
 namespace ompl_portfolio
 {
-    using report::median;
     using report::fixed;
+    using report::median;
     namespace
     {
         /// Independent tie-breaking stream of one method in one table.
@@ -239,8 +241,10 @@ namespace ompl_portfolio
         const auto resamples = bootstrapResamples(solvable.size(), options.bootstrapResamples, options.seed);
 
         // The noise ceiling: pick by the first half's means, score on the second half's.
-        const bool halves = std::all_of(solvable.begin(), solvable.end(), [&](std::size_t k)
-                                        { return dataset.problems[split.test[k]].secondHalfSeconds.size() == planners; });
+        const bool halves =
+            std::all_of(solvable.begin(), solvable.end(),
+                        [&](std::size_t k)
+                        { return dataset.problems[split.test[k]].secondHalfSeconds.size() == planners; });
         std::vector<double> ceilingGaps; // per resample, for the rows' fraction of the ceiling
         if (halves)
         {
@@ -250,10 +254,12 @@ namespace ompl_portfolio
             {
                 const LabelledProblem &lp = dataset.problems[split.test[k]];
                 sbs2.push_back(lp.secondHalfSeconds[sbs]);
-                oracle2.push_back(*std::min_element(lp.secondHalfSeconds.begin(), lp.secondHalfSeconds.end()));
+                oracle2.push_back(
+                    *std::min_element(lp.secondHalfSeconds.begin(), lp.secondHalfSeconds.end()));
                 chosen2.push_back(lp.secondHalfSeconds[argminRandomTies(lp.firstHalfSeconds, ties)]);
             }
-            auto total = [](const std::vector<double> &v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+            auto total = [](const std::vector<double> &v)
+            { return std::accumulate(v.begin(), v.end(), 0.0); };
             table.noiseCeiling.value = nanIfNone(gapClosed(total(sbs2), total(oracle2), total(chosen2)));
             for (const auto &resample : resamples)
             {
@@ -363,8 +369,10 @@ namespace ompl_portfolio
                     (m.table2Note.empty() ? "scores are not comparable across problems" : m.table2Note));
         }
         table.totals.assign(table.planners.size(), std::vector<double>(used.size(), 0.0));
-        const bool halves = std::all_of(test.begin(), test.end(), [&](std::size_t i)
-                                        { return dataset.problems.at(i).secondHalfSeconds.size() == table.planners.size(); });
+        const bool halves =
+            std::all_of(test.begin(), test.end(),
+                        [&](std::size_t i)
+                        { return dataset.problems.at(i).secondHalfSeconds.size() == table.planners.size(); });
         std::vector<std::size_t> positions(test.size());
         std::vector<double> candidates;
         for (std::size_t p = 0; p < table.planners.size(); ++p)
@@ -438,13 +446,15 @@ namespace ompl_portfolio
             std::optional<std::size_t> start, goal;
             // Table III's cells are nav2d workspace cells; other families' problems have none.
             const Nav2dProblem *nav2d = asNav2d(*lp.problem);
+            if (!nav2d)
+            {
+                ++table.otherFamilies[lp.problem->family()];
+                continue;
+            }
             try
             {
-                if (nav2d)
-                {
-                    start = poseCell(nav2d->start);
-                    goal = poseCell(nav2d->goal);
-                }
+                start = poseCell(nav2d->start);
+                goal = poseCell(nav2d->goal);
             }
             catch (const Error &e)
             {
@@ -494,6 +504,45 @@ namespace ompl_portfolio
         return table;
     }
 
+    std::vector<FamilySelection> selectionByFamily(const EvaluationReport &report)
+    {
+        const SelectionTable &t = report.table1;
+        const std::vector<std::string> &planners = report.table2.planners;
+        const auto sbsIt = std::find(planners.begin(), planners.end(), t.sbsPlanner);
+        if (sbsIt == planners.end())
+            throw Error("evaluation: SBS planner '" + t.sbsPlanner + "' is not an evaluated planner");
+        const auto sbs = static_cast<std::size_t>(sbsIt - planners.begin());
+        std::map<std::string, FamilySelection> byFamily;
+        for (std::size_t j = 0; j < t.solvable.size(); ++j)
+        {
+            const LabelledProblem &lp = report.heldOut.at(t.solvable[j]);
+            const std::string family = sceneFamilyOfLine(lp.problem->toJsonLine());
+            FamilySelection &f = byFamily[family];
+            if (f.totalSeconds.empty())
+            {
+                f.family = family.empty() ? "(no scene family)" : family;
+                f.totalSeconds.assign(t.rows.size(), 0.0);
+            }
+            ++f.problems;
+            f.sbsSeconds += lp.meanSeconds.at(sbs);
+            f.oracleSeconds += *std::min_element(lp.meanSeconds.begin(), lp.meanSeconds.end());
+            for (std::size_t r = 0; r < t.rows.size(); ++r)
+                f.totalSeconds[r] += lp.meanSeconds.at(t.rows[r].picks.at(j));
+        }
+        std::vector<FamilySelection> families;
+        if (byFamily.size() < 2)
+            return families;
+        for (auto &[name, f] : byFamily)
+        {
+            const double gap = f.sbsSeconds - f.oracleSeconds;
+            for (double total : f.totalSeconds)
+                f.gapClosed.push_back(gap > 0.0 ? (f.sbsSeconds - total) / gap
+                                                : std::numeric_limits<double>::quiet_NaN());
+            families.push_back(std::move(f));
+        }
+        return families;
+    }
+
     EvaluationReport evaluatePortfolio(const RuntimeDataset &dataset, const DatasetSplit &split,
                                        std::vector<MethodScores> methods, EvaluationSetup setup,
                                        const EvaluationOptions &options)
@@ -528,7 +577,7 @@ namespace ompl_portfolio
 
         /// Index of the oracle among a table's methods, if it is there.
         std::optional<std::size_t> oracleColumn(const EvaluationReport &report,
-                                                 const std::vector<std::string> &tableMethods)
+                                                const std::vector<std::string> &tableMethods)
         {
             for (std::size_t m = 0; m < tableMethods.size(); ++m)
                 for (const MethodScores &method : report.methods)
@@ -577,7 +626,7 @@ namespace ompl_portfolio
         {
             const auto oracle = oracleColumn(report, t.methods);
             return oracle ? ratio(t.totalSeconds[m], t.totalSeconds[*oracle])
-                           : std::numeric_limits<double>::quiet_NaN();
+                          : std::numeric_limits<double>::quiet_NaN();
         }
 
         nlohmann::ordered_json sequenceMethodsJson(const EvaluationReport &report, const SequenceTable &t)
@@ -637,8 +686,9 @@ namespace ompl_portfolio
         j["oracle_total_s"] = t1.oracleSeconds;
         j["noise_ceiling"] = {{"gap_closed", number(t1.noiseCeiling.value)},
                               {"gap_closed_ci", interval(t1.noiseCeiling.interval)},
-                              {"rule", "oracle picking by the first half of each planner's runs, scored with the "
-                                       "SBS and the oracle on the second half"}};
+                              {"rule",
+                               "oracle picking by the first half of each planner's runs, scored with the "
+                               "SBS and the oracle on the second half"}};
         j["sbs_oracle_ratio"] = number(ratio(t1.sbsSeconds, t1.oracleSeconds));
         j["solvable_test_problems"] = t1.solvableProblems;
         j["unsolved"] = {{"count", t1.unsolved.size()},
@@ -668,6 +718,22 @@ namespace ompl_portfolio
             table1[r.method] = row;
         }
         j["table1"] = table1;
+        if (const std::vector<FamilySelection> families = selectionByFamily(report); !families.empty())
+        {
+            nlohmann::ordered_json byFamily = nlohmann::ordered_json::object();
+            for (const FamilySelection &f : families)
+            {
+                nlohmann::ordered_json methods = nlohmann::ordered_json::object();
+                for (std::size_t r = 0; r < t1.rows.size(); ++r)
+                    methods[t1.rows[r].method] = {{"total_s", f.totalSeconds[r]},
+                                                  {"gap_closed", number(f.gapClosed[r])}};
+                byFamily[f.family] = {{"problems", f.problems},
+                                      {"sbs_s", f.sbsSeconds},
+                                      {"oracle_s", f.oracleSeconds},
+                                      {"methods", methods}};
+            }
+            j["table1_by_scene_family"] = byFamily;
+        }
         const EasiestProblemTable &t2 = report.table2;
         const auto oracle = oracleColumn(report, report.table2.methods);
         nlohmann::ordered_json table2 = nlohmann::ordered_json::object();
@@ -678,7 +744,7 @@ namespace ompl_portfolio
                 column[t2.methods[m]] = {
                     {"total_s", t2.totals[p][m]},
                     {"ratio_to_oracle", number(oracle ? ratio(t2.totals[p][m], t2.totals[p][*oracle])
-                                                        : std::numeric_limits<double>::quiet_NaN())}};
+                                                      : std::numeric_limits<double>::quiet_NaN())}};
             table2[t2.planners[p]] = column;
         }
         j["table2"] = table2;
@@ -701,6 +767,7 @@ namespace ompl_portfolio
         setup3["held_out_problems"] = t3.heldOutProblems;
         setup3["problems_without_cell"] = {{"count", t3.problemsWithoutCell.size()},
                                            {"ids", t3.problemsWithoutCell}};
+        setup3["problems_of_other_families"] = t3.otherFamilies;
         setup3["cells"] = {
             {"x_segments", kXSegments},
             {"x_segment_width", 0.1},
@@ -773,9 +840,25 @@ namespace ompl_portfolio
             std::vector<const SequenceTable *> tables{&t3.triples};
             for (const SequenceTable &t : t3.shortestPaths)
                 tables.push_back(&t);
+            std::size_t ofOtherFamilies = 0;
+            std::vector<std::string> families;
+            for (const auto &[family, count] : t3.otherFamilies)
+            {
+                ofOtherFamilies += count;
+                families.push_back(family + " " + std::to_string(count));
+            }
             std::ostringstream md;
             md << "\n## Table III: task-and-motion planning sequences (" << t3.planner << ", "
                << report.options.table3Conditions << " random initial conditions)\n\n";
+            // The paper's sequences are moves between nav2d cells; an all-arm split has none.
+            if (ofOtherFamilies == t3.heldOutProblems)
+            {
+                md << "Not applicable: a sequence is a chain of moves between nav2d workspace cells, and "
+                      "none of the "
+                   << t3.heldOutProblems << " held-out problems is a nav2d problem (" << joined(families)
+                   << ").\n";
+                return md.str();
+            }
             md << "Each held-out problem is a move between cells: a cell is an x segment of 0.1 in [0, 0.9] "
                   "(the last includes 0.9) and a quadrant of theta normalised to [0, 2 pi); y is ignored. An "
                   "initial condition fixes the first element's start cell and the last element's goal cell, "
@@ -828,6 +911,8 @@ namespace ompl_portfolio
             md << "\nHeld-out problems: " << t3.heldOutProblems << "; with a start or goal pose in no cell "
                << "(x outside [0, 0.9]), left out: " << t3.problemsWithoutCell.size()
                << (t3.problemsWithoutCell.empty() ? "" : " (" + joined(t3.problemsWithoutCell) + ")")
+               << (families.empty() ? std::string()
+                                    : "; of families without cells, left out: " + joined(families))
                << ".\n";
             if (!t3.skipped.empty())
             {
@@ -873,7 +958,8 @@ namespace ompl_portfolio
               "method's gap closed divided by it.\n\n";
         md << "## Table I: per-problem planner selection (held-out split)\n\n";
         md << "| method | kind | task | total s | overhead s | total + overhead s | median overhead ms | gap "
-              "closed [95% CI] | of ceiling [95% CI] | gap closed incl. overhead [95% CI] | PAR10 s | MCP s | "
+              "closed [95% CI] | of ceiling [95% CI] | gap closed incl. overhead [95% CI] | PAR10 s | MCP s "
+              "| "
               "accuracy [95% CI] |\n";
         md << "|---|---|---|---:|---:|---:|---:|---|---|---|---:|---:|---|\n";
         for (const SelectionRow &r : t1.rows)
@@ -881,8 +967,9 @@ namespace ompl_portfolio
                << fixed(r.totalSeconds, 3) << " | " << fixed(r.overheadSeconds, 3) << " | "
                << fixed(r.totalWithOverheadSeconds, 3) << " | "
                << fixed(medianOverheadMs(report, r.method), 3) << " | " << withInterval(r.gapClosed, 3)
-               << " | " << withInterval(r.fractionOfCeiling, 3) << " | " << withInterval(r.gapClosedWithOverhead, 3) << " | " << fixed(r.par10Seconds, 4)
-               << " | " << fixed(r.mcpSeconds, 4) << " | " << withInterval(r.accuracy, 3) << " |\n";
+               << " | " << withInterval(r.fractionOfCeiling, 3) << " | "
+               << withInterval(r.gapClosedWithOverhead, 3) << " | " << fixed(r.par10Seconds, 4) << " | "
+               << fixed(r.mcpSeconds, 4) << " | " << withInterval(r.accuracy, 3) << " |\n";
         md << "\nTotals are sums of the chosen planner's true mean time (unsolved runs counted as the "
               "timeout) "
               "over the solvable held-out problems. Overhead: the selector's own time per problem, the "
@@ -898,6 +985,38 @@ namespace ompl_portfolio
               "are "
               "broken at random (seeded): least obstacles has no opinion on planners, so in Table I it is a "
               "second random selector.\n\n";
+        if (const std::vector<FamilySelection> families = selectionByFamily(report); !families.empty())
+        {
+            md << "## Table I by scene family\n\nGap closed on each scene family's solvable held-out "
+                  "problems, "
+                  "against the same SBS ("
+               << t1.sbsPlanner
+               << ") and the family's oracle (\"-\": the SBS is fastest on every problem of the family); "
+                  "the last column is Table I's.\n\n| method |";
+            for (const FamilySelection &f : families)
+                md << " " << f.family << " |";
+            md << " all |\n|---|";
+            for (std::size_t c = 0; c <= families.size(); ++c)
+                md << "---:|";
+            md << "\n| problems |";
+            for (const FamilySelection &f : families)
+                md << " " << f.problems << " |";
+            md << " " << t1.solvableProblems << " |\n| SBS / oracle s |";
+            for (const FamilySelection &f : families)
+                md << " " << fixed(f.sbsSeconds, 3) << " / " << fixed(f.oracleSeconds, 3) << " |";
+            md << " " << fixed(t1.sbsSeconds, 3) << " / " << fixed(t1.oracleSeconds, 3) << " |\n";
+            for (std::size_t r = 0; r < t1.rows.size(); ++r)
+            {
+                if (t1.rows[r].kind == "oracle" || t1.rows[r].kind == "sbs")
+                    continue; // 1 and 0 by definition
+                md << "| " << t1.rows[r].method << " |";
+                for (const FamilySelection &f : families)
+                    md << " " << (std::isnan(f.gapClosed[r]) ? std::string("-") : fixed(f.gapClosed[r], 3))
+                       << " |";
+                md << " " << fixed(t1.rows[r].gapClosed.value, 3) << " |\n";
+            }
+            md << "\n";
+        }
         md << "## Table II: easiest-problem selection, " << t2.iterations << " iterations of "
            << t2.minProblems << "-" << t2.maxProblems << " random held-out problems\n\n";
         md << "Sum over iterations of the true mean time of the problem each method predicts easiest for the "
@@ -927,8 +1046,10 @@ namespace ompl_portfolio
             md << "| *noise ceiling (ratio to the oracle)* |";
             for (std::size_t p = 0; p < t2.planners.size(); ++p)
                 md << " (" << fixed(t2.noiseCeilingRatio[p], 2) << ") |";
-            md << "\n\nNoise ceiling: on the same draws, the problem with the lowest mean over the first half "
-                  "of the planner's runs, scored on the second half, over the lowest second-half mean: the best "
+            md << "\n\nNoise ceiling: on the same draws, the problem with the lowest mean over the first "
+                  "half "
+                  "of the planner's runs, scored on the second half, over the lowest second-half mean: the "
+                  "best "
                   "ratio a selector can expect with labels this noisy.\n";
         }
         if (!t2.skipped.empty())
