@@ -147,6 +147,7 @@ add_library(ompl_portfolio SHARED
   src/ompl_portfolio/scene/OctreeSegmentation.cpp
   src/ompl_portfolio/scene/OctomapSceneProvider.cpp
   src/ompl_portfolio/scene/SensedScene.cpp
+  src/ompl_portfolio/scene/SensedSceneSvg.cpp
   src/ompl_portfolio/robot/RobotModel.cpp
   src/ompl_portfolio/robot/PlanningGroup.cpp
   src/ompl_portfolio/robot/SemanticDescription.cpp

@@ -143,7 +143,7 @@ ompl_portfolio_add_test(test_eval
 ompl_portfolio_add_test(test_sensing
   SOURCES scene/DepthCameraTest.cpp scene/OctreeTest.cpp scene/OctreeSegmentationTest.cpp
           scene/OctomapSceneProviderTest.cpp problems/RigidBodyOctreeTest.cpp problems/ArmOctreeTest.cpp
-          problems/SensedProblemTest.cpp
+          problems/SensedProblemTest.cpp scene/SensedSceneSvgTest.cpp
   LIBRARIES fcl octomap)
 
 # SVG drawing, evaluation plots and the obstacle ablation (`explain`).

@@ -3,11 +3,13 @@
 
 #include "ompl_portfolio/benchmark/BenchmarkConfig.h"
 #include "ompl_portfolio/core/Error.h"
+#include "ompl_portfolio/core/FileIO.h"
 #include "ompl_portfolio/problems/ArmMoveIt.h"
 #include "ompl_portfolio/problems/ProblemFile.h"
 #include "ompl_portfolio/problems/SensedProblem.h"
 #include "ompl_portfolio/scene/Octree.h"
 #include "ompl_portfolio/scene/SensedScene.h"
+#include "ompl_portfolio/scene/SensedSceneSvg.h"
 
 #include <octomap/OcTree.h>
 #include <ompl/util/Console.h>
@@ -67,6 +69,7 @@ namespace ompl_portfolio::cli
             std::string floor{"box"};
             std::size_t minVoxels{8};
             int joinGap{SegmentationParameters().joinGap};
+            bool pictures{false};
         };
         auto o = std::make_shared<Options>();
         CLI::App *cmd = app.add_subcommand(
@@ -110,6 +113,9 @@ namespace ompl_portfolio::cli
                         "object (0: 26-connected voxels only)")
             ->check(CLI::Range(0, 3))
             ->capture_default_str();
+        cmd->add_flag("--pictures", o->pictures,
+                      "Also draw each sensed scene (DIR/ID.svg: the occupied voxels, the segmented objects' "
+                      "boxes and the true obstacles, from above and from the side)");
         cmd->callback(
             [o]
             {
@@ -150,12 +156,16 @@ namespace ompl_portfolio::cli
                     for (const WorkspaceObject &object : scene.objects)
                         if (object.kind == ObjectKind::Obstacle)
                             truth.push_back(object);
+                    if (o->pictures)
+                        writeFileAtomically((std::filesystem::path(o->out) / (name + ".svg")).string(),
+                                            sensedSceneSvg(truth, sensed, problem->id() + ", sensed"),
+                                            "picture");
                     const SegmentationComparison c =
                         compareObstacles(truth, sensed.obstacles, 0.5 * sensed.resolution);
                     std::printf("%-28s %6zu %6zu %6zu %8.3f %8.3f %8.4f %9.3f %9.3f %9.3f\n",
-                                problem->id().c_str(), c.trueObjects, c.separableGroups,
-                                c.sensedObjects, c.meanBestIoU, c.unionIoU, sensed.resolution,
-                                sensed.senseSeconds, sensed.octreeSeconds, sensed.segmentSeconds);
+                                problem->id().c_str(), c.trueObjects, c.separableGroups, c.sensedObjects,
+                                c.meanBestIoU, c.unionIoU, sensed.resolution, sensed.senseSeconds,
+                                sensed.octreeSeconds, sensed.segmentSeconds);
                     std::fflush(stdout);
                     ++n;
                     countMatches += c.trueObjects == c.sensedObjects;

@@ -31,4 +31,8 @@ namespace ompl_portfolio
 
     /// The four corners of an object's box in the workspace plane (x, y), counter-clockwise.
     std::vector<SvgPoint> planarCorners(const WorkspaceObject &object);
+
+    /// The outline of an object's 3D box projected onto workspace axes (axisA, axisB) (0 = x,
+    /// 1 = y, 2 = z): the convex hull of its eight projected corners, counter-clockwise.
+    std::vector<SvgPoint> projectedOutline(const WorkspaceObject &object, int axisA, int axisB);
 } // namespace ompl_portfolio

@@ -20,43 +20,46 @@ namespace ompl_portfolio
         return corners;
     }
 
+    std::vector<SvgPoint> projectedOutline(const WorkspaceObject &object, int axisA, int axisB)
+    {
+        std::vector<SvgPoint> points;
+        for (int corner = 0; corner < 8; ++corner)
+        {
+            const Eigen::Vector3d local(corner & 1 ? 0.5 : -0.5, corner & 2 ? 0.5 : -0.5,
+                                        corner & 4 ? 0.5 : -0.5);
+            const Eigen::Vector3d p =
+                object.pose.position + object.pose.orientation * local.cwiseProduct(object.extents);
+            points.push_back({p[axisA], p[axisB]});
+        }
+        std::sort(points.begin(), points.end(),
+                  [](const SvgPoint &a, const SvgPoint &b)
+                  { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+        // Andrew's monotone chain.
+        auto cross = [](const SvgPoint &o, const SvgPoint &a, const SvgPoint &b)
+        { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+        std::vector<SvgPoint> hull;
+        for (int pass = 0; pass < 2; ++pass)
+        {
+            const std::size_t base = hull.size();
+            for (const SvgPoint &p : points)
+            {
+                while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0.0)
+                    hull.pop_back();
+                hull.push_back(p);
+            }
+            hull.pop_back();
+            std::reverse(points.begin(), points.end());
+        }
+        return hull;
+    }
+
     namespace
     {
         /// The outline of an object seen from above: its rotated rectangle in a planar scene, the
         /// convex hull of its box's projected corners (counter-clockwise) in a 3D one.
         std::vector<SvgPoint> outlineFromAbove(const WorkspaceObject &object, int dimension)
         {
-            if (dimension == 2)
-                return planarCorners(object);
-            std::vector<SvgPoint> points;
-            for (int corner = 0; corner < 8; ++corner)
-            {
-                const Eigen::Vector3d local(corner & 1 ? 0.5 : -0.5, corner & 2 ? 0.5 : -0.5,
-                                            corner & 4 ? 0.5 : -0.5);
-                const Eigen::Vector3d p =
-                    object.pose.position + object.pose.orientation * local.cwiseProduct(object.extents);
-                points.push_back({p.x(), p.y()});
-            }
-            std::sort(points.begin(), points.end(),
-                      [](const SvgPoint &a, const SvgPoint &b)
-                      { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-            // Andrew's monotone chain.
-            auto cross = [](const SvgPoint &o, const SvgPoint &a, const SvgPoint &b)
-            { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
-            std::vector<SvgPoint> hull;
-            for (int pass = 0; pass < 2; ++pass)
-            {
-                const std::size_t base = hull.size();
-                for (const SvgPoint &p : points)
-                {
-                    while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0.0)
-                        hull.pop_back();
-                    hull.push_back(p);
-                }
-                hull.pop_back();
-                std::reverse(points.begin(), points.end());
-            }
-            return hull;
+            return dimension == 2 ? planarCorners(object) : projectedOutline(object, 0, 1);
         }
 
         /// Height of an object's top face (its box's highest corner): what a view from above sees first.
