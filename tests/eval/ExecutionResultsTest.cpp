@@ -158,6 +158,27 @@ TEST(ExecutionResults, ErrorsNameTheDatabase)
                   }),
               db + ": unexpected planner 'Race' (expected: RRTConnect, Portfolio)");
     {
+        // A portfolio renamed in its .cfg records its choice in every run and is accepted by name.
+        test::SqliteConnection raw(db, false);
+        raw.exec("ALTER TABLE runs ADD COLUMN chosen_planner VARCHAR(128)");
+        raw.exec("UPDATE plannerConfigs SET name = 'geometric_PortfolioSchedule' WHERE id = 2");
+        raw.exec("UPDATE runs SET chosen_planner = 'RRTConnect' WHERE plannerid = 2");
+    }
+    const ExecutionResults renamed = readExecutionResults(dir.path(), {"RRTConnect", "Portfolio"});
+    ASSERT_EQ(renamed.methods.size(), 2u);
+    EXPECT_EQ(renamed.methods[1].method, "PortfolioSchedule");
+    {
+        test::SqliteConnection raw(db, false);
+        raw.exec("UPDATE runs SET chosen_planner = NULL WHERE plannerid = 2");
+    }
+    EXPECT_EQ(errorOf(
+                  [&] {
+                      readExecutionResults(dir.path(), {"RRTConnect", "Portfolio"});
+                  }),
+              db + ": unexpected planner 'PortfolioSchedule' (expected: RRTConnect, Portfolio)");
+    std::remove(db.c_str());
+    writeHandMadeBenchmark(db);
+    {
         test::SqliteConnection raw(db, false);
         raw.exec("DELETE FROM runs WHERE id = (SELECT max(id) FROM runs)"); // the race's last run on p2
     }

@@ -58,7 +58,8 @@ namespace ompl_portfolio
     /// Read `directory`/benchmark.db (ompl_benchmark_statistics format, as written by
     /// `ompl_portfolio benchmark`). Throws Error naming the file if it is missing or not a
     /// benchmark database, has no runs, runs without "cpu time", a planner not in `expected`
-    /// (unless `expected` is empty), experiments with different time limits, or a planner with a
+    /// (unless `expected` is empty; a PortfolioPlanner instance under any name, known by its runs'
+    /// "chosen planner", is always accepted), experiments with different time limits, or a planner with a
     /// different number of runs on some problem (an interrupted or mixed benchmark).
     ExecutionResults readExecutionResults(const std::string &directory,
                                           const std::vector<std::string> &expected = {});

@@ -81,10 +81,13 @@ namespace ompl_portfolio
                         ": its runs have no CPU time (run property 'cpu time'): the benchmark was made "
                         "before the benchmark command recorded it; run it again");
         const bool problemIds = hasColumn(db.get(), path, "experiments", "problem_id");
+        const bool portfolioColumn = hasColumn(db.get(), path, "runs", "chosen_planner");
 
         SqliteStatement runs(db.get(),
                              std::string("SELECT e.id, e.name, ") + (problemIds ? "e.problem_id" : "NULL") +
-                                 ", e.timelimit, p.name, r.time, r.solved, r.cpu_time FROM runs r"
+                                 ", e.timelimit, p.name, r.time, r.solved, r.cpu_time, " +
+                                 (portfolioColumn ? "r.chosen_planner" : "NULL") +
+                                 " FROM runs r"
                                  " JOIN plannerConfigs p ON r.plannerid = p.id"
                                  " JOIN experiments e ON r.experimentid = e.id ORDER BY e.id, p.id, r.id",
                              path);
@@ -110,7 +113,11 @@ namespace ompl_portfolio
             std::string method = runs.text(4);
             if (method.rfind(kGeometricPrefix, 0) == 0)
                 method.erase(0, std::string(kGeometricPrefix).size());
-            if (!expected.empty() && std::find(expected.begin(), expected.end(), method) == expected.end())
+            // A PortfolioPlanner renamed in its .cfg (`portfolio.name = PortfolioSchedule`) is
+            // still one: every run of it records the child it chose.
+            const bool portfolioRun = !runs.isNull(8) && !runs.text(8).empty();
+            if (!expected.empty() && !portfolioRun &&
+                std::find(expected.begin(), expected.end(), method) == expected.end())
                 throw Error(path + ": unexpected planner '" + method + "' (expected: " + joined(expected) +
                             ")");
             if (methodIndex.emplace(method, results.methods.size()).second)
