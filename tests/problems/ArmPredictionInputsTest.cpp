@@ -40,6 +40,18 @@ namespace
         return dynamic_cast<const ArmFamilyProblem &>(*problems.at(index));
     }
 
+    /// A PortfolioPlanner set up on `problem` with its own scene provider; the model registry
+    /// picks the model.
+    std::shared_ptr<PortfolioPlanner> portfolioFor(const Problem &problem)
+    {
+        const PlanningContext context = problem.planningContext();
+        auto planner = std::make_shared<PortfolioPlanner>(context.si);
+        planner->setSceneProvider(problem.sceneProvider());
+        planner->setProblemDefinition(context.pdef);
+        planner->setup();
+        return planner;
+    }
+
     TEST(ArmPredictionInputs, SceneCarriesRobotJointsAndTips)
     {
         for (std::uint64_t i = 0; i < 2; ++i)
@@ -157,11 +169,7 @@ namespace
         const auto &arm = dynamic_cast<const ArmFamilyProblem &>(*problem);
         ASSERT_EQ(sceneKind(arm.scene()), "arm:boxbot");
         ASSERT_TRUE(ModelRegistry::instance().find("arm:boxbot", "JointGroup") == nullptr);
-        const PlanningContext context = arm.planningContext();
-        auto planner = std::make_shared<PortfolioPlanner>(context.si);
-        planner->setSceneProvider(arm.sceneProvider());
-        planner->setProblemDefinition(context.pdef);
-        planner->setup();
+        const auto planner = portfolioFor(arm);
         planner->solve(ompl::base::IterationTerminationCondition(50));
         const std::string &reason = planner->lastSelection().fallbackReason;
         EXPECT_NE(reason.find("no registered model fits arm:boxbot scenes in JointGroup"), std::string::npos)
@@ -297,15 +305,10 @@ namespace
         EXPECT_EQ(armPlanner.lastSelection().ranking.size(), 2u);
 
         // A nav2d problem in the same process still gets the compiled-in planar model.
-        const ProblemPtr planarProblem = problemFamilies().get("nav2d").generate(7, 0);
-        const PlanningContext planar = planarProblem->planningContext();
-        PortfolioPlanner planarPlanner(planar.si);
-        planarPlanner.setSceneProvider(planarProblem->sceneProvider());
-        planarPlanner.setProblemDefinition(planar.pdef);
-        planarPlanner.setup();
-        EXPECT_NE(planarPlanner.getChildren(), "SBL,BiEST");
-        planarPlanner.solve(ompl::base::IterationTerminationCondition(50));
-        EXPECT_EQ(planarPlanner.lastSelection().fallbackReason, "");
+        const auto planarPlanner = portfolioFor(*problemFamilies().get("nav2d").generate(7, 0));
+        EXPECT_NE(planarPlanner->getChildren(), "SBL,BiEST");
+        planarPlanner->solve(ompl::base::IterationTerminationCondition(50));
+        EXPECT_EQ(planarPlanner->lastSelection().fallbackReason, "");
         EXPECT_EQ(ModelRegistry::instance().forSpace("SE2")->origin, "the compiled-in default model");
     }
 
@@ -322,24 +325,15 @@ namespace
         const auto model = ModelRegistry::instance().find(sceneKind(problem->scene()), "JointGroup");
         if (model == nullptr || model->origin.rfind("the compiled-in model ", 0) != 0)
             GTEST_SKIP() << "built without a compiled-in Panda model (OMPL_PORTFOLIO_COMPILED_MODELS)";
-        const PlanningContext arm = problem->planningContext();
-        PortfolioPlanner armPlanner(arm.si);
-        armPlanner.setSceneProvider(problem->sceneProvider());
-        armPlanner.setProblemDefinition(arm.pdef);
-        armPlanner.setup();
-        EXPECT_EQ(armPlanner.getChildren(), joined(model->predictor->planners(), ","));
-        EXPECT_EQ(armPlanner.solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_EQ(armPlanner.lastSelection().fallbackReason, "");
-        EXPECT_TRUE(std::isfinite(armPlanner.lastSelection().predictedSeconds.front()));
+        const auto armPlanner = portfolioFor(*problem);
+        EXPECT_EQ(armPlanner->getChildren(), joined(model->predictor->planners(), ","));
+        EXPECT_EQ(armPlanner->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(armPlanner->lastSelection().fallbackReason, "");
+        EXPECT_TRUE(std::isfinite(armPlanner->lastSelection().predictedSeconds.front()));
 
-        const ProblemPtr planarProblem = problemFamilies().get("nav2d").generate(7, 0);
-        const PlanningContext planar = planarProblem->planningContext();
-        PortfolioPlanner planarPlanner(planar.si);
-        planarPlanner.setSceneProvider(planarProblem->sceneProvider());
-        planarPlanner.setProblemDefinition(planar.pdef);
-        planarPlanner.setup();
-        EXPECT_EQ(planarPlanner.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_EQ(planarPlanner.lastSelection().fallbackReason, "");
+        const auto planarPlanner = portfolioFor(*problemFamilies().get("nav2d").generate(7, 0));
+        EXPECT_EQ(planarPlanner->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(planarPlanner->lastSelection().fallbackReason, "");
         EXPECT_EQ(ModelRegistry::instance().forSpace("SE2")->origin, "the compiled-in default model");
     }
 } // namespace

@@ -219,6 +219,7 @@ namespace ompl_portfolio
     {
         std::string family;
         std::size_t problems{0};
+        std::vector<std::size_t> solvable; ///< its problems: indices into table1.solvable
         double sbsSeconds{0.0}, oracleSeconds{0.0};
         std::vector<double> totalSeconds; ///< [Table I row]
         /// [Table I row] (SBS - total) / (SBS - oracle); NaN where the SBS is the oracle throughout.

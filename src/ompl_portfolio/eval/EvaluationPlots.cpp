@@ -3,7 +3,6 @@
 
 #include "ompl_portfolio/core/Error.h"
 #include "ompl_portfolio/core/Svg.h"
-#include "ompl_portfolio/dataset/DatasetSummary.h"
 #include "ompl_portfolio/eval/SvgPlot.h"
 #include "ompl_portfolio/scene/SceneSvg.h"
 
@@ -11,7 +10,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <set>
 
 namespace ompl_portfolio
@@ -319,31 +317,25 @@ namespace ompl_portfolio
         const std::vector<std::string> &planners = plannersOf(report);
         const auto sbs = static_cast<std::size_t>(std::find(planners.begin(), planners.end(), t.sbsPlanner) -
                                                   planners.begin()); // checked above
-        struct Candidate
-        {
-            double difference{-1.0};
-            std::string id;
-            std::size_t j{0};
-        };
-        std::map<std::string, Candidate> best; // family -> problem
-        for (std::size_t j = 0; j < t.solvable.size(); ++j)
-        {
-            const LabelledProblem &lp = solvableProblem(report, j);
-            std::string family = sceneFamilyOfLine(lp.problem->toJsonLine());
-            if (family.empty())
-                family = "(no scene family)";
-            const double difference =
-                std::fabs(lp.meanSeconds.at(t.rows[row].picks[j]) - lp.meanSeconds.at(sbs));
-            Candidate &c = best[family];
-            if (difference > c.difference || (difference == c.difference && lp.problem->id() < c.id))
-                c = {difference, lp.problem->id(), j};
-        }
         std::vector<IllustrativeProblem> chosen;
         for (const FamilySelection &f : families)
         {
-            const std::size_t j = best.at(f.family).j;
-            const LabelledProblem &lp = solvableProblem(report, j);
-            chosen.push_back({j, lp.meanSeconds.at(t.rows[row].picks[j]) == bestTime(lp)});
+            double largest = -1.0;
+            std::size_t pick = 0;
+            for (std::size_t j : f.solvable)
+            {
+                const LabelledProblem &lp = solvableProblem(report, j);
+                const double difference =
+                    std::fabs(lp.meanSeconds.at(t.rows[row].picks[j]) - lp.meanSeconds.at(sbs));
+                if (difference > largest ||
+                    (difference == largest && lp.problem->id() < solvableProblem(report, pick).problem->id()))
+                {
+                    largest = difference;
+                    pick = j;
+                }
+            }
+            const LabelledProblem &lp = solvableProblem(report, pick);
+            chosen.push_back({pick, lp.meanSeconds.at(t.rows[row].picks[pick]) == bestTime(lp)});
         }
         return chosen;
     }

@@ -524,6 +524,7 @@ namespace ompl_portfolio
                 f.totalSeconds.assign(t.rows.size(), 0.0);
             }
             ++f.problems;
+            f.solvable.push_back(j);
             f.sbsSeconds += lp.meanSeconds.at(sbs);
             f.oracleSeconds += *std::min_element(lp.meanSeconds.begin(), lp.meanSeconds.end());
             for (std::size_t r = 0; r < t.rows.size(); ++r)
